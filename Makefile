@@ -1,0 +1,33 @@
+# Every target creates .venv from scratch when it is missing, so a fresh checkout needs only python3.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: install test reproduce check bench lint clean
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+lint: $(STAMP)
+	$(BIN)/ruff check pfnav tests
+
+test: $(STAMP) lint
+	$(BIN)/pytest
+
+reproduce: $(STAMP)
+	$(BIN)/pfnav reproduce all
+
+check: $(STAMP)
+	$(BIN)/pfnav check all
+
+bench: $(STAMP)
+	$(BIN)/python -m pfnav.bench
+
+clean:
+	rm -rf $(VENV) build *.egg-info

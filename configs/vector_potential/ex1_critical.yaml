@@ -1,0 +1,12 @@
+# Reference for Fig 4: the critically damped free system (xi = 1, b = 2), "plotted for comparison".
+extends: _ex1_base.yaml
+description: Free unit mass under PD control, critically damped (xi = 1).
+controller:
+  terms:
+    - {type: pd_goal, name: goal, kp: 1.0, kd: 2.0}   # xi = 1 -> b = 2
+expect:
+  # Closed form x(t) = (1 + t) e^{-t} never crosses 0.
+  - metric: state_min.x
+    op: ge
+    value: 0.0
+    claim: "Fig 4 reference: the critically damped free response does not overshoot"

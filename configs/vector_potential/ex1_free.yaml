@@ -1,0 +1,22 @@
+# Fig 3.1: the free system (u_l = 0), xi = 0.3. A: x(t), x'(t); B: phase plane.
+extends: _ex1_base.yaml
+description: Unconstrained unit mass under PD control, damping ratio 0.3.
+figures:
+  - type: response_phase
+    id: fig3_1
+    caption: "Figure-3.1: unconstrained system, damping=0.3. A. Time domain response. B. Phase-Plane."
+    labels: {x: "x", v: "x'"}
+expect:
+  # Analytic overshoot of an underdamped 2nd-order step response: exp(-pi xi / sqrt(1 - xi^2)),
+  # xi = 0.3 -> 0.37233; here the response starts at x = 1 and overshoots below 0, so min x = -0.37233.
+  - metric: state_min.x
+    op: approx
+    value: -0.37233
+    rel: 0.01
+    claim: "Fig 3.1: the free response overshoots below 0 by exp(-pi xi/sqrt(1-xi^2)) = 0.372 (xi = 0.3)"
+    figure: fig3_1
+  - metric: final_goal_error
+    op: le
+    value: 0.01
+    claim: "Fig 3.1: the PD control drives the free system to X = 0"
+    figure: fig3_1

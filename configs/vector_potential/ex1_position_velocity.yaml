@@ -1,0 +1,39 @@
+# Fig 3.3: both position (x >= 0) and velocity (x' >= -0.2) constrained (eqs 17-19).
+extends: ex1_velocity.yaml
+description: Position and velocity constrained with the combined position-velocity PPC (eq 12).
+constraints:
+  - type: position_bound
+    name: ppc_x
+    bound: 0.0           # keep x >= 0; the PPC points to +x
+    side: lower
+    ppc:
+      # dx is not given for Fig 3.3; 0.2 lies in the range that Fig 4 sweeps.
+      width: 0.2
+      gain: 1.0          # alpha_1 = (k/dx)|x'| with k = 1 (eq 18)
+  - type: velocity_bound
+    name: ppc_v
+    bound: -0.2
+    side: lower          # eq 14 holds: vc * e_n = -0.2 <= 0 (points toward zero velocity)
+    ppc: {width: 0.05, gain: 1.12}
+figures:
+  - type: response_phase
+    id: fig3_3
+    caption: "Figure-3.3: Both position and speed are constrained."
+    labels: {x: "x", v: "x'"}
+    guides: {x: 0.0, v: -0.2}
+expect:
+  - metric: state_min.x
+    op: ge
+    value: 0.0
+    claim: "Fig 3.3: x >= 0 at all times"
+    figure: fig3_3
+  - metric: state_min.v
+    op: ge
+    value: -0.2
+    claim: "Fig 3.3: x' >= vc = -0.2 at all times"
+    figure: fig3_3
+  - metric: final_goal_error
+    op: le
+    value: 0.01
+    claim: "Fig 3.3: x -> 0"
+    figure: fig3_3

@@ -1,0 +1,31 @@
+# Fig 3.2: the velocity alone is constrained: x' >= vc = -0.2 (velocity PPC, eq 19).
+extends: _ex1_base.yaml
+description: Velocity constrained not to go below -0.2 with the velocity-space PPC.
+constraints:
+  - type: velocity_bound
+    name: ppc_v
+    bound: -0.2          # vc = -0.2
+    side: lower          # keep x' >= vc; the PPC points to +x' (e_n = +1)
+    ppc:
+      # dv is not given in the paper. 0.05 (a quarter of |vc|) keeps the band narrow so the
+      # constraint is felt only near vc; any dv > 0 works because alpha_2 dominates u_g in the band.
+      width: 0.05
+      # alpha_2 = 2 xi |vc| + 1 = 1.12 (eq 19 with |x'| <= x(0) = 1, as the paper argues)
+      gain: 1.12
+figures:
+  - type: response_phase
+    id: fig3_2
+    caption: "Figure-3.2: Velocity alone constrained not to exceed -0.2"
+    labels: {x: "x", v: "x'"}
+    guides: {v: -0.2}
+expect:
+  - metric: state_min.v
+    op: ge
+    value: -0.2
+    claim: "Fig 3.2: x' >= vc = -0.2 at all times"
+    figure: fig3_2
+  - metric: final_goal_error
+    op: le
+    value: 0.01
+    claim: "Fig 3.2: the constrained system still reaches X = 0"
+    figure: fig3_2

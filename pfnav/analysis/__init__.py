@@ -1,0 +1,1 @@
+"""Analysis: metrics of simulated runs, claims, and analysis experiment kinds (fixed points, ...)."""

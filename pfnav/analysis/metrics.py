@@ -1,0 +1,75 @@
+"""Per-point metrics of a simulated batch (the numbers that claims are checked against)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from pfnav.sim.result import Result
+
+SETTLING_BAND = 0.02  # settling_time: error stays within 2 % of the initial goal distance
+
+
+def _finite_or_none(value: float) -> float | None:
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+def settling_time(t: np.ndarray, error: np.ndarray, band: float) -> float | None:
+    """First time after which ``error`` stays within ``band``; None if it never does."""
+    outside = np.flatnonzero(error > band)
+    if len(outside) == 0:
+        return float(t[0])
+    if outside[-1] == len(t) - 1:
+        return None
+    return float(t[outside[-1] + 1])
+
+
+def point_metrics(result: Result, b: int) -> dict:
+    """The metrics of batch row ``b``."""
+    rows = result.rows(b)
+    t = result.t[rows]
+    states = result.states[rows, b]
+    task = result.task_position[rows, b]
+    goal_error = np.linalg.norm(task - result.goal[b], axis=1)
+    margins = [m[rows, b] for m in result.constraint_margins.values()]
+    distances = [d[rows, b] for d in result.obstacle_distances.values()]
+    boundaries = margins + distances
+    min_clearance = min(float(np.min(x)) for x in boundaries) if boundaries else None
+    min_margin = min(float(np.min(m)) for m in margins) if margins else None
+    control = result.total_control[rows, b]
+    names = (*result.state_names, *result.output_names)
+    values = np.concatenate([states, result.outputs[rows, b]], axis=1)
+    final_goal_error = float(goal_error[-1])
+    ok = result.status[b] == "ok"
+    return {
+        "status": result.status[b],
+        "error": result.errors[b],
+        "final_time": float(result.final_time[b]),
+        "final_goal_error": _finite_or_none(final_goal_error),
+        "reached": bool(ok and final_goal_error <= result.goal_tolerance),
+        "min_clearance": _finite_or_none(min_clearance) if min_clearance is not None else None,
+        "collided": bool(any(np.any(d < 0) for d in distances)),
+        "max_constraint_violation": max(0.0, -min_margin) if min_margin is not None else 0.0,
+        "path_length": _finite_or_none(np.sum(np.linalg.norm(np.diff(task, axis=0), axis=1))),
+        "peak_control": _finite_or_none(np.max(np.linalg.norm(control, axis=1))),
+        "settling_time": settling_time(t, goal_error, SETTLING_BAND * goal_error[0]) if ok else None,
+        "state_min": {n: _finite_or_none(v) for n, v in zip(names, values.min(axis=0), strict=True)},
+        "state_max": {n: _finite_or_none(v) for n, v in zip(names, values.max(axis=0), strict=True)},
+        "final_state": {n: _finite_or_none(v) for n, v in zip(names, values[-1], strict=True)},
+        "constraint_min_margin": {n: float(np.min(m[rows, b])) for n, m in result.constraint_margins.items()},
+        "obstacle_min_distance": {n: float(np.min(d[rows, b])) for n, d in result.obstacle_distances.items()},
+    }
+
+
+def flatten(metrics: dict, prefix: str = "") -> dict:
+    """``{"state_min": {"x": 1}}`` -> ``{"state_min.x": 1}`` (for sweep.csv columns)."""
+    flat = {}
+    for key, value in metrics.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, dict):
+            flat.update(flatten(value, f"{name}."))
+        else:
+            flat[name] = value
+    return flat

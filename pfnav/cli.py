@@ -1,0 +1,175 @@
+"""The ``pfnav`` command line. Heavy modules (numpy, scipy, matplotlib, pydantic) load inside commands."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+app = typer.Typer(
+    help="Reproduce, compare and sweep potential-field navigation experiments from YAML specs.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+OUT = typer.Option("--out", "-o", help="Output root; a run goes to OUT/<name>/.")
+CONFIGS = typer.Option("--configs", help="Folder of per-paper config folders.")
+
+
+def _fail(message: str, code: int = 2):
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code)
+
+
+class _input_errors:
+    """Turn bad input into one paragraph on stderr and exit code 2, never a traceback."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        from pfnav.spec.errors import SpecError
+
+        if isinstance(exc, SpecError):
+            _fail(str(exc))
+        return False
+
+
+def _configs_for(target: str, configs: Path) -> list[Path]:
+    """The runnable configs of a paper (or of every paper, or one file); files starting with _ are bases."""
+    from pfnav.spec.errors import SpecError
+
+    candidate = Path(target)
+    if candidate.suffix in (".yaml", ".yml"):
+        if not candidate.exists():
+            raise SpecError(target, "no such config file")
+        return [candidate]
+    if not configs.is_dir():
+        raise SpecError(str(configs), "no configs folder here (run from the project root or pass --configs)")
+    papers = sorted(p for p in configs.iterdir() if p.is_dir()) if target == "all" else [configs / target]
+    if not papers[0].is_dir() if papers else True:
+        known = ", ".join(sorted(p.name for p in configs.iterdir() if p.is_dir()))
+        raise SpecError(target, f"unknown paper; configs exist for: {known}, or use `all`")
+    return [f for paper in papers for f in sorted(paper.glob("*.yaml")) if not f.name.startswith("_")]
+
+
+@app.command()
+def run(
+    config: Annotated[Path, typer.Argument(help="Experiment spec (YAML).")],
+    set_: Annotated[list[str], typer.Option("--set", help="Override a field: a.b[1].c=VALUE (YAML).")] = [],  # noqa: B006
+    out: Annotated[Path, OUT] = Path("results"),
+    workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
+    backend: Annotated[str, typer.Option(help="Sweep backend: process or dask.")] = "process",
+    force: Annotated[bool, typer.Option("--force", help="Replace an existing run directory.")] = False,
+):
+    """Run one experiment (or sweep) and write its run directory."""
+    from pfnav.runner import run_config
+
+    if backend not in ("process", "dask"):
+        _fail(f"--backend: expected 'process' or 'dask', got {backend!r}")
+    with _input_errors():
+        outcome = run_config(config, set_, out, force, workers or None, backend)
+    _print_claims([outcome])
+    typer.echo(f"wrote {outcome.run_dir}")
+    raise typer.Exit(1 if outcome.failed_claims else 0)
+
+
+@app.command()
+def validate(
+    config: Annotated[Path, typer.Argument(help="Experiment spec (YAML).")],
+    set_: Annotated[list[str], typer.Option("--set", help="Override a field: a.b[1].c=VALUE.")] = [],  # noqa: B006
+):
+    """Validate a spec: exit 0, or exit 2 with the reason."""
+    from pfnav.spec.load import load_spec
+
+    with _input_errors():
+        spec = load_spec(config, set_)
+    typer.echo(f"{config}: ok ({spec.name})")
+
+
+@app.command()
+def check(
+    target: Annotated[str, typer.Argument(help="A paper's short name, `all`, or a config file.")] = "all",
+    out: Annotated[Path, OUT] = Path("results"),
+    configs: Annotated[Path, CONFIGS] = Path("configs"),
+    workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
+):
+    """Run the configs of a paper and evaluate their claims; exit 1 if one fails."""
+    from pfnav.runner import run_config
+
+    with _input_errors():
+        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
+                    for f in _configs_for(target, configs)]
+    failed = _print_claims(outcomes)
+    raise typer.Exit(1 if failed else 0)
+
+
+@app.command()
+def reproduce(
+    target: Annotated[str, typer.Argument(help="A paper's short name, or `all`.")] = "all",
+    out: Annotated[Path, OUT] = Path("results"),
+    configs: Annotated[Path, CONFIGS] = Path("configs"),
+    workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
+):
+    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md."""
+    from pfnav.figures.base import draw_figures
+    from pfnav.report import write_report
+    from pfnav.runner import run_config
+
+    with _input_errors():
+        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
+                    for f in _configs_for(target, configs)]
+        for outcome in outcomes:  # after all runs, so that figures can compare runs
+            outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
+    failed = _print_claims(outcomes)
+    report = write_report(outcomes, out)
+    typer.echo(f"wrote {report}")
+    raise typer.Exit(1 if failed else 0)
+
+
+@app.command("list")
+def list_components():
+    """Every registered component by kind, with a one-line description."""
+    from pfnav.registry import KINDS, registered
+
+    for kind in KINDS:
+        typer.echo(f"{kind}:")
+        for name, cls in registered(kind).items():
+            typer.echo(f"  {name:<22} {cls.description}")
+
+
+@app.command()
+def schema():
+    """JSON Schema of the experiment spec (for YAML editors)."""
+    import json
+
+    from pfnav.spec.model import experiment_model
+
+    typer.echo(json.dumps(experiment_model().model_json_schema(), indent=2))
+
+
+def _print_claims(outcomes) -> int:
+    """The claims table; returns the number of failed claims."""
+    from rich.console import Console
+    from rich.table import Table
+
+    table = Table(title="claims", show_lines=False)
+    for column in ("run", "claim", "metric", "measured", "expected", "result"):
+        table.add_column(column, overflow="fold")
+    failed = 0
+    for outcome in outcomes:
+        for claim in outcome.claims:
+            failed += not claim.passed
+            verdict = "[green]pass[/green]" if claim.passed else "[red]FAIL[/red]"
+            table.add_row(outcome.name, claim.claim, claim.metric, str(claim.measured), claim.expected, verdict)
+    if table.row_count:
+        Console(file=sys.stdout, width=160).print(table)
+        typer.echo(f"{table.row_count - failed} passed, {failed} failed")
+    return failed
+
+
+if __name__ == "__main__":  # pragma: no cover
+    app()

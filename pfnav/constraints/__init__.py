@@ -1,0 +1,1 @@
+"""Constraints: a boundary in position or velocity space (for metrics) and optionally its PPC term."""

@@ -1,0 +1,117 @@
+"""Position and velocity bounds with their penetration-prevention controls (vector_potential Example 1).
+
+A bound keeps one task coordinate (or its velocity) on one side of a value. Its PPC lives in a band of
+width ``width`` inside the admissible side and pushes back along the inward normal e_n = ``side``:
+
+- position PPC, eq 18: u = e_n (gain / width) |q'| V_n,  V_n = 1 - margin / width  (eq 18 as intended; the
+  printed ``-x/dx - 1`` is garbled: V_n must be 1 on the boundary and 0 at the band edge),
+- velocity PPC, eq 19: u = e_n gain V_n,  V_n = 1 - margin / width, with gain = alpha_2 of eq 11.
+
+Both are zero outside the band (as in eqs 18-19), so a violation is visible, not masked.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, NonNegativeFloat, PositiveFloat
+
+from pfnav.constraints.base import Constraint, ConstraintSpec
+from pfnav.control.base import Term, World
+from pfnav.registry import register
+
+
+class PPCSpec(BaseModel):
+    """Penetration-prevention control of a bound: band width and gain."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    width: PositiveFloat
+    gain: NonNegativeFloat = 1.0
+
+
+class BoundSpec(ConstraintSpec):
+    axis: int = 0
+    bound: float = 0.0
+    side: Literal["lower", "upper"] = "lower"
+    ppc: PPCSpec | None = None
+
+    batch_fields = ("bound", "ppc.width", "ppc.gain")
+
+    @property
+    def normal(self) -> float:
+        """e_n: the direction, along the axis, in which the PPC pushes (+1 keeps q >= bound)."""
+        return 1.0 if self.side == "lower" else -1.0
+
+
+@register("constraint", "position_bound")
+class PositionBoundSpec(BoundSpec):
+    """Keep a task coordinate on one side of a value, with the position PPC of eq 18."""
+
+    type: Literal["position_bound"] = "position_bound"
+
+    def build(self, batch=None, world: World | None = None) -> BoundConstraint:
+        return BoundConstraint(self, batch, world, velocity=False)
+
+
+@register("constraint", "velocity_bound")
+class VelocityBoundSpec(BoundSpec):
+    """Keep a task velocity on one side of a value, with the velocity PPC of eqs 10-11 and 19."""
+
+    type: Literal["velocity_bound"] = "velocity_bound"
+
+    def conflicts_with_position_ppc(self) -> bool:
+        """Eq 14: the velocity PPC must point toward the origin of velocity space on its boundary,
+        q'_i e_ni <= 0; otherwise it fights a position PPC at the intersection of the two bands."""
+        return self.bound * self.normal > 0
+
+    def build(self, batch=None, world: World | None = None) -> BoundConstraint:
+        return BoundConstraint(self, batch, world, velocity=True)
+
+
+class BoundConstraint(Constraint):
+    def __init__(self, spec: BoundSpec, batch, world: World, velocity: bool):
+        self.name = spec.name or ("ppc_v" if velocity else "ppc_x")
+        self.plant = world.plant
+        self.axis = spec.axis
+        self.velocity = velocity
+        self.normal = spec.normal
+        self.bound = spec.stacked(batch, "bound")
+        self.spec = spec
+        self.batch = batch
+
+    def coordinate(self, state):
+        values = self.plant.task_velocity(state) if self.velocity else self.plant.task_position(state)
+        return values[:, self.axis]
+
+    def margin(self, state):
+        return self.normal * (self.coordinate(state) - self.bound)
+
+    def term(self) -> Term | None:
+        if self.spec.ppc is None:
+            return None
+        width = self.spec.stacked(self.batch, "ppc.width")
+        gain = self.spec.stacked(self.batch, "ppc.gain")
+        return BoundPPC(self, width, gain)
+
+
+class BoundPPC(Term):
+    def __init__(self, constraint: BoundConstraint, width, gain):
+        self.name = constraint.name
+        self.constraint = constraint
+        self.width = width
+        self.gain = gain
+
+    def __call__(self, t, state):
+        c = self.constraint
+        margin = c.margin(state)
+        in_band = (margin >= 0.0) & (margin <= self.width)
+        shape = np.where(in_band, 1.0 - margin / self.width, 0.0)
+        if c.velocity:
+            magnitude = self.gain * shape
+        else:
+            speed = np.abs(c.plant.task_velocity(state)[:, c.axis])
+            magnitude = (self.gain / self.width) * speed * shape
+        task_force = np.zeros((state.shape[0], len(c.plant.task_names)))
+        task_force[:, c.axis] = c.normal * magnitude
+        return c.plant.to_generalized(state, task_force)

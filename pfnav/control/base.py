@@ -1,0 +1,45 @@
+"""The control-term contract.
+
+A term maps ``(t, state[B, n]) -> generalized force[B, m]``. It is built from its spec (and the batch of
+specs of one sweep chunk) with the :class:`World` it acts in, and carries the name of its CSV column
+``u_<name>``. The controller is the plain sum of its terms, so removing one is removing one YAML line.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from pfnav.registry import ComponentSpec
+
+
+@dataclass
+class World:
+    """What a term may know besides the state: the plant, the goal and the obstacles."""
+
+    plant: Any
+    goal: np.ndarray  # (B, d) task-space goal
+    obstacles: list = field(default_factory=list)
+    seed: int = 0
+    point_indices: np.ndarray | None = None  # global sweep index of each batch row (seeding noise)
+
+
+class TermSpec(ComponentSpec):
+    """Base of control-term specs; ``name`` labels the term's CSV column (default: its type)."""
+
+    name: str | None = None
+
+    @property
+    def label(self) -> str:
+        return self.name or self.type  # type: ignore[attr-defined]
+
+
+class Term:
+    """A built control term; subclasses implement ``__call__``."""
+
+    name: str = "term"
+
+    def __call__(self, t: float, state: np.ndarray) -> np.ndarray:
+        raise NotImplementedError

@@ -1,0 +1,1 @@
+"""Figures: registered by type, drawn from result files (never by re-simulating)."""

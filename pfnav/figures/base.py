@@ -1,0 +1,115 @@
+"""The figure contract: a spec with ``id`` and the paper's ``caption`` that draws from result files.
+
+Figures are written to ``<run dir>/figures/<id>.png`` and copied to ``<out>/<paper>/figures/<id>.png``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import sys
+from pathlib import Path
+
+import yaml
+
+from pfnav.output import read_csv
+from pfnav.registry import ComponentSpec
+
+
+class MissingInput(Exception):
+    """A figure's input (another run's results) is not there yet."""
+
+
+class FigureSpec(ComponentSpec):
+    """Base of figure specs."""
+
+    id: str
+    caption: str = ""
+    title: str | None = None
+
+    def draw(self, ctx: FigureContext):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+
+class FigureContext:
+    """Read access to a run directory and to other runs under the same output root."""
+
+    def __init__(self, run_dir: Path, out: Path):
+        self.run_dir = Path(run_dir)
+        self.out = Path(out)
+        self.config = yaml.safe_load((self.run_dir / "config.yaml").read_text())
+
+    def run_path(self, name: str | None) -> Path:
+        path = self.run_dir if name is None else self.out / name
+        if not path.exists():
+            raise MissingInput(f"run {name!r} has no results under {self.out} (run its config first)")
+        return path
+
+    def timeseries(self, run: str | None = None) -> dict:
+        return read_csv(self.run_path(run) / "timeseries.csv")
+
+    def metrics(self, run: str | None = None) -> dict:
+        return json.loads((self.run_path(run) / "metrics.json").read_text())
+
+    def table(self, filename: str, run: str | None = None) -> list[dict]:
+        with open(self.run_path(run) / filename, newline="") as handle:
+            return list(csv.DictReader(handle))
+
+    def sweep_points(self, run: str | None = None) -> list[tuple[dict, dict | None]]:
+        """Each sweep point's sweep.csv row and its timeseries (None if not saved or failed)."""
+        path = self.run_path(run)
+        rows = self.table("sweep.csv", run)
+        points = []
+        for row in rows:
+            series = path / "runs" / row["index"] / "timeseries.csv"
+            points.append((row, read_csv(series) if series.exists() else None))
+        return points
+
+
+def new_figure(*args, **kwargs):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt.subplots(*args, **kwargs)
+
+
+def save(fig, path: Path) -> None:
+    import matplotlib.pyplot as plt
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.tmp-{os.getpid()}.png")
+    fig.savefig(tmp, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
+def paper_figures_dir(out: Path, spec) -> Path:
+    paper = spec.paper or spec.name.split("/")[0]
+    return Path(out) / paper / "figures"
+
+
+def draw_figures(spec, run_dir: Path, out: Path) -> list[Path]:
+    """Draw every figure of ``spec``; a figure whose inputs are missing is skipped with a warning."""
+    written = []
+    for figure in spec.figures:
+        ctx = FigureContext(run_dir, out)
+        try:
+            fig = figure.draw(ctx)
+        except MissingInput as exc:
+            print(f"warning: figure {figure.id} of {spec.name} skipped: {exc}", file=sys.stderr)
+            continue
+        if figure.title:
+            fig.suptitle(figure.title)
+        target = run_dir / "figures" / f"{figure.id}.png"
+        save(fig, target)
+        shared = paper_figures_dir(out, spec) / target.name
+        shared.parent.mkdir(parents=True, exist_ok=True)
+        tmp = shared.with_name(f".{shared.name}.tmp-{os.getpid()}")
+        shutil.copyfile(target, tmp)
+        os.replace(tmp, shared)
+        written.append(shared)
+    return written

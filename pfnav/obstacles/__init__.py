@@ -1,0 +1,1 @@
+"""Obstacles: a shape (signed distance + outward normal, batched) moved by a motion law."""

@@ -1,0 +1,1 @@
+"""Plants: robot dynamics, one module each (spec + batched implementation)."""

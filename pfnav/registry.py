@@ -1,0 +1,139 @@
+"""Component registry: one decorator per component, discriminated unions per kind.
+
+Every component (plant, control term, constraint, obstacle shape, obstacle motion, figure, analysis) is a
+pydantic spec class with a ``type: Literal[name]`` field, registered with ``@register(kind, name)``. The spec
+builds its batched implementation with ``spec.build(batch)``. ``spec_union(kind)`` returns the
+``Annotated[Union[...], Field(discriminator="type")]`` that the experiment model uses for that kind.
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib
+import pkgutil
+from collections.abc import Sequence
+from typing import Annotated, Any, ClassVar, Literal, Union
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+KINDS = ("plant", "term", "constraint", "shape", "motion", "analysis", "figure")
+
+# The modules that hold components; importing them fills the registry.
+COMPONENT_PACKAGES = (
+    "pfnav.plants",
+    "pfnav.control",
+    "pfnav.constraints",
+    "pfnav.obstacles",
+    "pfnav.analysis",
+    "pfnav.figures",
+)
+
+_REGISTRY: dict[str, dict[str, type[ComponentSpec]]] = {kind: {} for kind in KINDS}
+_LOADED = False
+
+
+class ComponentSpec(BaseModel):
+    """Base of every component spec: strict (``extra="forbid"``), immutable, hashable.
+
+    ``batch_fields`` names the numeric fields that may differ between the points of one batch; they are
+    stacked into arrays of shape ``(B,)`` or ``(B, k)`` by :meth:`stacked`. Any other field must be equal
+    across a batch (the sweep engine groups points accordingly).
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    kind: ClassVar[str] = ""
+    batch_fields: ClassVar[tuple[str, ...]] = ()
+    description: ClassVar[str] = ""
+
+    def build(self, batch: Sequence[ComponentSpec] | None = None) -> Any:  # pragma: no cover - abstract
+        raise NotImplementedError(f"{type(self).__name__} does not build a component")
+
+    def stacked(self, batch: Sequence[ComponentSpec] | None, field: str) -> np.ndarray:
+        """The values of ``field`` (a dotted path) over the batch as a float array, ``(B,)`` or ``(B, k)``."""
+        specs = batch if batch else [self]
+        return np.asarray([_get_dotted(spec, field) for spec in specs], dtype=float)
+
+    @classmethod
+    def example(cls) -> ComponentSpec:
+        """A valid instance for tests and docs: the defaults, unless a subclass says otherwise."""
+        return cls()
+
+
+def _get_dotted(obj: Any, path: str) -> Any:
+    for part in path.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
+def register(kind: str, name: str):
+    """Class decorator: register a spec class under ``kind``/``name``.
+
+    The class must declare ``type: Literal[name] = name``; its docstring's first line becomes the
+    description shown by ``pfnav list``.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"unknown component kind {kind!r}; kinds are {', '.join(KINDS)}")
+
+    def decorate(cls: type[ComponentSpec]) -> type[ComponentSpec]:
+        field = cls.model_fields.get("type")
+        if field is None or field.default != name:
+            raise TypeError(f"{cls.__name__} must declare `type: Literal[{name!r}] = {name!r}`")
+        if name in _REGISTRY[kind] and _REGISTRY[kind][name] is not cls:
+            raise ValueError(f"{kind} {name!r} is already registered by {_REGISTRY[kind][name].__name__}")
+        cls.kind = kind
+        cls.description = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
+        _REGISTRY[kind][name] = cls
+        return cls
+
+    return decorate
+
+
+def load_components() -> None:
+    """Import every component module once, so that the registry is complete."""
+    global _LOADED
+    if _LOADED:
+        return
+    for package_name in COMPONENT_PACKAGES:
+        package = importlib.import_module(package_name)
+        for info in pkgutil.iter_modules(package.__path__):
+            importlib.import_module(f"{package_name}.{info.name}")
+    _LOADED = True
+
+
+def registered(kind: str) -> dict[str, type[ComponentSpec]]:
+    load_components()
+    return dict(sorted(_REGISTRY[kind].items()))
+
+
+def lookup(kind: str, name: str) -> type[ComponentSpec]:
+    """The spec class of ``kind``/``name``, or a KeyError with a did-you-mean."""
+    names = registered(kind)
+    if name in names:
+        return names[name]
+    raise KeyError(unknown_name_message(kind, name, list(names)))
+
+
+def unknown_name_message(kind: str, name: str, names: Sequence[str]) -> str:
+    close = difflib.get_close_matches(str(name), names, n=1)
+    hint = f" Did you mean {close[0]!r}?" if close else ""
+    return f"unknown {kind} type {name!r}; registered: {', '.join(names) or '(none)'}.{hint}"
+
+
+def spec_union(kind: str) -> Any:
+    """The discriminated union of every registered spec of ``kind``."""
+    classes = tuple(registered(kind).values())
+    if not classes:
+        return _Never
+    if len(classes) == 1:
+        # A one-member union still needs the discriminator so that errors name the tag.
+        return Annotated[Union[classes + (_Never,)], Field(discriminator="type")]  # noqa: UP007
+    return Annotated[Union[classes], Field(discriminator="type")]  # noqa: UP007
+
+
+class _Never(BaseModel):
+    """Placeholder member that makes a single-member discriminated union valid; never matches."""
+
+    model_config = ConfigDict(extra="forbid")
+    type: Literal["__never__"]

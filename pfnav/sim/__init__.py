@@ -1,0 +1,1 @@
+"""Simulation: build a batched system from specs, integrate it, collect a Result."""

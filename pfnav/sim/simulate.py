@@ -1,0 +1,107 @@
+"""Integrate a batched system: fixed-step RK4 (default) or solve_ivp, with per-point terminal events.
+
+A point stops early when it reaches the goal (``sim.stop_at_goal``) or when its state becomes non-finite;
+the latter is recorded as a failed point, never raised, and the other points go on.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from pfnav.sim.integrators import rk4_step, solve_ivp_batch
+from pfnav.sim.result import Result
+from pfnav.sim.system import System
+
+
+def record_times(sim) -> tuple[np.ndarray, int, int]:
+    """Sample times, number of steps and steps per sample."""
+    n_steps = int(round(sim.t_final / sim.dt))
+    every = max(1, int(round((sim.record_dt or sim.dt) / sim.dt)))
+    indices = np.arange(0, n_steps + 1, every)
+    return indices * sim.dt, n_steps, every
+
+
+def _at_goal(system: System, state: np.ndarray, speed_tolerance: float) -> np.ndarray:
+    plant = system.plant
+    error = np.linalg.norm(plant.task_position(state) - system.goal, axis=1)
+    speed = np.linalg.norm(plant.task_velocity(state), axis=1)
+    return (error < system.goal_tolerance) & (speed < speed_tolerance)
+
+
+def integrate(system: System, sim) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[str], list[str]]:
+    """Sampled states ``(T, B, n)`` plus per-point final time, status and error."""
+    t_samples, n_steps, every = record_times(sim)
+    state = system.initial.copy()
+    batch = state.shape[0]
+    status = ["ok"] * batch
+    errors = [""] * batch
+    final_time = np.full(batch, t_samples[-1])
+    if sim.integrator == "solve_ivp":
+        states, ok, message = solve_ivp_batch(system.derivative, state, t_samples, sim.method, sim.rtol, sim.atol)
+        if not ok or not np.all(np.isfinite(states)):
+            status, errors = ["failed"] * batch, [f"solve_ivp: {message}"] * batch
+        return t_samples, states, final_time, status, errors
+
+    samples = np.empty((len(t_samples), batch, state.shape[1]))
+    samples[0] = state
+    active = np.ones(batch, dtype=bool)
+    with np.errstate(all="ignore"):  # non-finite states are detected below, per point
+        for step in range(1, n_steps + 1):
+            t = (step - 1) * sim.dt
+            proposed = rk4_step(system.derivative, t, state, sim.dt)
+            finite = np.all(np.isfinite(proposed), axis=1)
+            for b in np.flatnonzero(active & ~finite):
+                status[b], errors[b] = "failed", f"non-finite state at t = {t + sim.dt:.6g}"
+                final_time[b] = t
+            active &= finite
+            state = np.where(active[:, None], proposed, state)
+            if sim.stop_at_goal:
+                arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)
+                final_time[arrived] = step * sim.dt
+                active &= ~arrived
+            if step % every == 0:
+                samples[step // every] = state
+            if not active.any():
+                samples[step // every + 1 :] = state
+                break
+    return t_samples, samples, final_time, status, errors
+
+
+def simulate(system: System, sim) -> Result:
+    """Integrate and evaluate every logged quantity at the samples."""
+    t, states, final_time, status, errors = integrate(system, sim)
+    plant = system.plant
+    term_controls = {name: np.empty((len(t), states.shape[1], plant.n_controls)) for name in system.term_names}
+    outputs = np.empty((len(t), states.shape[1], len(plant.output_names)))
+    task = np.empty((len(t), states.shape[1], len(plant.task_names)))
+    margins = {c.name: np.empty((len(t), states.shape[1])) for c in system.constraints}
+    distances = {o.name: np.empty((len(t), states.shape[1])) for o in system.obstacles}
+    with np.errstate(all="ignore"):
+        for i, (time, state) in enumerate(zip(t, states, strict=True)):
+            for name, value in zip(system.term_names, system.control_terms(time, state), strict=True):
+                term_controls[name][i] = value
+            outputs[i] = plant.outputs(state)
+            task[i] = plant.task_position(state)
+            for c in system.constraints:
+                margins[c.name][i] = c.margin(state)
+            for o in system.obstacles:
+                distances[o.name][i] = o.signed_distance(task[i], time)
+    total = sum(term_controls.values()) if term_controls else np.zeros((len(t), states.shape[1], plant.n_controls))
+    return Result(
+        t=t,
+        states=states,
+        outputs=outputs,
+        task_position=task,
+        term_controls=term_controls,
+        total_control=total,
+        constraint_margins=margins,
+        obstacle_distances=distances,
+        goal=system.goal,
+        goal_tolerance=system.goal_tolerance,
+        final_time=final_time,
+        status=status,
+        errors=errors,
+        state_names=plant.state_names,
+        output_names=plant.output_names,
+        control_names=plant.control_names,
+    )

@@ -1,0 +1,75 @@
+"""Build the batched system (plant, summed control terms, constraints, obstacles) from a batch of specs.
+
+All specs of a batch share their structure (same component types and non-batch fields); their batch
+fields become per-point parameter arrays of shape (B,) or (B, k).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from pfnav.control.base import Term, World
+from pfnav.obstacles.obstacle import Obstacle
+
+
+@dataclass
+class System:
+    plant: object
+    terms: list[Term]
+    constraints: list
+    obstacles: list[Obstacle]
+    goal: np.ndarray  # (B, d)
+    goal_tolerance: float
+    initial: np.ndarray  # (B, n)
+    term_names: list[str] = field(default_factory=list)
+
+    def control_terms(self, t: float, state: np.ndarray) -> list[np.ndarray]:
+        return [term(t, state) for term in self.terms]
+
+    def control(self, t: float, state: np.ndarray) -> np.ndarray:
+        """Total generalized force: the sum of the named terms."""
+        total = np.zeros((state.shape[0], self.plant.n_controls))
+        for term in self.terms:
+            total = total + term(t, state)
+        return total
+
+    def derivative(self, t: float, state: np.ndarray) -> np.ndarray:
+        return self.plant.derivative(t, state, self.control(t, state))
+
+
+def build_system(specs: Sequence, point_indices: Sequence[int] | None = None) -> System:
+    """The batched system for ``specs`` (one per batch row, identical structure)."""
+    first = specs[0]
+    plant = first.plant.build([s.plant for s in specs])
+    n_task = len(plant.task_names)
+    goal = np.array([s.controller.goal or [0.0] * n_task for s in specs], dtype=float)
+    obstacles = [
+        Obstacle(o.name or f"obstacle{i}", o.shape.build(), o.motion.build()) for i, o in enumerate(first.obstacles)
+    ]
+    indices = np.arange(len(specs)) if point_indices is None else np.asarray(point_indices)
+    world = World(plant=plant, goal=goal, obstacles=obstacles, seed=first.sim.seed, point_indices=indices)
+    terms = [
+        spec.build([s.controller.terms[i] for s in specs], world) for i, spec in enumerate(first.controller.terms)
+    ]
+    constraints = [
+        spec.build([s.constraints[i] for s in specs], world) for i, spec in enumerate(first.constraints)
+    ]
+    terms += [term for c in constraints if (term := c.term()) is not None]
+    names = [term.name for term in terms]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise ValueError(f"control terms need distinct names; repeated: {duplicates} (set `name:` on them)")
+    initial = np.array([[s.initial.get(n, 0.0) for n in plant.state_names] for s in specs], dtype=float)
+    return System(
+        plant=plant,
+        terms=terms,
+        constraints=constraints,
+        obstacles=obstacles,
+        goal=goal,
+        goal_tolerance=first.controller.goal_tolerance,
+        initial=initial,
+        term_names=names,
+    )

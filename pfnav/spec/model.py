@@ -1,0 +1,161 @@
+"""The experiment spec: a pydantic v2 model whose component fields are discriminated unions
+built from the registry, so adding a component never touches this file."""
+
+from __future__ import annotations
+
+import functools
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, PositiveInt, ValidationError, create_model
+from pydantic import model_validator as _model_validator
+
+from pfnav.registry import load_components, spec_union
+from pfnav.spec.errors import SpecError, describe_validation_error
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class SimSpec(Strict):
+    """Integration settings."""
+
+    t_final: PositiveFloat = 10.0
+    dt: PositiveFloat = 1e-3
+    integrator: Literal["rk4", "solve_ivp"] = "rk4"
+    method: str = Field("RK45", description="solve_ivp method (integrator: solve_ivp only)")
+    rtol: PositiveFloat = 1e-9
+    atol: PositiveFloat = 1e-12
+    record_dt: PositiveFloat | None = Field(None, description="sampling of the output; default: every step")
+    seed: int = 0
+    stop_at_goal: bool = False
+    goal_speed_tolerance: PositiveFloat = 1e-2
+    batch_size: PositiveInt = Field(128, description="sweep points integrated together as one batch")
+
+    @_model_validator(mode="after")
+    def _steps(self):
+        if self.dt > self.t_final:
+            raise ValueError(f"dt ({self.dt}) must not exceed t_final ({self.t_final})")
+        if self.record_dt is not None and self.record_dt < self.dt:
+            raise ValueError(f"record_dt ({self.record_dt}) must be >= dt ({self.dt})")
+        return self
+
+
+class ClaimSpec(Strict):
+    """A paper claim checked from the simulated data: ``metric op value``."""
+
+    metric: str = Field(description="dotted path in metrics.json (per sweep point when `over` is set)")
+    op: Literal["ge", "le", "gt", "lt", "eq", "approx"]
+    value: float | bool
+    rel: float = 0.0
+    abs: float = 0.0
+    over: Literal["all", "any", "mean", "min", "max"] | None = None
+    claim: str = Field(description="the paper's sentence this checks")
+    figure: str | None = None
+
+
+@functools.cache
+def experiment_model() -> type[BaseModel]:
+    """Build the experiment model once every component module is imported."""
+    load_components()
+    from pfnav.sweep.expand import SweepSpec
+
+    obstacle_model = create_model(
+        "ObstacleSpec",
+        __config__=ConfigDict(extra="forbid", frozen=True),
+        name=(str | None, None),
+        shape=(spec_union("shape"), ...),
+        motion=(spec_union("motion"), {"type": "static"}),
+    )
+    controller_model = create_model(
+        "ControllerSpec",
+        __config__=ConfigDict(extra="forbid", frozen=True),
+        goal=(list[float], Field(default_factory=list, description="task-space goal")),
+        goal_tolerance=(PositiveFloat, 1e-2),
+        terms=(list[spec_union("term")], Field(default_factory=list)),
+    )
+    return create_model(
+        "ExperimentSpec",
+        __base__=ExperimentBase,
+        plant=(spec_union("plant") | None, None),
+        controller=(controller_model, Field(default_factory=controller_model)),
+        obstacles=(list[obstacle_model], Field(default_factory=list)),
+        constraints=(list[spec_union("constraint")], Field(default_factory=list)),
+        analysis=(spec_union("analysis") | None, None),
+        sweep=(SweepSpec | None, None),
+        figures=(list[spec_union("figure")], Field(default_factory=list)),
+    )
+
+
+class ExperimentBase(Strict):
+    """Fields and cross-field checks common to every experiment spec."""
+
+    name: str
+    paper: str | None = None
+    description: str = ""
+    extends: str | None = None
+    initial: dict[str, float] = Field(default_factory=dict)
+    sim: SimSpec = Field(default_factory=SimSpec)
+    expect: list[ClaimSpec] = Field(default_factory=list)
+
+    @_model_validator(mode="after")
+    def _consistent(self):
+        plant = getattr(self, "plant", None)
+        analysis = getattr(self, "analysis", None)
+        if plant is None and analysis is None:
+            raise ValueError("a spec needs a `plant` (time simulation) or an `analysis`")
+        if plant is None:
+            return self
+        names = type(plant).state_names
+        unknown = sorted(set(self.initial) - set(names))
+        if unknown:
+            raise ValueError(f"`initial` names unknown states {unknown}; the plant's states are {list(names)}")
+        built = plant.build()
+        goal = self.controller.goal
+        if goal and len(goal) != len(built.task_names):
+            raise ValueError(
+                f"`controller.goal` has {len(goal)} coordinates; the plant's task space is {list(built.task_names)}"
+            )
+        self._check_velocity_conflicts()
+        self._check_obstacle_placement(built, goal)
+        return self
+
+    def _check_velocity_conflicts(self) -> None:
+        has_position_ppc = any(c.type == "position_bound" and c.ppc is not None for c in self.constraints)
+        for index, constraint in enumerate(self.constraints):
+            conflicts = getattr(constraint, "conflicts_with_position_ppc", None)
+            if has_position_ppc and constraint.ppc is not None and conflicts and conflicts():
+                raise ValueError(
+                    f"constraints[{index}] (velocity PPC, bound {constraint.bound}, side {constraint.side}) "
+                    "conflicts with the position PPC: eq 14 requires q'_i e_ni <= 0 on the velocity boundary, "
+                    "i.e. the velocity PPC must point toward zero velocity (a lower bound must be <= 0, an "
+                    "upper bound >= 0)"
+                )
+
+    def _check_obstacle_placement(self, plant, goal) -> None:
+        if not self.obstacles:
+            return
+        state = np.array([[self.initial.get(n, 0.0) for n in plant.state_names]])
+        start = plant.task_position(state)
+        for index, obstacle in enumerate(self.obstacles):
+            label = obstacle.name or f"obstacles[{index}]"
+            offset = obstacle.motion.offset(0.0)
+            if start.shape[1] == 2 and obstacle.shape.signed_distance(start - offset)[0] < 0:
+                raise ValueError(f"the start {start[0].tolist()} lies inside obstacle {label!r}")
+            if goal and len(goal) == 2 and obstacle.shape.signed_distance(np.array([goal]) - offset)[0] < 0:
+                raise ValueError(f"the goal {list(goal)} lies inside obstacle {label!r}")
+
+
+def validate_spec(data: dict, source: str) -> Any:
+    """Validate a resolved spec mapping; bad input becomes one :class:`SpecError` paragraph."""
+    model = experiment_model()
+    try:
+        return model.model_validate(data)
+    except ValidationError as exc:
+        raise SpecError(source, "invalid experiment spec: " + describe_validation_error(exc, data)) from None
+
+
+def spec_to_dict(spec: BaseModel) -> dict:
+    """The fully resolved spec as plain data (for config.yaml and the spec hash)."""
+    return spec.model_dump(mode="json", exclude_none=False)

@@ -1,0 +1,1 @@
+"""Parameter sweeps: expansion into points, batching into chunks, process/dask backends."""

@@ -1,0 +1,108 @@
+"""Spec loading: extends chains, --set overrides, and every class of bad input (one paragraph, names the field)."""
+
+import pytest
+
+from pfnav.spec.errors import SpecError
+from pfnav.spec.load import load_raw, load_spec, parse_path
+
+BASE = """
+plant: {type: point_mass_1d, mass: 1.0}
+controller:
+  goal: [0.0]
+  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
+initial: {x: 1.0}
+sim: {t_final: 1.0, dt: 0.01}
+"""
+
+
+def test_extends_chain_deep_merges(write_yaml):
+    write_yaml("base.yaml", BASE)
+    write_yaml("mid.yaml", "extends: base.yaml\nsim: {t_final: 2.0}\n")
+    leaf = write_yaml("leaf.yaml", "extends: mid.yaml\nplant: {mass: 3.0}\n")
+    spec = load_spec(leaf)
+    assert spec.sim.t_final == 2.0 and spec.sim.dt == 0.01  # merged, not replaced
+    assert spec.plant.mass == 3.0 and spec.plant.type == "point_mass_1d"
+    assert spec.name == "leaf"
+
+
+def test_extends_cycle_is_rejected(write_yaml):
+    write_yaml("a.yaml", "extends: b.yaml\n")
+    b = write_yaml("b.yaml", "extends: a.yaml\n")
+    with pytest.raises(SpecError, match="cycle"):
+        load_spec(b)
+
+
+def test_name_defaults_to_path_under_configs(write_yaml):
+    path = write_yaml("configs/paper_x/exp.yaml", BASE)
+    assert load_spec(path).name == "paper_x/exp"
+
+
+def test_overrides_parse_yaml_values_and_indices(write_yaml):
+    path = write_yaml("e.yaml", BASE)
+    spec = load_spec(path, ["sim.t_final=30", "plant.mass=2", "controller.terms[0].kd=1.5"])
+    assert spec.sim.t_final == 30.0 and spec.plant.mass == 2.0 and spec.controller.terms[0].kd == 1.5
+
+
+@pytest.mark.parametrize(
+    "override, expected",
+    [
+        ("sim.t_finl=3", "sim.t_finl"),
+        ("controller.terms[4].kd=1", "index 4 out of range"),
+        ("sim.t_final", "expected PATH=VALUE"),
+        ("plant.mass.x=1", "is a value, not a mapping"),
+        ("a..b=1", "malformed field path"),
+    ],
+)
+def test_bad_overrides_name_the_path(write_yaml, override, expected):
+    path = write_yaml("e.yaml", BASE)
+    with pytest.raises(SpecError) as info:
+        load_spec(path, [override])
+    assert expected in str(info.value)
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("plant: {type: point_mass_1d, mass: -1}", "`plant.mass`: Input should be greater than 0 (got -1)"),
+        ("plant: {type: point_mass_1dd}", "unknown type 'point_mass_1dd'; expected one of"),
+        ("plant: {type: point_mas_1d}", "Did you mean 'point_mass_1d'?"),
+        ("plant: {mass: 1}", "missing `type:`"),
+        ("plant: {type: point_mass_1d}\nsim: {t_final: fast}", "`sim.t_final`: Input should be a valid number"),
+        ("plant: {type: point_mass_1d}\nsimm: {}", "`simm`: unknown field"),
+        ("plant: {type: point_mass_1d}\ninitial: {y: 1}", "unknown states ['y']"),
+        ("plant: {type: point_mass_1d}\ncontroller: {terms: [{type: pd_goal, kp: x}]}",
+         "`controller.terms[0].kp`"),
+        ("plant: [1, 2", "YAML syntax error at line 1, column"),
+        ("- 1\n- 2", "expected a mapping"),
+    ],
+)
+def test_bad_specs_give_one_paragraph(write_yaml, text, expected):
+    path = write_yaml("bad.yaml", text)
+    with pytest.raises(SpecError) as info:
+        load_spec(path)
+    message = str(info.value)
+    assert expected in message
+    assert str(path) in message and "\n" not in message and "Traceback" not in message
+
+
+def test_missing_file(tmp_path):
+    with pytest.raises(SpecError, match="no such file"):
+        load_spec(tmp_path / "nope.yaml")
+
+
+def test_velocity_ppc_violating_eq14_is_rejected(configs):
+    with pytest.raises(SpecError) as info:
+        load_spec(configs / "vector_potential/ex1_position_velocity.yaml", ["constraints[1].bound=0.2"])
+    assert "eq 14" in str(info.value) and "constraints[1]" in str(info.value)
+
+
+def test_parse_path():
+    assert parse_path("a.b[1].c") == ["a", "b", 1, "c"]
+    assert parse_path("constraints[0].ppc.width") == ["constraints", 0, "ppc", "width"]
+
+
+def test_load_raw_records_the_file_chain(write_yaml):
+    write_yaml("base.yaml", BASE)
+    leaf = write_yaml("leaf.yaml", "extends: base.yaml\n")
+    _, files = load_raw(leaf)
+    assert [f.rsplit("/", 1)[-1] for f in files] == ["base.yaml", "leaf.yaml"]

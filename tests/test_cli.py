@@ -1,0 +1,146 @@
+"""The CLI end to end on real files in a temp dir (typer's CliRunner)."""
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.cli import app
+
+runner = CliRunner()
+
+SPEC = """
+paper: demo
+plant: {type: point_mass_1d}
+controller:
+  goal: [0.0]
+  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
+constraints:
+  - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
+initial: {x: 1.0, v: 0.0}
+sim: {t_final: 8.0, dt: 0.01, batch_size: 3}
+figures:
+  - {type: response_phase, id: figA, caption: "demo caption"}
+expect:
+  - {metric: state_min.x, op: ge, value: 0.0, claim: "x stays >= 0"}
+"""
+
+SWEEP = SPEC.split("figures:")[0] + """
+expect:
+  - {metric: ok, op: ge, value: 8, claim: "at least 8 points ran"}
+sweep:
+  grid:
+    constraints[0].ppc.width: [0.1, 0.3, 0.6]
+    controller.terms[0].kd: [0.4, 0.6]
+  zip:
+    initial.x: [1.0, 0.5]
+"""
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def test_run_writes_a_complete_run_dir(tmp_path, write_yaml):
+    config = write_yaml("exp.yaml", SPEC)
+    result = invoke("run", config, "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    run_dir = tmp_path / "out" / "exp"
+    for name in ("config.yaml", "timeseries.csv", "metrics.json", "manifest.json", "claims.json", "figures/figA.png"):
+        assert (run_dir / name).exists(), name
+    header = (run_dir / "timeseries.csv").read_text().splitlines()[0]
+    assert header == "t,x,v,u_goal,u_ppc_x,u"
+    metrics = json.loads((run_dir / "metrics.json").read_text())
+    for key in ("final_time", "final_goal_error", "reached", "min_clearance", "collided", "max_constraint_violation",
+                "path_length", "peak_control", "settling_time", "state_min", "state_max"):
+        assert key in metrics
+    manifest = json.loads((run_dir / "manifest.json").read_text())
+    assert {"pfnav_version", "spec_hash", "seed", "git_commit", "packages", "wall_time_s"} <= set(manifest)
+    assert (tmp_path / "out" / "demo" / "figures" / "figA.png").exists()
+
+
+def test_existing_run_dir_is_kept_unless_force(tmp_path, write_yaml):
+    config = write_yaml("exp.yaml", SPEC)
+    assert invoke("run", config, "--out", tmp_path).exit_code == 0
+    before = (tmp_path / "exp" / "timeseries.csv").read_bytes()
+    again = invoke("run", config, "--out", tmp_path, "--set", "sim.t_final=4")
+    assert again.exit_code == 2 and "--force" in again.output
+    assert (tmp_path / "exp" / "timeseries.csv").read_bytes() == before
+    forced = invoke("run", config, "--out", tmp_path, "--set", "sim.t_final=4", "--force")
+    assert forced.exit_code == 0
+    assert (tmp_path / "exp" / "timeseries.csv").read_bytes() != before
+
+
+def test_bad_input_exits_2_without_traceback(tmp_path, write_yaml):
+    config = write_yaml("exp.yaml", SPEC)
+    result = invoke("run", config, "--out", tmp_path, "--set", "plant.mass=-2")
+    assert result.exit_code == 2
+    assert "plant.mass" in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "exp").exists()  # nothing half-written
+    assert invoke("validate", write_yaml("bad.yaml", "plant: {type: nope}")).exit_code == 2
+    assert invoke("validate", config).exit_code == 0
+    assert invoke("run", tmp_path / "missing.yaml").exit_code == 2
+
+
+def test_failed_claim_exits_1(tmp_path, write_yaml):
+    config = write_yaml("exp.yaml", SPEC.replace("value: 0.0, claim", "value: 0.5, claim"))
+    result = invoke("run", config, "--out", tmp_path)
+    assert result.exit_code == 1 and "FAIL" in result.output
+
+
+def test_list_and_schema():
+    listed = invoke("list")
+    assert listed.exit_code == 0
+    for name in ("point_mass_1d", "pd_goal", "position_bound", "velocity_bound", "circle", "static"):
+        assert name in listed.output
+    schema = invoke("schema")
+    assert schema.exit_code == 0
+    data = json.loads(schema.output)
+    assert "plant" in data["properties"] and "sim" in data["properties"]
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_sweep_is_bit_identical_whatever_the_workers(tmp_path, write_yaml, workers):
+    config = write_yaml("sweep.yaml", SWEEP)
+    reference = tmp_path / "ref"
+    assert invoke("run", config, "--out", reference, "--workers", 1).exit_code == 0
+    out = tmp_path / f"w{workers}"
+    result = invoke("run", config, "--out", out, "--workers", workers)
+    assert result.exit_code == 0, result.output
+    rows = (out / "sweep" / "sweep.csv").read_text().splitlines()
+    assert len(rows) == 1 + 3 * 2 * 2
+    assert rows == (reference / "sweep" / "sweep.csv").read_text().splitlines()
+    for index in range(12):
+        a = (out / "sweep" / "runs" / str(index) / "timeseries.csv").read_bytes()
+        assert a == (reference / "sweep" / "runs" / str(index) / "timeseries.csv").read_bytes()
+
+
+def test_sweep_point_equals_single_run(tmp_path, write_yaml):
+    """A batched sweep point reproduces the single run with the same parameters."""
+    sweep = write_yaml("sweep.yaml", SWEEP)
+    single = write_yaml("single.yaml", SPEC)
+    assert invoke("run", sweep, "--out", tmp_path, "--workers", 1).exit_code == 0
+    overrides = ["--set", "constraints[0].ppc.width=0.3", "--set", "controller.terms[0].kd=0.6",
+                 "--set", "initial.x=0.5"]
+    assert invoke("run", single, "--out", tmp_path, *overrides).exit_code == 0
+    import numpy as np
+
+    point = 1 * 2 * 2 + 1 * 2 + 1  # width index 1, kd index 1, zip row 1
+    a = np.loadtxt(tmp_path / "sweep" / "runs" / str(point) / "timeseries.csv", delimiter=",", skiprows=1)
+    b = np.loadtxt(tmp_path / "single" / "timeseries.csv", delimiter=",", skiprows=1)
+    np.testing.assert_allclose(a, b, rtol=0, atol=1e-13)
+
+
+def test_sweep_with_a_bad_path_exits_2(tmp_path, write_yaml):
+    config = write_yaml("sweep.yaml", SWEEP.replace("controller.terms[0].kd", "controller.terms[0].kdd"))
+    result = invoke("run", config, "--out", tmp_path)
+    assert result.exit_code == 2 and "kdd" in result.output
+
+
+def test_failing_sweep_point_does_not_stop_the_others(tmp_path, write_yaml):
+    config = write_yaml("sweep.yaml", SWEEP.replace("[0.1, 0.3, 0.6]", "[0.1, -0.3, 0.6]"))
+    result = invoke("run", config, "--out", tmp_path, "--workers", 1)
+    assert result.exit_code == 0, result.output
+    rows = (tmp_path / "sweep" / "sweep.csv").read_text().splitlines()[1:]
+    statuses = [row.split(",")[4] for row in rows]
+    assert statuses.count("failed") == 4 and statuses.count("ok") == 8
