@@ -31,6 +31,11 @@ class TermSpec(ComponentSpec):
 
     name: str | None = None
 
+    @classmethod
+    def example_plant(cls):
+        """The plant spec the component test builds this term with (None: the 1-D point mass)."""
+        return None
+
     @property
     def label(self) -> str:
         return self.name or self.type  # type: ignore[attr-defined]

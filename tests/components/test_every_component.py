@@ -44,8 +44,13 @@ def _world_for(spec):
     plant_spec = getattr(spec, "example_plant", lambda: None)()
     if plant_spec is None:
         return World(plant=_plant(), goal=np.zeros((BATCH, 1)))
+    from pfnav.obstacles.motion import StaticSpec
+    from pfnav.obstacles.obstacle import Obstacle
+    from pfnav.obstacles.shapes import CircleSpec
+
     plant = plant_spec.build([plant_spec] * BATCH)
-    return World(plant=plant, goal=np.zeros((BATCH, len(plant.task_names))))
+    obstacles = [Obstacle("disc", CircleSpec(center=(0.0, 0.0), radius=0.3), StaticSpec())]
+    return World(plant=plant, goal=np.zeros((BATCH, len(plant.task_names))), obstacles=obstacles)
 
 
 @pytest.mark.parametrize("cls", _params("term"))

@@ -1,0 +1,80 @@
+"""Khatib's classical potential field (attractor_dynamics eqs 4-7), as two task-space terms that add up.
+
+Attractive, eq 6-7:  U_att = xi |x - x_goal|^2 / 2,            F_att = -xi (x - x_goal)
+Repulsive, eq 4-5:   U_rep = eta (1/d - 1/d0)^2 / 2 for d <= d0, F_rep = eta (1/d - 1/d0) / d^2 * n
+with d the signed distance to each obstacle and n its outward normal; every obstacle shape works.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import NonNegativeFloat, PositiveFloat
+
+from pfnav.control.base import Term, TermSpec, World
+from pfnav.registry import register
+
+
+@register("term", "khatib_attractive")
+class KhatibAttractiveSpec(TermSpec):
+    """Khatib attractive force -xi (x - x_goal) (attractor_dynamics eqs 6-7)."""
+
+    type: Literal["khatib_attractive"] = "khatib_attractive"
+    xi: NonNegativeFloat = 1.0
+
+    batch_fields = ("xi",)
+
+    @classmethod
+    def example_plant(cls):
+        from pfnav.plants.point_mass_2d import PointMass2DSpec
+
+        return PointMass2DSpec()
+
+    def build(self, batch=None, world: World | None = None) -> KhatibAttractive:
+        return KhatibAttractive(self.label, self.stacked(batch, "xi"), world)
+
+
+class KhatibAttractive(Term):
+    def __init__(self, name, xi, world: World):
+        self.name, self.xi, self.plant, self.goal = name, xi[:, None], world.plant, world.goal
+
+    def __call__(self, t, state):
+        force = -self.xi * (self.plant.task_position(state) - self.goal)
+        return self.plant.to_generalized(state, force)
+
+
+@register("term", "khatib_repulsive")
+class KhatibRepulsiveSpec(TermSpec):
+    """Khatib repulsive force eta (1/d - 1/d0)/d^2 n within d0 of each obstacle (attractor_dynamics eqs 4-5)."""
+
+    type: Literal["khatib_repulsive"] = "khatib_repulsive"
+    eta: NonNegativeFloat = 1.0
+    d0: PositiveFloat = 1.0
+    min_distance: PositiveFloat = 1e-6  # guards 1/d at contact; a collision shows in the metrics
+
+    batch_fields = ("eta", "d0")
+
+    @classmethod
+    def example_plant(cls):
+        from pfnav.plants.point_mass_2d import PointMass2DSpec
+
+        return PointMass2DSpec()
+
+    def build(self, batch=None, world: World | None = None) -> KhatibRepulsive:
+        return KhatibRepulsive(self, self.stacked(batch, "eta"), self.stacked(batch, "d0"), world)
+
+
+class KhatibRepulsive(Term):
+    def __init__(self, spec, eta, d0, world: World):
+        self.name, self.eta, self.d0, self.min_distance = spec.label, eta, d0, spec.min_distance
+        self.plant, self.obstacles = world.plant, world.obstacles
+
+    def __call__(self, t, state):
+        position = self.plant.task_position(state)
+        force = np.zeros_like(position)
+        for obstacle in self.obstacles:
+            d = np.maximum(obstacle.signed_distance(position, t), self.min_distance)
+            magnitude = np.where(d <= self.d0, self.eta * (1 / d - 1 / self.d0) / d**2, 0.0)
+            force += magnitude[:, None] * obstacle.normal(position, t)
+        return self.plant.to_generalized(state, force)

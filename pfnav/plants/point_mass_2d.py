@@ -1,0 +1,52 @@
+"""Planar unit point mass with viscous damping, x'' = u / m - kd x' (attractor_dynamics eqs 9-10)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import NonNegativeFloat, PositiveFloat
+
+from pfnav.plants.base import Plant, PlantSpec
+from pfnav.registry import register
+
+
+@register("plant", "point_mass_2d")
+class PointMass2DSpec(PlantSpec):
+    """Point mass in the plane with damping kd (attractor_dynamics eqs 9-10)."""
+
+    type: Literal["point_mass_2d"] = "point_mass_2d"
+    mass: PositiveFloat = 1.0
+    damping: NonNegativeFloat = 1.0
+
+    state_names = ("x", "y", "vx", "vy")
+    batch_fields = ("mass", "damping")
+
+    def build(self, batch=None, world=None) -> PointMass2D:
+        return PointMass2D(self.stacked(batch, "mass"), self.stacked(batch, "damping"))
+
+
+class PointMass2D(Plant):
+    state_names = ("x", "y", "vx", "vy")
+    control_names = ("fx", "fy")
+    task_names = ("x", "y")
+
+    def __init__(self, mass: np.ndarray, damping: np.ndarray):
+        self.mass = np.asarray(mass, dtype=float)[:, None]
+        self.damping = np.asarray(damping, dtype=float)[:, None]
+
+    def derivative(self, t, state, control):
+        velocity = state[:, 2:4]
+        return np.concatenate([velocity, control / self.mass - self.damping * velocity], axis=1)
+
+    def task_position(self, state):
+        return state[:, 0:2]
+
+    def task_velocity(self, state):
+        return state[:, 2:4]
+
+    def jacobian(self, state):
+        return np.broadcast_to(np.eye(2), (state.shape[0], 2, 2)).copy()
+
+    def configuration_from_task(self, position):
+        return position

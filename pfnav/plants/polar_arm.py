@@ -1,0 +1,67 @@
+"""Polar manipulator with only its gripper in the workspace (vector_potential eq 20).
+
+    [M r^2  0] [theta'']   [ 2 M r r' theta' ]   [tau]
+    [0      M] [r''    ] + [ -M r theta'^2   ] = [F  ]
+
+The printed Coriolis entry lacks r'; 2 M r r' theta' is the one that follows from the kinetic energy
+T = M (r'^2 + r^2 theta'^2) / 2 (Lagrange), which this module implements.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import PositiveFloat
+
+from pfnav.plants.base import Plant, PlantSpec
+from pfnav.registry import register
+
+
+@register("plant", "polar_arm")
+class PolarArmSpec(PlantSpec):
+    """Polar (theta, r) manipulator, gripper in the plane (vector_potential eq 20)."""
+
+    type: Literal["polar_arm"] = "polar_arm"
+    mass: PositiveFloat = 1.0
+
+    state_names = ("theta", "r", "theta_dot", "r_dot")
+    batch_fields = ("mass",)
+
+    def build(self, batch=None, world=None) -> PolarArm:
+        return PolarArm(self.stacked(batch, "mass"))
+
+
+class PolarArm(Plant):
+    state_names = ("theta", "r", "theta_dot", "r_dot")
+    control_names = ("tau", "F")
+    task_names = ("x", "y")
+    output_names = ("x", "y")
+
+    def __init__(self, mass: np.ndarray):
+        self.mass = np.asarray(mass, dtype=float)
+
+    def derivative(self, t, state, control):
+        theta_dot, r, r_dot = state[:, 2], state[:, 1], state[:, 3]
+        m = self.mass
+        theta_ddot = (control[:, 0] - 2 * m * r * r_dot * theta_dot) / (m * r**2)
+        r_ddot = (control[:, 1] + m * r * theta_dot**2) / m
+        return np.stack([theta_dot, r_dot, theta_ddot, r_ddot], axis=1)
+
+    def task_position(self, state):
+        theta, r = state[:, 0], state[:, 1]
+        return np.stack([r * np.cos(theta), r * np.sin(theta)], axis=1)
+
+    def jacobian(self, state):
+        theta, r = state[:, 0], state[:, 1]
+        c, s = np.cos(theta), np.sin(theta)
+        return np.stack([np.stack([-r * s, c], axis=1), np.stack([r * c, s], axis=1)], axis=1)
+
+    def task_velocity(self, state):
+        return np.einsum("bdm,bm->bd", self.jacobian(state), state[:, 2:4])
+
+    def configuration_from_task(self, position):
+        return np.stack([np.arctan2(position[:, 1], position[:, 0]), np.hypot(position[:, 0], position[:, 1])], axis=1)
+
+    def outputs(self, state):
+        return self.task_position(state)
