@@ -144,3 +144,24 @@ def test_failing_sweep_point_does_not_stop_the_others(tmp_path, write_yaml):
     rows = (tmp_path / "sweep" / "sweep.csv").read_text().splitlines()[1:]
     statuses = [row.split(",")[4] for row in rows]
     assert statuses.count("failed") == 4 and statuses.count("ok") == 8
+
+
+def test_eq14_conflict_is_exit_2_with_the_reason(configs):
+    result = invoke("validate", configs / "vector_potential/ex1_position_velocity.yaml",
+                    "--set", "constraints[1].bound=0.2")
+    assert result.exit_code == 2
+    assert "eq 14" in result.output and "Traceback" not in result.output
+
+
+def test_check_runs_a_paper_and_reports(tmp_path, write_yaml):
+    configs = tmp_path / "configs"
+    write_yaml("configs/demo/a.yaml", SPEC)
+    write_yaml("configs/demo/_base.yaml", "this: is a base and is not run")
+    result = invoke("check", "demo", "--configs", configs, "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    assert "1 passed, 0 failed" in result.output
+    assert invoke("check", "nopaper", "--configs", configs).exit_code == 2
+    reproduced = invoke("reproduce", "demo", "--configs", configs, "--out", tmp_path / "out")
+    assert reproduced.exit_code == 0, reproduced.output
+    report = (tmp_path / "out" / "REPORT.md").read_text()
+    assert "demo caption" in report and "figures/figA.png" in report
