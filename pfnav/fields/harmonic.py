@@ -248,8 +248,9 @@ class GriddedField:
     ``unit_vectors`` is ``direction * grad V / |grad V|``, both zero where the field is not defined (beyond
     the two ghost rings around the band or off the grid) or, for the vectors, where grad V = 0;
     ``inside_band`` is ``0 < sdf < band_width`` (sdf interpolated from the grid) where defined. The
-    interpolation of (V, grad V, sdf) is exactly ``RegularGridInterpolator(method="linear")``
-    (:meth:`interpolator`), done by a direct gather, about 2.5x cheaper per call on small batches."""
+    interpolation of (V, grad V, sdf) is ``scipy.interpolate.RegularGridInterpolator(method="linear")``
+    (:meth:`interpolator`), built lazily once and dropped when pickling (rebuilt on first use after), as is
+    the one-entry memo of :meth:`evaluate`."""
 
     grid: Grid
     values: np.ndarray
@@ -258,42 +259,45 @@ class GriddedField:
     band_width: float
     direction: float = 1.0
     name: str = ""
-    _table: np.ndarray = field(init=False, repr=False)
-
-    def __post_init__(self):
-        stacked = np.concatenate([self.values[..., None], self.gradient, self.phi[..., None]], axis=-1)
-        object.__setattr__(self, "_table", np.ascontiguousarray(stacked.reshape(-1, 4)))
+    _rgi: RegularGridInterpolator | None = field(default=None, init=False, repr=False, compare=False)
+    _last: tuple | None = field(default=None, init=False, repr=False, compare=False)
 
     def __getstate__(self):
-        return {k: v for k, v in self.__dict__.items() if k != "_table"}
+        return {k: v for k, v in self.__dict__.items() if k not in ("_rgi", "_last")}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
-        self.__post_init__()
+        object.__setattr__(self, "_rgi", None)
+        object.__setattr__(self, "_last", None)
 
     def interpolator(self) -> RegularGridInterpolator:
-        """Reference interpolant of ``(V, dV/dx, dV/dy, sdf)``, NaN outside the grid."""
-        return RegularGridInterpolator(
-            (self.grid.x, self.grid.y),
-            self._table.reshape(self.grid.nx, self.grid.ny, 4),
-            bounds_error=False,
-            fill_value=np.nan,
-        )
+        """The interpolant of ``(V, dV/dx, dV/dy, sdf)``, NaN outside the grid (built once)."""
+        if self._rgi is None:
+            table = np.concatenate([self.values[..., None], self.gradient, self.phi[..., None]], axis=-1)
+            rgi = RegularGridInterpolator(
+                (self.grid.x, self.grid.y), table, method="linear", bounds_error=False, fill_value=np.nan
+            )
+            object.__setattr__(self, "_rgi", rgi)
+        return self._rgi
 
     def _interpolate(self, p: np.ndarray) -> np.ndarray:
-        g = self.grid
-        c = (p - (g.x0, g.y0)) / g.h
-        i = np.floor(c)
-        t = c - i
-        ok = (i[:, 0] >= 0) & (i[:, 0] < g.nx - 1) & (i[:, 1] >= 0) & (i[:, 1] < g.ny - 1)
-        k = np.where(ok, i[:, 0] * g.ny + i[:, 1], 0).astype(np.intp)
-        tx, ty, T = t[:, :1], t[:, 1:], self._table
-        out = (T[k] * (1 - tx) + T[k + g.ny] * tx) * (1 - ty) + (T[k + 1] * (1 - tx) + T[k + g.ny + 1] * tx) * ty
-        out[~ok] = np.nan
-        return out
+        return self.interpolator()(p)
 
     def evaluate(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        out = self._interpolate(np.asarray(points, dtype=float).reshape(-1, 2))
+        """See the class docstring. The last call's result is kept: several control terms evaluate the same
+        field at the same points in one step, and get the same (read-only) arrays back."""
+        points = np.asarray(points, dtype=float).reshape(-1, 2)
+        last = self._last
+        if last is not None and last[0].shape == points.shape and np.array_equal(last[0], points):
+            return last[1]
+        result = self._evaluate(points)
+        for array in result:
+            array.setflags(write=False)
+        object.__setattr__(self, "_last", (points.copy(), result))
+        return result
+
+    def _evaluate(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        out = self._interpolate(points)
         v, g, phi = out[:, 0], out[:, 1:3], out[:, 3]
         defined = np.isfinite(v) & np.isfinite(g).all(axis=-1)
         norm = np.hypot(g[:, 0], g[:, 1])

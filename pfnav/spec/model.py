@@ -66,7 +66,7 @@ def experiment_model() -> type[BaseModel]:
         __config__=ConfigDict(extra="forbid", frozen=True),
         name=(str | None, None),
         shape=(spec_union("shape"), ...),
-        motion=(spec_union("motion"), {"type": "static"}),
+        motion=(spec_union("motion"), Field({"type": "static"}, validate_default=True)),  # default -> StaticSpec
     )
     controller_model = create_model(
         "ControllerSpec",

@@ -1,0 +1,56 @@
+"""Harmonic penetration-prevention control (PPC) of vector_potential, eqs 4, 6 and 7.
+
+u_1n = M_n Q_n with Q_n the unit normal field of eq 6 (V1n harmonic in the band A_delta, C on Gamma,
+0 on Gamma_delta; here oriented OUT of the obstacle, -grad V1n/|grad V1n|) and the magnitude of eq 7,
+M_n = alpha_1(q, q') V2n(q), where V2n (1 on Gamma, 0 on Gamma_delta) is V1n / C. alpha_1 is eq 4's
+alpha_1'' + alpha_1'(q'_n) = a0 + a1 |q'_n| (see :func:`pfnav.control.band.alpha_1`), q'_n = Q_n^T q'.
+Zero outside the band. The clamp (the extra Dirichlet value V2n = -1 on Gamma'_o) is the separate term
+``harmonic_clamp``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import NonNegativeFloat
+
+from pfnav.control.band import BandSpec, alpha_1, band_context, example_band, example_plant
+from pfnav.control.base import Term, TermSpec, World
+from pfnav.registry import register
+
+
+@register("term", "harmonic_ppc")
+class HarmonicPPCSpec(TermSpec):
+    """Harmonic PPC alpha_1 V2n Q_n along the eq-6 normal field, alpha_1 = a0 + a1|q'_n| (eqs 4, 6, 7)."""
+
+    type: Literal["harmonic_ppc"] = "harmonic_ppc"
+    band: BandSpec
+    a0: NonNegativeFloat = 1.0  # alpha_1'': static strength at Gamma [N]
+    a1: NonNegativeFloat = 0.0  # alpha_1' = a1 |q'_n| [N s/m]
+
+    batch_fields = ("a0", "a1")
+
+    @classmethod
+    def example(cls):
+        return cls(band=example_band())
+
+    @classmethod
+    def example_plant(cls):
+        return example_plant()
+
+    def build(self, batch=None, world: World | None = None) -> HarmonicPPC:
+        return HarmonicPPC(self.label, band_context(self.band, world), self.stacked(batch, "a0"),
+                           self.stacked(batch, "a1"))
+
+
+class HarmonicPPC(Term):
+    def __init__(self, name, context, a0, a1):
+        self.name, self.context, self.a0, self.a1 = name, context, a0, a1
+
+    def __call__(self, t, state):
+        position, velocity = self.context.kinematics(state)
+        v2n, qn, _ = self.context.normal(position)
+        normal_speed = np.sum(velocity * qn, axis=1)
+        force = (alpha_1(self.a0, self.a1, normal_speed) * v2n)[:, None] * qn
+        return self.context.to_generalized(state, force)

@@ -1,0 +1,54 @@
+"""Damping along the flow lines of the normal field (vector_potential section V, used in Example 2):
+
+    u_d = -V(q) (q'^T Q(q)) Q(q),   Q = Q_n of eq 6,   V(q) = b V2n(q) = b V1n(q) / C.
+
+V is "a positive scalar field that controls the strength of the damping"; the paper does not give it. We
+take it proportional to V2n so that it is b on Gamma and falls continuously to 0 on Gamma_delta (no jump
+in the control where the robot enters the band). It opposes the normal component of the task velocity
+only; zero outside the band. The sign of Q does not matter (Q appears twice).
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import NonNegativeFloat
+
+from pfnav.control.band import BandSpec, band_context, example_band, example_plant
+from pfnav.control.base import Term, TermSpec, World
+from pfnav.registry import register
+
+
+@register("term", "normal_damping")
+class NormalDampingSpec(TermSpec):
+    """Damping -b V2n (q'^T Q_n) Q_n of the task velocity along the eq-6 normal field (section V's u_d)."""
+
+    type: Literal["normal_damping"] = "normal_damping"
+    band: BandSpec
+    gain: NonNegativeFloat = 1.0  # b [N s/m]
+
+    batch_fields = ("gain",)
+
+    @classmethod
+    def example(cls):
+        return cls(band=example_band())
+
+    @classmethod
+    def example_plant(cls):
+        return example_plant()
+
+    def build(self, batch=None, world: World | None = None) -> NormalDamping:
+        return NormalDamping(self.label, band_context(self.band, world), self.stacked(batch, "gain"))
+
+
+class NormalDamping(Term):
+    def __init__(self, name, context, gain):
+        self.name, self.context, self.gain = name, context, gain
+
+    def __call__(self, t, state):
+        position, velocity = self.context.kinematics(state)
+        v2n, qn, _ = self.context.normal(position)
+        normal_speed = np.sum(velocity * qn, axis=1)
+        force = -(self.gain * v2n * normal_speed)[:, None] * qn
+        return self.context.to_generalized(state, force)
