@@ -62,7 +62,7 @@ def run_config(
             metrics = spec.analysis.execute(spec, tmp)
         else:
             metrics = _run_single(spec, tmp)
-        claims = [evaluate(claim, metrics, points) for claim in spec.expect]
+        claims = [evaluate(claim, metrics, points, Path(out)) for claim in spec.expect]
         write_json(tmp / "metrics.json", metrics)
         write_json(tmp / "claims.json", [c.as_dict() for c in claims])
         wall_time = time.perf_counter() - started

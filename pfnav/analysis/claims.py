@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 SYMBOL = {"ge": ">=", "le": "<=", "gt": ">", "lt": "<", "eq": "==", "approx": "~="}
@@ -42,8 +44,26 @@ def compare(measured: Any, op: str, value: Any, rel: float, abs_tol: float) -> b
     return {"ge": measured >= value, "le": measured <= value, "gt": measured > value, "lt": measured < value}[op]
 
 
-def expected_text(claim) -> str:
-    text = f"{SYMBOL[claim.op]} {claim.value}"
+def reference_value(claim, out: Path | None) -> tuple[Any, str]:
+    """``claim.value``, or ``factor *`` the other run's metric (``claim.value_from``), and its description."""
+    ref = claim.value_from
+    if ref is None:
+        return claim.value, str(claim.value)
+    metric = ref.metric or claim.metric
+    scale = "" if ref.factor == 1.0 else f"{ref.factor:g} x "
+    label = f"{scale}{ref.run}:{metric}"
+    path = Path(out or ".") / ref.run / "metrics.json"
+    if not path.exists():
+        return None, f"{label} (no results at {path}: run {ref.run} first)"
+    value = lookup(json.loads(path.read_text()), metric)
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return None, f"{label} (not a number: {value!r})"
+    scaled = ref.factor * float(value)
+    return scaled, f"{label}" + (f" ({float(value):.6g})" if scale else "") + f" = {scaled:.6g}"
+
+
+def expected_text(claim, value_text: str | None = None) -> str:
+    text = f"{SYMBOL[claim.op]} {value_text if value_text is not None else claim.value}"
     if claim.op == "approx":
         text += f" (rel {claim.rel:g}, abs {claim.abs:g})"
     if claim.over:
@@ -51,15 +71,17 @@ def expected_text(claim) -> str:
     return text
 
 
-def evaluate(claim, metrics: dict, points: list[dict] | None = None) -> ClaimResult:
-    """One claim against run metrics, or against every sweep point when ``claim.over`` is set."""
+def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path | None = None) -> ClaimResult:
+    """One claim against run metrics, or against every sweep point when ``claim.over`` is set. ``out`` is
+    the output root where ``claim.value_from`` finds the other run (default: the working directory)."""
+    value, value_text = reference_value(claim, out)
     if claim.over is None:
         measured = lookup(metrics, claim.metric)
-        passed = compare(measured, claim.op, claim.value, claim.rel, claim.abs)
+        passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     else:
         values = [lookup(p, claim.metric) for p in (points or [])]
         if claim.over in ("all", "any"):
-            checks = [compare(v, claim.op, claim.value, claim.rel, claim.abs) for v in values]
+            checks = [value is not None and compare(v, claim.op, value, claim.rel, claim.abs) for v in values]
             passed = bool(checks) and (all(checks) if claim.over == "all" else any(checks))
             measured = f"{sum(checks)}/{len(checks)} points"
         else:
@@ -68,7 +90,8 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None) -> ClaimRes
                 measured = None
             else:
                 measured = {"mean": sum(numbers) / len(numbers), "min": min(numbers), "max": max(numbers)}[claim.over]
-            passed = compare(measured, claim.op, claim.value, claim.rel, claim.abs)
+            passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     if isinstance(measured, float):
         measured = float(f"{measured:.6g}")
-    return ClaimResult(claim.claim, claim.metric, measured, expected_text(claim), bool(passed), claim.figure)
+    expected = expected_text(claim, value_text)
+    return ClaimResult(claim.claim, claim.metric, measured, expected, bool(passed), claim.figure)

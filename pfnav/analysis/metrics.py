@@ -26,6 +26,25 @@ def settling_time(t: np.ndarray, error: np.ndarray, band: float) -> float | None
     return float(t[outside[-1] + 1])
 
 
+def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
+    """RMS over time of the normal (centripetal) acceleration of a task-space path ``(T, d)``.
+
+    a_n = |a - (a . v/|v|) v/|v||, with v and a second-order finite differences of the sampled path
+    (``np.gradient``); a_n = 0 where the path is at rest. It is zero for a straight path whatever its speed
+    profile and grows with every wiggle, so it measures how shaky a path is for any d >= 1 (always 0 in
+    1-D). It sees wiggles slower than the sampling (``sim.record_dt``) only. None with < 3 samples."""
+    if len(t) < 3:
+        return None
+    velocity = np.gradient(path, t, axis=0)
+    acceleration = np.gradient(velocity, t, axis=0)
+    speed = np.linalg.norm(velocity, axis=1, keepdims=True)
+    moving = speed > 1e-12
+    unit = np.divide(velocity, speed, out=np.zeros_like(velocity), where=moving)
+    normal = acceleration - np.sum(acceleration * unit, axis=1, keepdims=True) * unit
+    normal = np.where(moving, normal, 0.0)
+    return _finite_or_none(np.sqrt(np.mean(np.sum(normal**2, axis=1))))
+
+
 def point_metrics(result: Result, b: int) -> dict:
     """The metrics of batch row ``b``."""
     rows = result.rows(b)
@@ -50,10 +69,15 @@ def point_metrics(result: Result, b: int) -> dict:
         "final_goal_error": _finite_or_none(final_goal_error),
         "reached": bool(ok and final_goal_error <= result.goal_tolerance),
         "min_clearance": _finite_or_none(min_clearance) if min_clearance is not None else None,
+        "final_clearance": _finite_or_none(min(float(x[-1]) for x in boundaries)) if boundaries else None,
         "collided": bool(any(np.any(d < 0) for d in distances)),
         "max_constraint_violation": max(0.0, -min_margin) if min_margin is not None else 0.0,
         "path_length": _finite_or_none(np.sum(np.linalg.norm(np.diff(task, axis=0), axis=1))),
+        "path_jitter": path_jitter(t, task),
         "peak_control": _finite_or_none(np.max(np.linalg.norm(control, axis=1))),
+        "term_peak_control": {
+            n: _finite_or_none(np.max(np.linalg.norm(u[rows, b], axis=1))) for n, u in result.term_controls.items()
+        },
         "settling_time": settling_time(t, goal_error, SETTLING_BAND * goal_error[0]) if ok else None,
         "state_min": {n: _finite_or_none(v) for n, v in zip(names, values.min(axis=0), strict=True)},
         "state_max": {n: _finite_or_none(v) for n, v in zip(names, values.max(axis=0), strict=True)},

@@ -42,17 +42,32 @@ class SimSpec(Strict):
         return self
 
 
+class ClaimReference(Strict):
+    """The value a claim compares with, read from another run's metrics.json under the same output root."""
+
+    run: str = Field(description="the other run's name, e.g. vector_potential/ex2_full (run it first)")
+    metric: str | None = Field(None, description="dotted path in its metrics.json; default: the claim's metric")
+    factor: float = Field(1.0, description="compare with factor * the other run's value")
+
+
 class ClaimSpec(Strict):
-    """A paper claim checked from the simulated data: ``metric op value``."""
+    """A paper claim checked from the simulated data: ``metric op value`` (or ``op factor * other run's``)."""
 
     metric: str = Field(description="dotted path in metrics.json (per sweep point when `over` is set)")
     op: Literal["ge", "le", "gt", "lt", "eq", "approx"]
-    value: float | bool
+    value: float | bool | None = None
+    value_from: ClaimReference | None = None
     rel: float = 0.0
     abs: float = 0.0
     over: Literal["all", "any", "mean", "min", "max"] | None = None
     claim: str = Field(description="the paper's sentence this checks")
     figure: str | None = None
+
+    @_model_validator(mode="after")
+    def _one_value(self):
+        if (self.value is None) == (self.value_from is None):
+            raise ValueError("a claim needs exactly one of `value` and `value_from`")
+        return self
 
 
 @functools.cache

@@ -1,0 +1,38 @@
+# vector_potential, Example 2 (eq 20): a polar manipulator (only its gripper in the workspace) is driven by
+# a joint-space PD to a target behind the rectangle 0.6 <= x <= 6, 0.8 <= y <= 1.2.
+# Base file shared by the ex2_* configs (files starting with "_" are bases, not run on their own). The
+# steering terms (PPC, LAC, clamp, damping) are listed in each figure's config; their `band` block and gains
+# are the same in every file (tests/papers/test_vector_potential_ex2.py checks that they stay equal).
+paper: vector_potential
+plant:
+  type: polar_arm
+  mass: 1.0            # M = 1 kg; Coriolis 2 M r r' theta' (printed without r'), centrifugal -M r theta'^2
+controller:
+  # The target is NOT given in the paper. (1.5, 0.3) lies behind (below) the rectangle, 0.5 m under its
+  # bottom face, so it is outside the 0.3 m band (a target inside the band would be pushed away by the PPC),
+  # and the free joint-PD path from (2, 2) to it cuts through the rectangle (Fig 6, claimed in ex2_free).
+  # With the PPC alone the gripper lands on the top face near x = 2 and the PD (r pulled toward
+  # r_d = 1.53, theta toward theta_d = 11.3 deg) holds it there: a local equilibrium near x = 1.3 (Fig 7).
+  # Around the LEFT end the joint PD helps (its radial part pulls the gripper in and then right along the
+  # bottom face); around the right end it would have to beat the pull of r from 6 back to 1.5.
+  goal: [1.5, 0.3]
+  goal_tolerance: 0.01 # "reached": final |gripper - target| <= 1 cm
+  terms:
+    # u_g: tau = -kp (theta - theta_d) - kd theta', F = -kp (r - r_d) - kd r' (the paper prints + signs; it
+    # means negative feedback), theta_d, r_d from the target by inverse kinematics.
+    - {type: pd_goal, name: goal, kp: 0.5, kd: 3.0, space: joint}
+obstacles:
+  - name: rect
+    shape: {type: rectangle, xmin: 0.6, xmax: 6.0, ymin: 0.8, ymax: 1.2}
+    motion: {type: static}
+initial:
+  theta: 0.7853981633974483   # 45 deg
+  r: 2.8284271247461903       # sqrt(8): the gripper starts at (2, 2)
+  theta_dot: 0.0
+  r_dot: 0.0
+sim:
+  # The joint PD is slow (theta: r^2 theta'' + 3 theta' + 0.5 theta = ..., time constant ~5 s at r ~ 2.8);
+  # 60 s covers the detour of Fig 8 (target reached at ~27 s) and the settling of the trapped runs.
+  t_final: 60.0
+  dt: 0.02             # fixed-step RK4; dt = 0.01 gives the same metrics to 3 digits (checked when chosen)
+  record_dt: 0.02      # every step: path_jitter is computed from the samples
