@@ -24,6 +24,7 @@ class World:
     obstacles: list = field(default_factory=list)
     seed: int = 0
     point_indices: np.ndarray | None = None  # global sweep index of each batch row (seeding noise)
+    sim: Any = None  # the SimSpec (dt, t_final) for terms that pre-draw a time signal, e.g. noise
 
 
 class TermSpec(ComponentSpec):

@@ -16,6 +16,25 @@ from pfnav.control.base import Term, TermSpec, World
 from pfnav.registry import register
 
 
+def attractive_force(position: np.ndarray, goal: np.ndarray, xi) -> np.ndarray:
+    """Eq 7: F_a = -xi (x - x_goal); position, goal (B, 2), xi (B, 1) or scalar."""
+    return -xi * (position - goal)
+
+
+def repulsive_force(position: np.ndarray, obstacles, t: float, eta, d0, min_distance: float = 1e-6,
+                    robot_radius: float = 0.0) -> np.ndarray:
+    """Eq 6 summed over obstacles: eta (1/d - 1/d0)/d^2 n for d <= d0; eta, d0 (B,) or scalars.
+
+    d is measured from a disc robot's rim (``robot_radius``; 0 = a point robot).
+    """
+    force = np.zeros_like(position)
+    for obstacle in obstacles:
+        d = np.maximum(obstacle.signed_distance(position, t) - robot_radius, min_distance)
+        magnitude = np.where(d <= d0, eta * (1 / d - 1 / d0) / d**2, 0.0)
+        force += magnitude[:, None] * obstacle.normal(position, t)
+    return force
+
+
 @register("term", "khatib_attractive")
 class KhatibAttractiveSpec(TermSpec):
     """Khatib attractive force -xi (x - x_goal) (attractor_dynamics eqs 6-7)."""
@@ -40,7 +59,7 @@ class KhatibAttractive(Term):
         self.name, self.xi, self.plant, self.goal = name, xi[:, None], world.plant, world.goal
 
     def __call__(self, t, state):
-        force = -self.xi * (self.plant.task_position(state) - self.goal)
+        force = attractive_force(self.plant.task_position(state), self.goal, self.xi)
         return self.plant.to_generalized(state, force)
 
 
@@ -72,9 +91,5 @@ class KhatibRepulsive(Term):
 
     def __call__(self, t, state):
         position = self.plant.task_position(state)
-        force = np.zeros_like(position)
-        for obstacle in self.obstacles:
-            d = np.maximum(obstacle.signed_distance(position, t), self.min_distance)
-            magnitude = np.where(d <= self.d0, self.eta * (1 / d - 1 / self.d0) / d**2, 0.0)
-            force += magnitude[:, None] * obstacle.normal(position, t)
+        force = repulsive_force(position, self.obstacles, t, self.eta, self.d0, self.min_distance)
         return self.plant.to_generalized(state, force)

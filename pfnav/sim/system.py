@@ -50,7 +50,8 @@ def build_system(specs: Sequence, point_indices: Sequence[int] | None = None) ->
         Obstacle(o.name or f"obstacle{i}", o.shape.build(), o.motion.build()) for i, o in enumerate(first.obstacles)
     ]
     indices = np.arange(len(specs)) if point_indices is None else np.asarray(point_indices)
-    world = World(plant=plant, goal=goal, obstacles=obstacles, seed=first.sim.seed, point_indices=indices)
+    world = World(plant=plant, goal=goal, obstacles=obstacles, seed=first.sim.seed, point_indices=indices,
+                  sim=first.sim)
     terms = [
         spec.build([s.controller.terms[i] for s in specs], world) for i, spec in enumerate(first.controller.terms)
     ]

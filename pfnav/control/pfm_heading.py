@@ -1,0 +1,101 @@
+"""PFM heading and speed laws driven by the Khatib force at the robot (attractor_dynamics eqs 14, 15, 27).
+
+F = F_a + F_r (eqs 6-7, any obstacle shape) at the robot's position, psi_F its direction, |F| its size:
+    eq 14 (linear): phi' = -k wrap(phi - psi_F)       eq 15 (sine): phi' = -k |F| sin(phi - psi_F)
+    eq 27 (speed, the polar form of eq 9):  v' = |F| cos(phi - psi_F) - kd v
+(the paper: "proportional to the projection of the velocity vector in the direction of the negative
+gradient"). With ``robot_radius`` R, d is measured from the robot's rim (the obstacle grown by R).
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat
+
+from pfnav.control.base import Term, TermSpec, World
+from pfnav.control.khatib import attractive_force, repulsive_force
+from pfnav.heading.fields import wrap_angle
+from pfnav.registry import register
+
+
+class KhatibForceSpec(TermSpec):
+    """Shared Khatib gains (eqs 4-7)."""
+
+    xi: NonNegativeFloat = Field(1.0, description="1/s^2, attractive gain (eq 5)")
+    eta: NonNegativeFloat = Field(0.02, description="m^3/s^2, repulsive gain (eq 4)")
+    d0: PositiveFloat = Field(0.5, description="m, influence distance (eq 4)")
+    robot_radius: NonNegativeFloat = Field(0.0, description="m, d of eq 4 from the robot's rim (0: a point)")
+    min_distance: PositiveFloat = 1e-6
+
+    @classmethod
+    def example_plant(cls):
+        from pfnav.plants.heading_robot import HeadingRobotSpec
+
+        return HeadingRobotSpec()
+
+
+class _KhatibForce(Term):
+    def __init__(self, spec: KhatibForceSpec, batch, world: World):
+        self.name, self.min_distance, self.robot_radius = spec.label, spec.min_distance, spec.robot_radius
+        self.xi = spec.stacked(batch, "xi")[:, None]
+        self.eta, self.d0 = spec.stacked(batch, "eta"), spec.stacked(batch, "d0")
+        self.plant, self.goal, self.obstacles = world.plant, world.goal, world.obstacles
+
+    def force(self, t: float, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(|F|, psi_F), each (B,)."""
+        position = self.plant.task_position(state)
+        f = attractive_force(position, self.goal, self.xi)
+        f = f + repulsive_force(position, self.obstacles, t, self.eta, self.d0, self.min_distance, self.robot_radius)
+        return np.hypot(f[:, 0], f[:, 1]), np.arctan2(f[:, 1], f[:, 0])
+
+
+@register("term", "pfm_heading")
+class PFMHeadingSpec(KhatibForceSpec):
+    """PFM heading rate toward the Khatib force direction, linear or sine (attractor_dynamics eqs 14-15)."""
+
+    type: Literal["pfm_heading"] = "pfm_heading"
+    law: Literal["linear", "sine"] = "linear"
+    k: PositiveFloat = Field(1.0, description="1/s (eq 14) or s/m (eq 15)")
+
+    batch_fields = ("xi", "eta", "d0", "k")
+
+    def build(self, batch=None, world: World | None = None) -> PFMHeading:
+        return PFMHeading(self, batch, world)
+
+
+class PFMHeading(_KhatibForce):
+    def __init__(self, spec: PFMHeadingSpec, batch, world: World):
+        super().__init__(spec, batch, world)
+        self.law, self.k = spec.law, spec.stacked(batch, "k")
+
+    def __call__(self, t, state):
+        magnitude, psi_f = self.force(t, state)
+        delta = self.plant.heading(state) - psi_f
+        rate = -self.k * wrap_angle(delta) if self.law == "linear" else -self.k * magnitude * np.sin(delta)
+        return np.stack([rate, np.zeros_like(rate)], axis=1)
+
+
+@register("term", "pfm_speed")
+class PFMSpeedSpec(KhatibForceSpec):
+    """PFM path acceleration |F| cos(phi - psi_F) - kd v (attractor_dynamics eq 27)."""
+
+    type: Literal["pfm_speed"] = "pfm_speed"
+    kd: NonNegativeFloat = Field(1.0, description="1/s, damping (eq 9)")
+
+    batch_fields = ("xi", "eta", "d0", "kd")
+
+    def build(self, batch=None, world: World | None = None) -> PFMSpeed:
+        return PFMSpeed(self, batch, world)
+
+
+class PFMSpeed(_KhatibForce):
+    def __init__(self, spec: PFMSpeedSpec, batch, world: World):
+        super().__init__(spec, batch, world)
+        self.kd = spec.stacked(batch, "kd")
+
+    def __call__(self, t, state):
+        magnitude, psi_f = self.force(t, state)
+        rate = magnitude * np.cos(self.plant.heading(state) - psi_f) - self.kd * self.plant.speed(state)
+        return np.stack([np.zeros_like(rate), rate], axis=1)

@@ -1,0 +1,59 @@
+"""Mobile robot steered by its heading-direction and path-velocity dynamics (attractor_dynamics eqs 16-17).
+
+States (x, y, phi, v): x' = v cos phi, y' = v sin phi, phi' = u_phi, v' = u_v. The controls are the rates
+of the behavioural variables themselves: the heading-rate terms (NLAD eq 23, PFM eqs 14-15) and the
+path-velocity terms (eq 24, eq 27) add up into u_phi and u_v.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from pfnav.plants.base import Plant, PlantSpec
+from pfnav.registry import register
+
+
+@register("plant", "heading_robot")
+class HeadingRobotSpec(PlantSpec):
+    """Robot with heading phi and path velocity v as states, controlled by their rates (eqs 16-17)."""
+
+    type: Literal["heading_robot"] = "heading_robot"
+
+    state_names = ("x", "y", "phi", "v")
+
+    def build(self, batch=None, world=None) -> HeadingRobot:
+        return HeadingRobot()
+
+
+class HeadingRobot(Plant):
+    state_names = ("x", "y", "phi", "v")
+    control_names = ("phi_rate", "v_rate")
+    task_names = ("x", "y")
+
+    def derivative(self, t, state, control):
+        phi, v = state[:, 2], state[:, 3]
+        return np.stack([v * np.cos(phi), v * np.sin(phi), control[:, 0], control[:, 1]], axis=1)
+
+    def heading(self, state: np.ndarray) -> np.ndarray:
+        return state[:, 2]
+
+    def speed(self, state: np.ndarray) -> np.ndarray:
+        return state[:, 3]
+
+    def task_position(self, state):
+        return state[:, 0:2]
+
+    def task_velocity(self, state):
+        phi, v = state[:, 2], state[:, 3]
+        return np.stack([v * np.cos(phi), v * np.sin(phi)], axis=1)
+
+    def jacobian(self, state):
+        """d(x', y') / d(phi, v): the velocity Jacobian (heading terms do not use ``to_generalized``)."""
+        phi, v = state[:, 2], state[:, 3]
+        c, s = np.cos(phi), np.sin(phi)
+        return np.stack([np.stack([-v * s, c], axis=1), np.stack([v * c, s], axis=1)], axis=1)
+
+    def configuration_from_task(self, position):
+        raise NotImplementedError("heading_robot has no inverse kinematics: use heading terms, not joint PD")
