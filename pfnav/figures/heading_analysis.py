@@ -1,0 +1,122 @@
+"""Figures of the heading analyses of attractor_dynamics: Fig 1 (eqs 30/31), Figs 3-5 (bifurcation
+diagrams), Fig 6 (phase spaces). They read the analysis CSVs of their run, never recompute."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+from pfnav.figures.base import FigureContext, FigureSpec, new_figure
+from pfnav.registry import register
+
+ATTRACTOR = {"marker": "o", "color": "tab:green", "label": "attractor"}
+REPELLER = {"marker": "x", "color": "tab:red", "label": "repeller"}
+
+
+def _column(rows: list[dict], name: str) -> np.ndarray:
+    return np.array([float(r[name]) for r in rows])
+
+
+def _fixed_point_marks(ax, rows: list[dict], size: float = 40) -> None:
+    """Fixed points on the phi axis (f = 0): attractors green discs, repellers red crosses; a jump of f
+    (infinite slope) as a hollow square."""
+    for style in (ATTRACTOR, REPELLER):
+        sel = [r for r in rows if r["kind"] == style["label"]]
+        if not sel:
+            continue
+        phi = np.rad2deg(_column(sel, "phi"))
+        jump = ~np.isfinite(_column(sel, "slope"))
+        if (~jump).any():
+            ax.scatter(phi[~jump], 0 * phi[~jump], s=size, marker=style["marker"], color=style["color"],
+                       label=style["label"], zorder=3)
+        if jump.any():
+            ax.scatter(phi[jump], 0 * phi[jump], s=size, marker="s", facecolors="none", edgecolors=style["color"],
+                       label=f"{style['label']} (jump of f)", zorder=3)
+
+
+@register("figure", "bifurcation_diagram")
+class BifurcationDiagramSpec(FigureSpec):
+    """Fixed points phi* vs distance to the obstacle from bifurcation.csv (attractor_dynamics Figs 3-5)."""
+
+    type: Literal["bifurcation_diagram"] = "bifurcation_diagram"
+
+    def draw(self, ctx: FigureContext):
+        rows = ctx.table("bifurcation.csv")
+        fig, ax = new_figure(figsize=(7.5, 4.5))
+        for style in (ATTRACTOR, REPELLER):
+            sel = [r for r in rows if r["kind"] == style["label"]]
+            d, phi, slope = _column(sel, "d"), np.rad2deg(_column(sel, "phi")), _column(sel, "slope")
+            jump = ~np.isfinite(slope)
+            if (~jump).any():
+                ax.scatter(d[~jump], phi[~jump], s=3, color=style["color"], label=style["label"])
+            if jump.any():
+                ax.scatter(d[jump], phi[jump], s=3, color=style["color"], alpha=0.35,
+                           label=f"{style['label']} (jump of f)")
+        law = ctx.config["analysis"]["heading"]["law"]
+        if law == "nlad":
+            for d in (0.65, 0.2):
+                ax.axvline(d, color="0.5", ls=":", lw=1)
+        ax.set(xlabel="distance to the obstacle d [m]", ylabel="fixed point phi* [deg]", ylim=(-185, 185),
+               yticks=range(-180, 181, 45), title=f"{law}: fixed points of phi' = f(phi)")
+        ax.grid(alpha=0.3)
+        ax.legend(markerscale=4, loc="lower right")
+        return fig
+
+
+@register("figure", "phase_spaces")
+class PhaseSpacesSpec(FigureSpec):
+    """f(phi) at several distances: target (green), obstacle (red), total (black) (attractor_dynamics Fig 6)."""
+
+    type: Literal["phase_spaces"] = "phase_spaces"
+
+    def draw(self, ctx: FigureContext):
+        curves = ctx.table("phase_portraits.csv")
+        points = ctx.table("fixed_points.csv")
+        d = _column(curves, "d")
+        distances = list(dict.fromkeys(d))
+        fig, axes = new_figure(len(distances), 1, figsize=(7, 2.2 * len(distances)), sharex=True)
+        for ax, dv in zip(np.atleast_1d(axes), distances, strict=True):
+            sel = [r for r, x in zip(curves, d, strict=True) if x == dv]
+            phi = np.rad2deg(_column(sel, "phi"))
+            ax.plot(phi, _column(sel, "target"), color="green", lw=1.2, label="target")
+            ax.plot(phi, _column(sel, "obstacle"), color="red", lw=1.2, label="obstacle")
+            ax.plot(phi, _column(sel, "total"), color="black", lw=1.8, label="total")
+            ax.axhline(0.0, color="0.6", lw=0.6)
+            here = [r for r in points if float(r["d"]) == dv]
+            for style in (ATTRACTOR, REPELLER):
+                xs = np.rad2deg([float(r["phi"]) for r in here if r["kind"] == style["label"]])
+                ax.scatter(xs, np.zeros_like(xs), marker=style["marker"], color=style["color"], zorder=3, s=30)
+            ax.set_ylabel("dphi/dt [1/s]")
+            ax.set_title(f"d = {dv:g} m", fontsize=9, loc="left")
+            ax.grid(alpha=0.3)
+        last = np.atleast_1d(axes)[-1]
+        last.set(xlabel="heading phi [deg] (obstacle and target at 0)", xticks=range(-180, 181, 45))
+        np.atleast_1d(axes)[0].legend(loc="upper right", fontsize=8, ncol=3)
+        return fig
+
+
+@register("figure", "pfm_phase_plots")
+class PFMPhasePlotsFigureSpec(FigureSpec):
+    """Phase plots of eq 30 (top) and eq 31 (bottom) around psi_F (attractor_dynamics Fig 1)."""
+
+    type: Literal["pfm_phase_plots"] = "pfm_phase_plots"
+
+    def draw(self, ctx: FigureContext):
+        table = ctx.table("phase_plots.csv")
+        psi_f = float(ctx.config["analysis"]["psi_f"])
+        phi = np.rad2deg(_column(table, "phi") - psi_f)
+        fig, axes = new_figure(2, 1, figsize=(6.5, 6), sharex=True)
+        for ax, name, title in ((axes[0], "eq30", "Eq 30: h = -k (phi - psi_F)"),
+                                (axes[1], "eq31", "Eq 31: h = -k sin(phi - psi_F)")):
+            ax.plot(phi, _column(table, name), color="black")
+            ax.axhline(0.0, color="0.6", lw=0.6)
+            rows = ctx.table(f"fixed_points_{name}.csv")
+            for r in rows:  # shown relative to psi_F, on the plotted turn (-180, 180]
+                r["phi"] = str(np.pi - np.mod(np.pi - (float(r["phi"]) - psi_f), 2 * np.pi))
+            _fixed_point_marks(ax, rows, size=60)
+            ax.set(ylabel="dphi/dt", title=title)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8, loc="upper right")
+        axes[1].set(xlabel="phi - psi_F [deg]", xticks=range(-180, 181, 45))
+        return fig

@@ -1,0 +1,73 @@
+"""Figures of the attractor_dynamics time simulations: Fig 7 (heading and attractors over time) and the
+Fig-2 scenario comparison of the three controllers (trajectories in one plane). They read result files."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field
+
+from pfnav.figures.base import FigureContext, FigureSpec, new_figure
+from pfnav.registry import register
+
+
+@register("figure", "heading_attractors")
+class HeadingAttractorsFigureSpec(FigureSpec):
+    """Heading phi(t) (black) and the attractors over time as diamonds shaded by |f'| (attractor_dynamics Fig 7)."""
+
+    type: Literal["heading_attractors"] = "heading_attractors"
+
+    def draw(self, ctx: FigureContext):
+        series = ctx.timeseries()
+        rows = [r for r in ctx.table("attractors.csv") if r["kind"] == "attractor"]
+        t, phi = series["t"], series["phi"]
+        ta = np.array([float(r["d"]) for r in rows])
+        pa = np.array([float(r["phi"]) for r in rows])
+        strength = np.abs(np.array([float(r["slope"]) for r in rows]))
+        wrapped = np.pi - np.mod(np.pi - phi, 2 * np.pi)  # heading on (-180, 180], like the attractors
+        phi = np.where(np.abs(np.diff(wrapped, prepend=wrapped[0])) > np.pi, np.nan, wrapped)  # no wrap lines
+        fig, ax = new_figure(figsize=(8.5, 4.5))
+        points = ax.scatter(ta, np.rad2deg(pa), c=strength, cmap="Greens", vmin=0, vmax=np.percentile(strength, 98),
+                            marker="D", s=14, edgecolors="none", label="attractors", zorder=2)
+        ax.plot(t, np.rad2deg(phi), color="black", lw=1.4, label="heading phi(t)", zorder=3)
+        tracking = ctx.metrics().get("tracking", {})
+        if tracking.get("settle_time"):
+            ax.axvline(tracking["settle_time"], color="0.5", ls=":", lw=1, label="settling time")
+        fig.colorbar(points, ax=ax, label="attractor strength |f'(phi*)| [1/s]")
+        ax.set(xlabel="t [s]", ylabel="heading [deg]", ylim=(-185, 185), yticks=range(-180, 181, 45))
+        ax.grid(alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+        return fig
+
+
+@register("figure", "trajectories")
+class TrajectoriesSpec(FigureSpec):
+    """Robot paths of several runs in one plane with the obstacles and the target (Fig-2 comparison)."""
+
+    type: Literal["trajectories"] = "trajectories"
+    runs: dict[str, str] = Field(description="legend label -> run name (this run: its own name)")
+
+    def draw(self, ctx: FigureContext):
+        import matplotlib.patches as patches
+
+        fig, ax = new_figure(figsize=(8, 5))
+        for (label, run), color in zip(self.runs.items(), ("tab:blue", "tab:orange", "tab:green", "tab:purple"),
+                                       strict=False):
+            series = ctx.timeseries(run)
+            reached = ctx.metrics(run).get("reached")
+            ax.plot(series["x"], series["y"], color=color, lw=1.6,
+                    label=f"{label} ({'reaches the target' if reached else 'does not reach the target'})")
+            ax.plot(series["x"][-1], series["y"][-1], "o", color=color, ms=5)
+        for obstacle in ctx.config.get("obstacles", []):
+            shape = obstacle["shape"]
+            if shape["type"] == "circle":
+                ax.add_patch(patches.Circle(shape["center"], shape["radius"], color="0.3"))
+        goal = ctx.config["controller"]["goal"]
+        start = ctx.config["initial"]
+        ax.plot(*goal, "*", color="gold", ms=16, mec="k", label="target")
+        ax.plot(start["x"], start["y"], "ks", ms=6, label="start")
+        ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2)
+        return fig
