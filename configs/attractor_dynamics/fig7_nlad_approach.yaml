@@ -41,6 +41,8 @@ analysis:
   # heading sits on the new repeller until the stochastic force pushes it out (74 deg from the nearest
   # attractor at t ~ 10 s, the attractors run away as sqrt(d* - d)); from t = 12 s on it stays within
   # 7.6 deg of an attractor (the lag of a relaxation rate ~ 1 /s behind attractors moving at ~ v/d).
+  # Seed-dependent: with seeds 1, 2, 3 the max offset after 12 s is 9.4, 17.3, 9.9 deg and the heading
+  # stays within 8 deg from 14.7-15.3 s on (the escape from the repeller is random). The claim is for seed 7.
   settle_time: 12.0
   angle_deg: 8.0
 figures:
