@@ -37,13 +37,16 @@ analysis:
   term: heading
   velocity_term: velocity
   n_grid: 1024               # headings per logged sample before brentq refinement
-  # Tracking claim (measured, seed 7): the pitchfork distance (0.65 m) is crossed at t = 8.65 s; the
-  # heading sits on the new repeller until the stochastic force pushes it out (74 deg from the nearest
-  # attractor at t ~ 10 s, the attractors run away as sqrt(d* - d)); from t = 12 s on it stays within
-  # 7.6 deg of an attractor (the lag of a relaxation rate ~ 1 /s behind attractors moving at ~ v/d).
-  # Seed-dependent: with seeds 1, 2, 3 the max offset after 12 s is 9.4, 17.3, 9.9 deg and the heading
-  # stays within 8 deg from 14.7-15.3 s on (the escape from the repeller is random). The claim is for seed 7.
-  settle_time: 12.0
+  # Tracking claim, over 8 noise realisations (batch rows r = 0..7, force from default_rng([seed, r]);
+  # realisation 0 is the one drawn in Fig 7). The pitchfork distance (0.65 m) is crossed at t ~ 8.7 s;
+  # the heading then sits on the new repeller until the stochastic force pushes it out (up to 74-90 deg
+  # from the nearest attractor around t ~ 10 s: the attractors run away as sqrt(d* - d)). Measured, the
+  # heading stays within 8 deg of an attractor from t = 11.8, 15.3, 17.2, 15.1, 14.0, 12.2, 15.2, 15.0 s
+  # on (realisations 0-7): the escape time from the repeller is random. So the claim: in every
+  # realisation, after an 18 s settling time, within 8 deg (the lag of a relaxation rate ~ 1 /s behind
+  # attractors that move at ~ v/d).
+  realisations: 8
+  settle_time: 18.0
   angle_deg: 8.0
 figures:
   - type: heading_attractors
@@ -56,12 +59,14 @@ figures:
            "NLAD (eqs 18-24)": attractor_dynamics/fig7_nlad_approach}
 expect:
   - {metric: tracking.max_offset_deg, op: le, value: 8.0, figure: fig7,
-     claim: "Fig 7: after the 12 s settling time the heading stays within 8 deg of an attractor"}
+     claim: "Fig 7: in all 8 noise realisations, after an 18 s settling time the heading stays within 8 deg of an attractor"}
   - {metric: tracking.samples_without_attractor, op: eq, value: 0, figure: fig7,
      claim: "Fig 7: the heading dynamics has an attractor at every logged time"}
   - {metric: final_goal_error, op: le, value: 0.06, figure: fig2_comparison,
      claim: "Fig-2 scene: the NLAD robot goes around the obstacle to the target (5 cm tolerance + one 0.05 s sample)"}
   - {metric: min_clearance, op: ge, value: 0.3, figure: fig2_comparison,
      claim: "Fig-2 scene: the NLAD robot's rim keeps >= 10 cm from the obstacle (centre clearance >= R + 0.1 m)"}
-  - {metric: tracking.stays_within_from, op: le, value: 12.0, figure: fig7,
-     claim: "Fig 7: the first time after which the heading stays within 8 deg of an attractor is <= 12 s"}
+  - {metric: tracking.stays_within_from, op: le, value: 18.0, figure: fig7,
+     claim: "Fig 7: in every realisation the heading is within 8 deg of an attractor for good by t = 18 s"}
+  - {metric: realisations_reached, op: eq, value: 8, figure: fig7,
+     claim: "Fig-2 scene: the NLAD robot reaches the target in all 8 noise realisations"}

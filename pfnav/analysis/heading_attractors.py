@@ -5,7 +5,8 @@ The run writes ``timeseries.csv`` (as a plain simulation) and ``attractors.csv``
 at each logged sample the heading field f(phi) = f_tar + f_obs (eq 23 without f_stoch) is rebuilt from
 the logged state (target direction, the sensor readings of that pose, virtual obstacles frozen at the
 sensor directions of that pose) and its fixed points are found on the circle. ``tracking`` measures how
-far the heading is from the nearest attractor after ``settle_time``.
+far the heading is from the nearest attractor after ``settle_time``, in the worst of ``realisations``
+noise realisations (batch rows with point indices 0..n-1; row 0 is the one written and drawn).
 """
 
 from __future__ import annotations
@@ -47,6 +48,19 @@ def tracking_metrics(t, offsets, settle_time: float, angle_deg: float) -> dict:
             "stays_within_from": stays_from, "max_offset_deg_whole_run": float(np.nanmax(deg))}
 
 
+def _worst(per_realisation: list[dict]) -> dict:
+    """The tracking metrics of the worst realisation, field by field (largest offset, latest time)."""
+    worst = dict(per_realisation[0])
+    for key in ("max_offset_deg", "samples_without_attractor", "max_offset_deg_whole_run"):
+        values = [m[key] for m in per_realisation]
+        worst[key] = None if any(v is None for v in values) else max(values)
+    fractions = [m["fraction_within"] for m in per_realisation]
+    worst["fraction_within"] = None if any(f is None for f in fractions) else min(fractions)
+    stays = [m["stays_within_from"] for m in per_realisation]
+    worst["stays_within_from"] = None if any(v is None for v in stays) else max(stays)
+    return worst
+
+
 @register("analysis", "heading_attractors")
 class HeadingAttractorsSpec(AnalysisSpec):
     """Simulate, then the heading attractors at every logged time from the logged state (Fig 7)."""
@@ -57,26 +71,48 @@ class HeadingAttractorsSpec(AnalysisSpec):
     settle_time: NonNegativeFloat = 0.0
     angle_deg: PositiveFloat = 5.0
     n_grid: PositiveInt = 1024
+    realisations: PositiveInt = Field(1, description="noise realisations (batch rows); claims use the worst")
 
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics
-        from pfnav.control.nlad_heading import target_direction
         from pfnav.output import write_csv as write_table
         from pfnav.sim.simulate import simulate
         from pfnav.sim.system import build_system
 
-        system = build_system([spec])
+        # Realisation r is batch row r with point index r: its stochastic force comes from
+        # default_rng([seed, r]), so realisation 0 is the plain single run of this spec.
+        system = build_system([spec] * self.realisations, point_indices=range(self.realisations))
         result = simulate(system, spec.sim)
         write_table(run_dir / "timeseries.csv", result.columns(), result.table(0))
         metrics = point_metrics(result, 0)
-        term_spec = {t.label: t for t in spec.controller.terms}
-        heading, term = term_spec[self.term], system.terms[system.term_names.index(self.term)]
-        rows = result.rows(0)
-        t, states = result.t[rows], result.states[rows, 0]
+        heading = {t.label: t for t in spec.controller.terms}[self.term]
+        per_realisation = []
+        for b in range(self.realisations):
+            t, phi, found = self._attractors(spec, system, result, heading, b)
+            if b == 0:
+                write_csv(found, run_dir / "attractors.csv")
+            per_realisation.append(tracking_metrics(t, heading_offsets(t, phi, found), self.settle_time,
+                                                    self.angle_deg))
+        metrics["tracking"] = _worst(per_realisation)
+        metrics["tracking_per_realisation"] = per_realisation
+        reached = [point_metrics(result, b)["reached"] for b in range(self.realisations)]
+        metrics["realisations_reached"] = int(sum(reached))
+        metrics["warnings"] = self._hierarchy(spec, heading)
+        for warning in metrics["warnings"]:
+            print(f"warning: {spec.name}: {warning}", file=sys.stderr)
+        return metrics
+
+    def _attractors(self, spec, system, result, heading, b: int):
+        """Logged times, heading and the fixed points of f (eq 23 without f_stoch) of batch row ``b``."""
+        from pfnav.control.nlad_heading import target_direction
+
+        term = system.terms[system.term_names.index(self.term)]
+        rows = result.rows(b)
+        t, states = result.t[rows], result.states[rows, b]
         readings = [term.readings(tk, states[k:k + 1]) for k, tk in enumerate(t)]
         psi_i = np.concatenate([r[0] for r in readings])
         d_i = np.concatenate([r[1] for r in readings])
-        psi_t = target_direction(system.plant, states, system.goal)
+        psi_t = target_direction(system.plant, states, system.goal[b : b + 1])
         params = heading.sensors.nlad_params(heading.beta1, heading.beta2, heading.lambda_t, heading.periodic)
 
         def field(phi, index):
@@ -85,14 +121,7 @@ class HeadingAttractorsSpec(AnalysisSpec):
 
         found = fixed_points_on_grid(field, np.arange(len(t), dtype=float), n_grid=self.n_grid)
         found["d"] = t[found["d"].astype(int)]
-        write_csv(found, run_dir / "attractors.csv")
-        phi = system.plant.heading(states)
-        offsets = heading_offsets(t, phi, found)
-        metrics["tracking"] = tracking_metrics(t, offsets, self.settle_time, self.angle_deg)
-        metrics["warnings"] = self._hierarchy(spec, heading)
-        for warning in metrics["warnings"]:
-            print(f"warning: {spec.name}: {warning}", file=sys.stderr)
-        return metrics
+        return t, system.plant.heading(states), found
 
     def _hierarchy(self, spec, heading) -> list[str]:
         velocity = {t.label: t for t in spec.controller.terms}.get(self.velocity_term or "")

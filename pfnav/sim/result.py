@@ -31,9 +31,12 @@ class Result:
         return self.states.shape[1]
 
     def rows(self, b: int) -> slice:
-        """Samples of point ``b`` up to its final time (a stopped point's later samples are dropped)."""
-        count = int(np.searchsorted(self.t, self.final_time[b] + 1e-12, side="right"))
-        return slice(0, max(count, 1))
+        """Samples of point ``b`` up to the first sample at or after its final time.
+
+        A point that stopped early (goal reached, non-finite state) is frozen, so that last sample holds its
+        final state; later samples are dropped."""
+        first_after = int(np.searchsorted(self.t, self.final_time[b] - 1e-12, side="left"))
+        return slice(0, min(first_after + 1, len(self.t)))
 
     def columns(self) -> list[str]:
         """CSV columns: t, states, extra outputs, each term ``u_<term>``, then the total."""
