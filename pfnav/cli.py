@@ -98,13 +98,8 @@ def check(
     workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
 ):
     """Run the configs of a paper and evaluate their claims; exit 1 if one fails."""
-    from pfnav.runner import run_config
-
-    with _input_errors():
-        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
-                    for f in _configs_for(target, configs)]
-    failed = _print_claims(outcomes)
-    raise typer.Exit(1 if failed else 0)
+    outcomes = _run_all(target, out, configs, workers, draw=False)
+    raise typer.Exit(1 if _print_claims(outcomes) else 0)
 
 
 @app.command()
@@ -115,19 +110,30 @@ def reproduce(
     workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
 ):
     """Run every config of the paper(s), draw the figures and write OUT/REPORT.md."""
-    from pfnav.figures.base import draw_figures
     from pfnav.report import write_report
-    from pfnav.runner import run_config
 
-    with _input_errors():
-        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
-                    for f in _configs_for(target, configs)]
-        for outcome in outcomes:  # after all runs, so that figures can compare runs
-            outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
+    outcomes = _run_all(target, out, configs, workers, draw=True)
     failed = _print_claims(outcomes)
     report = write_report(outcomes, out)
     typer.echo(f"wrote {report}")
     raise typer.Exit(1 if failed else 0)
+
+
+def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) -> list:
+    """Re-run every config of ``target`` into ``out`` (replacing old runs); figures after all runs, so
+    that a figure can compare runs."""
+    from pfnav.figures.base import draw_figures
+    from pfnav.runner import reevaluate_claims, run_config
+
+    with _input_errors():
+        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
+                    for f in _configs_for(target, configs)]
+        for outcome in outcomes:
+            reevaluate_claims(outcome, out)
+        if draw:
+            for outcome in outcomes:
+                outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
+    return outcomes
 
 
 @app.command("list")

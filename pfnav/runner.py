@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import json
 import os
 import time
 from dataclasses import dataclass, field
@@ -73,6 +74,17 @@ def run_config(
 
         outcome.figures = draw_figures(spec, final, Path(out))
     return outcome
+
+
+def reevaluate_claims(outcome: RunOutcome, out: str | Path) -> None:
+    """Re-check the claims that compare with another run (``value_from``), once every run of a batch of
+    configs is done, so that the order in which configs ran does not matter; rewrites claims.json."""
+    if not any(claim.value_from is not None for claim in outcome.spec.expect):
+        return
+    outcome.claims = [evaluate(c, outcome.metrics, outcome.points, Path(out)) for c in outcome.spec.expect]
+    from pfnav.output import write_text_atomic
+
+    write_text_atomic(outcome.run_dir / "claims.json", json.dumps([c.as_dict() for c in outcome.claims], indent=2))
 
 
 def _run_single(spec, run_dir: Path) -> dict:

@@ -165,3 +165,19 @@ def test_check_runs_a_paper_and_reports(tmp_path, write_yaml):
     assert reproduced.exit_code == 0, reproduced.output
     report = (tmp_path / "out" / "REPORT.md").read_text()
     assert "demo caption" in report and "figures/figA.png" in report
+
+
+def test_cross_run_claims_do_not_depend_on_run_order(tmp_path, write_yaml):
+    """`a_compare` sorts (and runs) before the run it compares with; check re-evaluates it afterwards."""
+    configs = tmp_path / "configs"
+    write_yaml("configs/demo/b_reference.yaml", SPEC.split("figures:")[0])
+    compare = SPEC.split("figures:")[0].replace("kd: 0.6", "kd: 1.2") + """
+expect:
+  - {metric: peak_control, op: ge, value_from: {run: demo/b_reference, metric: peak_control, factor: 0.5},
+     claim: "peak control at least half the reference's"}
+"""
+    write_yaml("configs/demo/a_compare.yaml", compare)
+    result = invoke("check", "demo", "--configs", configs, "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    claims = json.loads((tmp_path / "out" / "demo" / "a_compare" / "claims.json").read_text())
+    assert claims[0]["passed"] and "demo/b_reference" in claims[0]["expected"]
