@@ -2,7 +2,9 @@
 
 F = F_a + F_r (eqs 6-7, any obstacle shape) at the robot's position, psi_F its direction, |F| its size:
     eq 14 (linear): phi' = -k wrap(phi - psi_F)       eq 15 (sine): phi' = -k |F| sin(phi - psi_F)
+    eq 26 (polar):  phi' = -(|F| / v) sin(phi - psi_F)  (eq 15 with k = 1/v; needs v > 0)
     eq 27 (speed, the polar form of eq 9):  v' = |F| cos(phi - psi_F) - kd v
+Eqs 26 + 27 on the heading robot are the damped point mass of eqs 9-10 written in polar coordinates.
 (the paper: "proportional to the projection of the velocity vector in the direction of the negative
 gradient"). With ``robot_radius`` R, d is measured from the robot's rim (the obstacle grown by R).
 """
@@ -53,10 +55,10 @@ class _KhatibForce(Term):
 
 @register("term", "pfm_heading")
 class PFMHeadingSpec(KhatibForceSpec):
-    """PFM heading rate toward the Khatib force direction, linear or sine (attractor_dynamics eqs 14-15)."""
+    """PFM heading rate toward the Khatib force direction: linear, sine or polar (attractor_dynamics eqs 14, 15, 26)."""
 
     type: Literal["pfm_heading"] = "pfm_heading"
-    law: Literal["linear", "sine"] = "linear"
+    law: Literal["linear", "sine", "polar"] = "linear"
     k: PositiveFloat = Field(1.0, description="1/s (eq 14) or s/m (eq 15)")
 
     batch_fields = ("xi", "eta", "d0", "k")
@@ -73,7 +75,12 @@ class PFMHeading(_KhatibForce):
     def __call__(self, t, state):
         magnitude, psi_f = self.force(t, state)
         delta = self.plant.heading(state) - psi_f
-        rate = -self.k * wrap_angle(delta) if self.law == "linear" else -self.k * magnitude * np.sin(delta)
+        if self.law == "linear":
+            rate = -self.k * wrap_angle(delta)
+        elif self.law == "sine":
+            rate = -self.k * magnitude * np.sin(delta)
+        else:  # eq 26: k = 1/v
+            rate = -magnitude * np.sin(delta) / self.plant.speed(state)
         return np.stack([rate, np.zeros_like(rate)], axis=1)
 
 
