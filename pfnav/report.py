@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from pfnav.figures.base import paper_figures_dir
@@ -11,6 +12,11 @@ from pfnav.output import write_text_atomic
 
 def _cell(value) -> str:
     return str(value).replace("|", "\\|").replace("\n", " ")
+
+
+def _natural(text: str) -> list:
+    """Sort key that puts fig2 before fig10."""
+    return [int(part) if part.isdigit() else part for part in re.split(r"(\d+)", text)]
 
 
 def write_report(outcomes, out: Path) -> Path:
@@ -23,21 +29,16 @@ def write_report(outcomes, out: Path) -> Path:
     failed = sum(len(o.failed_claims) for o in outcomes)
     lines += [f"Claims: {total - failed} passed, {failed} failed.", ""]
     for paper, runs in papers.items():
-        lines += [f"## {paper}", "", "### Figures", ""]
-        for outcome in runs:
-            figures_dir = paper_figures_dir(out, outcome.spec)
-            for figure in outcome.spec.figures:
-                image = figures_dir / f"{figure.id}.png"
-                if not image.exists():
-                    lines += [f"- **{figure.id}** (not drawn: its inputs were missing)", ""]
-                    continue
-                relative = os.path.relpath(image, out)
-                lines += [
-                    f"**{figure.id}** — from `{outcome.name}`. *Paper's caption:* {figure.caption or '(none)'}",
-                    "",
-                    f'<img src="{relative}" width="640">',
-                    "",
-                ]
+        lines += [f"## {paper}", "", "### Figures", "", "| figure | paper's caption |", "|---|---|"]
+        figures = sorted(((f.id, f, o) for o in runs for f in o.spec.figures), key=lambda item: _natural(item[0]))
+        for figure_id, figure, outcome in figures:
+            image = paper_figures_dir(out, outcome.spec) / f"{figure_id}.png"
+            caption = f"**{figure_id}** (from `{outcome.name}`): {_cell(figure.caption or '(no caption)')}"
+            if not image.exists():
+                lines.append(f"| (not drawn: its inputs were missing) | {caption} |")
+                continue
+            lines.append(f'| <img src="{os.path.relpath(image, out)}" width="520"> | {caption} |')
+        lines.append("")
         lines += ["### Claims", "", "| run | claim | metric | measured | expected | result |"]
         lines.append("|---|---|---|---|---|---|")
         for outcome in runs:
