@@ -10,13 +10,14 @@ controller:
       band: &band {width: 0.3, spacing: 0.02, C: 1.0, xi_r: [1.5, 0.8], xi_n: [3.0, 1.2],
                    clamp_ends: [[0.6, 0.8], [6.0, 0.8]]}
       a0: 1.0
-      a1: 2.0
+      a1: 2.5
     - {type: harmonic_lac, name: lac, band: *band, gain: 1.5, profile: inner}
     - {type: harmonic_clamp, name: clamp, band: *band, a0: 1.0}
 figures:
   - type: workspace_path
     id: fig9
     caption: "Figure-9 PPC+LAC+Clamp Controls"
+    highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:
   - metric: collided
     op: eq

@@ -11,7 +11,7 @@ controller:
       band: {width: 0.3, spacing: 0.02, C: 1.0, xi_r: [1.5, 0.8], xi_n: [3.0, 1.2],
              clamp_ends: [[0.6, 0.8], [6.0, 0.8]]}
       a0: 1.0
-      a1: 2.0
+      a1: 2.5
 figures:
   - type: workspace_path
     id: fig7

@@ -29,15 +29,16 @@ expect:
     over: all
     claim: "(sweep) no target's run penetrates the rectangle"
     figure: ex2_targets
-  # Measured (seed 3): 59 of 200 targets (29.5 %) reached, none collided; the reached ones are those with
-  # x below about 2.3. For targets further right the PD's push to the right along the top face beats the
-  # LAC (alpha_2 V2t ~ 0.75 N at the clamped rest point) and the gripper stalls on the top face, or (landing
-  # right of xi_n) it goes round the right end on a long swing not finished in 60 s. xi_r, xi_n belong to
-  # the target (Gamma_T is where u_g reaches THE target); one field set tuned for (1.5, 0.3) does not serve
-  # them all. The bound below is that measured fraction rounded down, a regression check, not a paper claim.
+  # Measured (seed 3): 60 of 200 targets (30 %) reached, none collided (59 with the earlier a1 = 2); the
+  # reached ones are every target with x below about 2.4 and 3 further right. For targets further right
+  # the PD's push to the right along the top face beats the LAC (alpha_2 V2t ~ 0.75 N at the clamped rest
+  # point) and the gripper stalls on the top face, or (landing right of xi_n) it goes round the right end
+  # on a long swing not finished in 60 s. xi_r, xi_n belong to the target (Gamma_T is where u_g reaches
+  # THE target); one field set tuned for (1.5, -0.3) does not serve them all. The bound below is that
+  # measured fraction rounded down, a regression check, not a paper claim.
   - metric: reached
     op: ge
     value: 0.25
     over: mean
-    claim: "(sweep, finding) the Fig 8 field set reaches >= 25 % of the targets behind the rectangle (x <~ 2.3)"
+    claim: "(sweep, finding) the Fig 8 field set reaches >= 25 % of the targets behind the rectangle (x <~ 2.4)"
     figure: ex2_targets

@@ -1,6 +1,7 @@
-"""Figures in the plane of the task space: obstacles, the steering band's outer boundary Gamma_delta, the
-gripper's path with its start and target (vector_potential Figs 6-10), optionally the joint torques, and a
-map of sweep targets coloured by outcome."""
+"""Figures in the plane of the task space: obstacles, the steering band's outer boundary Gamma_delta (and,
+where the config has an LAC, the edge Gamma' = {V1n = C/2} of the LAC's region), the gripper's path with
+its start and target (vector_potential Figs 6-10), optionally the joint torques, and a map of sweep
+targets coloured by outcome."""
 
 from __future__ import annotations
 
@@ -30,6 +31,29 @@ def _band_widths(config: dict, name: str | None, single: bool) -> list[float]:
     return sorted(widths)
 
 
+def _lac_bands(config: dict, name: str | None, single: bool) -> list[dict]:
+    """The ``band`` blocks of the config's ``harmonic_lac`` terms around obstacle ``name`` (distinct ones)."""
+    bands: list[dict] = []
+    for term in config.get("controller", {}).get("terms", []):
+        band = term.get("band") if isinstance(term, dict) and term.get("type") == "harmonic_lac" else None
+        if band and (band.get("obstacle") == name or (band.get("obstacle") is None and single)) and band not in bands:
+            bands.append(band)
+    return bands
+
+
+def lac_region_edge(shape, band: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """``(x, y, V1n (ny, nx), C/2)`` for contouring Gamma' = {V1n = C/2}: eq 6's field solved from the
+    config's band parameters (geometry, not simulation; the same solve-once cache as the control terms)."""
+    from pfnav.control.band import BandSpec
+    from pfnav.fields.flowlines import _bbox_of, cached_band_fields
+
+    spec = BandSpec.model_validate(band)
+    fields = cached_band_fields((shape.type, shape.model_dump_json()), spec.width, spec.spacing, spec.C, spec.xi_r,
+                                spec.xi_n, spec.clamp_ends, sdf=shape.signed_distance, obstacle_bbox=_bbox_of(shape))
+    normal = fields.normal
+    return normal.grid.x, normal.grid.y, normal.values.T, 0.5 * fields.C
+
+
 def _plant(config: dict):
     return lookup("plant", config["plant"]["type"]).model_validate(config["plant"]).build()
 
@@ -43,7 +67,8 @@ def start_position(config: dict) -> np.ndarray | None:
 
 
 def draw_world(ax, config: dict, extent: tuple[float, float, float, float], resolution: int = 500) -> None:
-    """Obstacles (filled) and each band's outer boundary Gamma_delta (dashed), on ``ax``."""
+    """Obstacles (filled), each band's outer boundary Gamma_delta (dashed) and, for an LAC's band, Gamma'
+    (dotted), on ``ax``."""
     import matplotlib.patches as patches
 
     shapes = _shapes(config)
@@ -51,6 +76,7 @@ def draw_world(ax, config: dict, extent: tuple[float, float, float, float], reso
     y = np.linspace(extent[2], extent[3], resolution)
     grid = np.stack(np.meshgrid(x, y, indexing="xy"), axis=-1).reshape(-1, 2)
     first = True
+    labelled_edge = False
     for name, shape in shapes:
         sdf = shape.signed_distance(grid).reshape(len(y), len(x))
         if shape.type == "rectangle":
@@ -63,6 +89,12 @@ def draw_world(ax, config: dict, extent: tuple[float, float, float, float], reso
             if first:
                 ax.plot([], [], "k--", lw=0.9, label=f"band boundary $\\Gamma_\\delta$ ({width:g} m)")
                 first = False
+        for band in _lac_bands(config, name, len(shapes) == 1):
+            gx, gy, v1n, level = lac_region_edge(shape, band)
+            ax.contour(gx, gy, v1n, levels=[level], colors="tab:purple", linestyles=":", linewidths=1.1, zorder=2)
+            if not labelled_edge:
+                ax.plot([], [], ":", color="tab:purple", lw=1.1, label="$\\Gamma'$: $V_{1n} = C/2$ (LAC region edge)")
+                labelled_edge = True
 
 
 @register("figure", "workspace_path")
@@ -74,6 +106,8 @@ class WorkspacePathSpec(FigureSpec):
     y: str = "y"
     extent: tuple[float, float, float, float] = Field((-0.5, 6.8, -0.6, 2.6), description="xmin, xmax, ymin, ymax")
     torques: bool = Field(False, description="add a panel with the total generalized forces vs time")
+    highlight_term: str | None = Field(None, description="overdraw the samples where this term's control is "
+                                       "non-zero (from the recorded u_<term>_<control> columns)")
 
     def draw(self, ctx: FigureContext):
         series = ctx.timeseries()
@@ -84,6 +118,8 @@ class WorkspacePathSpec(FigureSpec):
             fig, ax = new_figure(figsize=(8.5, 4.2))
         draw_world(ax, config, self.extent)
         ax.plot(series[self.x], series[self.y], color="C0", lw=1.4, zorder=3, label="gripper path")
+        if self.highlight_term:
+            self._highlight(ax, series, _plant(config).control_names)
         ax.plot(series[self.x][0], series[self.y][0], "ko", ms=6, zorder=4, label="start")
         goal = config.get("controller", {}).get("goal") or []
         if len(goal) == 2:
@@ -100,6 +136,18 @@ class WorkspacePathSpec(FigureSpec):
             ax_u.grid(alpha=0.3)
             ax_u.legend()
         return fig
+
+    def _highlight(self, ax, series, control_names) -> None:
+        columns = [f"u_{self.highlight_term}_{name}" for name in control_names]
+        missing = [c for c in columns if c not in series]
+        if missing:
+            raise ValueError(f"highlight_term {self.highlight_term!r}: no recorded columns {missing}")
+        active = np.any([np.asarray(series[c]) != 0.0 for c in columns], axis=0)
+        x = np.where(active, np.asarray(series[self.x], dtype=float), np.nan)
+        y = np.where(active, np.asarray(series[self.y], dtype=float), np.nan)
+        seconds = float(np.sum(np.diff(np.asarray(series["t"], dtype=float))[active[1:]])) if len(active) > 1 else 0.0
+        ax.plot(x, y, color="tab:orange", lw=3.0, alpha=0.85, zorder=3.5,
+                label=f"{self.highlight_term} acting (u_{self.highlight_term} ≠ 0, {seconds:.2g} s)")
 
 
 @register("figure", "workspace_targets")

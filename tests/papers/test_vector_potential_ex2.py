@@ -47,3 +47,22 @@ def test_ex2_configs_share_band_and_gains(configs):
             assert term == reference, (name, term["type"])
     assert seen["harmonic_clamp"]["a0"] == seen["harmonic_ppc"]["a0"]
     assert seen["harmonic_clamp"]["band"] == seen["harmonic_ppc"]["band"] == seen["harmonic_lac"]["band"]
+
+
+def test_lac_region_edge_drawn_from_the_band(configs):
+    """The figures' Gamma' (V1n = C/2, the LAC region's edge) comes from the config's band: on the middle of
+    the top face it lies half a band width (0.15 m) from the face, where the Fig 10 claims put it."""
+    import numpy as np
+    from scipy.interpolate import RegularGridInterpolator
+
+    from pfnav.figures.workspace import _lac_bands, _shapes, lac_region_edge
+    from pfnav.spec.load import resolve_extends
+
+    config, _ = resolve_extends(configs / "vector_potential/ex2_no_clamp.yaml")
+    (name, shape), = _shapes(config)
+    (band,) = _lac_bands(config, name, single=True)
+    x, y, v1n, level = lac_region_edge(shape, band)
+    assert level == 0.5
+    distance = np.linspace(0.01, 0.29, 281)  # above the top face (y = 1.2), at x = 3
+    profile = RegularGridInterpolator((y, x), v1n)(np.stack([1.2 + distance, np.full_like(distance, 3.0)], axis=1))
+    assert abs(distance[np.argmin(np.abs(profile - level))] - 0.15) < 0.005
