@@ -23,7 +23,7 @@ from pfnav.heading.law_spec import HeadingLawSpec
 from pfnav.registry import register
 
 
-class BandSpec(BaseModel):
+class DistanceBandSpec(BaseModel):
     """A distance band; counts are taken over the grid points strictly inside (d_min, d_max)."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
@@ -76,7 +76,7 @@ class HeadingBifurcationSpec(AnalysisSpec):
     heading: HeadingLawSpec = HeadingLawSpec(law="nlad")
     distances: DistanceGridSpec = DistanceGridSpec()
     n_grid: PositiveInt = Field(2048, description="heading samples on the circle before brentq refinement")
-    bands: list[BandSpec] = Field(default_factory=list)
+    bands: list[DistanceBandSpec] = Field(default_factory=list)
 
     def execute(self, spec, run_dir: Path) -> dict:
         ds = self.distances.values()

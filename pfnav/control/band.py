@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydantic import BaseModel, ConfigDict, PositiveFloat, model_validator
 
+from pfnav.control.base import TermSpec
 from pfnav.fields.flowlines import BandFields, _bbox_of, cached_band_fields
 
 Point = tuple[float, float]
@@ -103,18 +104,20 @@ def alpha_1(a0: np.ndarray, a1: np.ndarray, normal_speed: np.ndarray) -> np.ndar
     return a0 + a1 * np.abs(normal_speed)
 
 
-def example_band() -> dict:
-    """A band for the component test's world: a disc of radius 0.3 at the origin."""
-    return {
-        "width": 0.3,
-        "spacing": 0.05,
-        "xi_r": (0.0, -0.3),
-        "xi_n": (0.0, 0.3),
-        "clamp_ends": ((-0.2, 0.2236), (0.2, 0.2236)),
-    }
+class BandTermSpec(TermSpec):
+    """Base of the four harmonic steering terms: they carry the same ``band`` block."""
 
+    band: BandSpec
 
-def example_plant():
-    from pfnav.plants.point_mass_2d import PointMass2DSpec
+    @classmethod
+    def example(cls):
+        """For the component test's world: a band around a disc of radius 0.3 at the origin."""
+        band = {"width": 0.3, "spacing": 0.05, "xi_r": (0.0, -0.3), "xi_n": (0.0, 0.3),
+                "clamp_ends": ((-0.2, 0.2236), (0.2, 0.2236))}
+        return cls(band=band)
 
-    return PointMass2DSpec()
+    @classmethod
+    def example_plant(cls):
+        from pfnav.plants.point_mass_2d import PointMass2DSpec
+
+        return PointMass2DSpec()

@@ -20,28 +20,19 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat
 
-from pfnav.control.band import BandSpec, band_context, example_band, example_plant
-from pfnav.control.base import Term, TermSpec, World
+from pfnav.control.band import BandTermSpec, band_context
+from pfnav.control.base import Term, World
 from pfnav.registry import register
 
 
 @register("term", "harmonic_clamp")
-class HarmonicClampSpec(TermSpec):
+class HarmonicClampSpec(BandTermSpec):
     """Clamp a0 (V2n_clamped - V2n) Q_n: the eq-7 Dirichlet value -1 on Gamma'_o, as a separate term."""
 
     type: Literal["harmonic_clamp"] = "harmonic_clamp"
-    band: BandSpec
     a0: NonNegativeFloat = 1.0  # the PPC's alpha_1'' (use the same value)
 
     batch_fields = ("a0",)
-
-    @classmethod
-    def example(cls):
-        return cls(band=example_band())
-
-    @classmethod
-    def example_plant(cls):
-        return example_plant()
 
     def build(self, batch=None, world: World | None = None) -> HarmonicClamp:
         context = band_context(self.band, world, needs="strength")

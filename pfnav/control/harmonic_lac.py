@@ -20,30 +20,21 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat
 
-from pfnav.control.band import BandSpec, band_context, example_band, example_plant
-from pfnav.control.base import Term, TermSpec, World
+from pfnav.control.band import BandTermSpec, band_context
+from pfnav.control.base import Term, World
 from pfnav.fields.harmonic import lac_strength
 from pfnav.registry import register
 
 
 @register("term", "harmonic_lac")
-class HarmonicLACSpec(TermSpec):
+class HarmonicLACSpec(BandTermSpec):
     """Harmonic LAC alpha_2 V2t Q_t along the eq-8 tangent field (eqs 8, 9)."""
 
     type: Literal["harmonic_lac"] = "harmonic_lac"
-    band: BandSpec
     gain: NonNegativeFloat = 1.0  # alpha_2 [N]
     profile: Literal["eq9", "inner"] = "eq9"
 
     batch_fields = ("gain",)
-
-    @classmethod
-    def example(cls):
-        return cls(band=example_band())
-
-    @classmethod
-    def example_plant(cls):
-        return example_plant()
 
     def build(self, batch=None, world: World | None = None) -> HarmonicLAC:
         context = band_context(self.band, world, needs="tangent")

@@ -15,29 +15,20 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat
 
-from pfnav.control.band import BandSpec, alpha_1, band_context, example_band, example_plant
-from pfnav.control.base import Term, TermSpec, World
+from pfnav.control.band import BandTermSpec, alpha_1, band_context
+from pfnav.control.base import Term, World
 from pfnav.registry import register
 
 
 @register("term", "harmonic_ppc")
-class HarmonicPPCSpec(TermSpec):
+class HarmonicPPCSpec(BandTermSpec):
     """Harmonic PPC alpha_1 V2n Q_n along the eq-6 normal field, alpha_1 = a0 + a1|q'_n| (eqs 4, 6, 7)."""
 
     type: Literal["harmonic_ppc"] = "harmonic_ppc"
-    band: BandSpec
     a0: NonNegativeFloat = 1.0  # alpha_1'': static strength at Gamma [N]
     a1: NonNegativeFloat = 0.0  # alpha_1' = a1 |q'_n| [N s/m]
 
     batch_fields = ("a0", "a1")
-
-    @classmethod
-    def example(cls):
-        return cls(band=example_band())
-
-    @classmethod
-    def example_plant(cls):
-        return example_plant()
 
     def build(self, batch=None, world: World | None = None) -> HarmonicPPC:
         return HarmonicPPC(self.label, band_context(self.band, world), self.stacked(batch, "a0"),

@@ -15,28 +15,19 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat
 
-from pfnav.control.band import BandSpec, band_context, example_band, example_plant
-from pfnav.control.base import Term, TermSpec, World
+from pfnav.control.band import BandTermSpec, band_context
+from pfnav.control.base import Term, World
 from pfnav.registry import register
 
 
 @register("term", "normal_damping")
-class NormalDampingSpec(TermSpec):
+class NormalDampingSpec(BandTermSpec):
     """Damping -b V2n (q'^T Q_n) Q_n of the task velocity along the eq-6 normal field (section V's u_d)."""
 
     type: Literal["normal_damping"] = "normal_damping"
-    band: BandSpec
     gain: NonNegativeFloat = 1.0  # b [N s/m]
 
     batch_fields = ("gain",)
-
-    @classmethod
-    def example(cls):
-        return cls(band=example_band())
-
-    @classmethod
-    def example_plant(cls):
-        return example_plant()
 
     def build(self, batch=None, world: World | None = None) -> NormalDamping:
         return NormalDamping(self.label, band_context(self.band, world), self.stacked(batch, "gain"))

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from pfnav.analysis.fixed_points import read_csv
-from pfnav.analysis.heading_bifurcation import BandSpec, DistanceGridSpec, HeadingBifurcationSpec, band_counts
+from pfnav.analysis.heading_bifurcation import DistanceBandSpec, DistanceGridSpec, HeadingBifurcationSpec, band_counts
 from pfnav.analysis.heading_phase import HeadingPhasePortraitsSpec, PFMPhasePlotsSpec, distance_label
 from pfnav.heading.law_spec import HeadingLawSpec, NLADLawSpec
 from pfnav.spec.model import validate_spec
@@ -40,7 +40,7 @@ def test_pitchfork_finder_agrees_with_the_formula_for_random_parameters(tmp_path
 def test_pfm_linear_bands_and_psi_f(tmp_path):
     spec = HeadingBifurcationSpec(heading=HeadingLawSpec(law="pfm_linear"),
                                   distances=DistanceGridSpec(d_min=0.1, d_max=1.0, step=0.01),
-                                  bands=[BandSpec(name="all", d_min=0, d_max=2)], n_grid=512)
+                                  bands=[DistanceBandSpec(name="all", d_min=0, d_max=2)], n_grid=512)
     metrics = spec.execute(Named, tmp_path)
     assert metrics["bands"]["all"]["min_attractors"] == metrics["bands"]["all"]["max_attractors"] == 1
     assert metrics["max_attractor_offset_from_psi_f"] < 1e-9
