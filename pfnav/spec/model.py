@@ -122,11 +122,11 @@ class ExperimentBase(Strict):
             raise ValueError("a spec needs a `plant` (time simulation) or an `analysis`")
         if plant is None:
             return self
-        names = type(plant).state_names
+        built = plant.build()
+        names = built.state_names  # the built plant's: a plant's states may depend on its spec (N segments)
         unknown = sorted(set(self.initial) - set(names))
         if unknown:
             raise ValueError(f"`initial` names unknown states {unknown}; the plant's states are {list(names)}")
-        built = plant.build()
         goal = self.controller.goal
         if goal and len(goal) != len(built.task_names):
             raise ValueError(

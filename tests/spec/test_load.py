@@ -106,3 +106,12 @@ def test_load_raw_records_the_file_chain(write_yaml):
     leaf = write_yaml("leaf.yaml", "extends: base.yaml\n")
     _, files = load_raw(leaf)
     assert [f.rsplit("/", 1)[-1] for f in files] == ["base.yaml", "leaf.yaml"]
+
+
+def test_initial_names_come_from_the_built_plant(write_yaml):
+    """A plant whose states depend on its spec (the tentacle arm's N segments) is checked by its built names."""
+    good = write_yaml("arm.yaml", "name: t\nplant: {type: tentacle_arm, segments: 8}\ninitial: {q_8: 0.1}\n")
+    assert load_spec(good).initial == {"q_8": 0.1}
+    bad = write_yaml("bad.yaml", "name: t\nplant: {type: tentacle_arm, segments: 4}\ninitial: {q_8: 0.1}\n")
+    with pytest.raises(SpecError, match="q_8"):
+        load_spec(bad)

@@ -1,0 +1,31 @@
+# Test 1 (section 4.1): the arm moves from the horizontal line along OY (eq 26) to the target shape of
+# eq 27, theta_T = q_T = (pi/4) s, in a free workspace; Figs 1-3.
+extends: _base.yaml
+description: "Test 1: free workspace, from theta = q = 0 to theta_T = q_T = (pi/4) s"
+analysis:
+  type: tentacle_motion
+  shape_term: shape
+  # Test 2's obstacle point, only MEASURED here (no repulsion): the free motion passes 8.6 mm from it,
+  # i.e. the arm's surface (radius D/2 = 25 mm) would hit it, so the repulsion of test 2 matters.
+  obstacle_point: [0.095, 0.785, 0.085]
+figures:
+  - {type: tentacle_arm_3d, id: fig1, caption: "Fig. 1. Motion of the arm towards target position.", until: 1.0}
+  - {type: tentacle_phase, id: fig2, caption: "Fig. 2. Phase portrait of the evolution of the system"}
+  - type: tentacle_coordinates
+    id: fig3
+    caption: "Fig. 3. a. Evolution of the generalized coordinates; b. Evolution of their derivatives; c. Evolution of accelerations of the model"
+    until: 1.0
+expect:
+  # Tolerances: the initial error is e(0) = -0.503 rad m; the closed loop's slow mode decays as e^-7.9t,
+  # so after 2 s e is ~1e-7 of it. 1e-4 rad m (2e-4 of e(0)) and 1e-3 rad m/s leave room for integrator
+  # tolerances while excluding anything that has not converged (at t = 1 s |e| is still 2e-4).
+  - {metric: arm.e_final_abs, op: le, value: 1.0e-4, figure: fig2,
+     claim: "Test 1: the error of the whole arm converges to zero, |e(t_final)| <= 1e-4 rad m (eq 32)"}
+  - {metric: arm.e_dot_final_abs, op: le, value: 1.0e-3, figure: fig2,
+     claim: "Test 1: its derivative converges to zero, |e'(t_final)| <= 1e-3 rad m/s (eq 33)"}
+  - {metric: arm.final_max_angle_error, op: le, value: 1.0e-4, figure: fig1,
+     claim: "Test 1: the arm reaches the target shape: every |theta_k - theta_T|, |q_k - q_T| <= 1e-4 rad"}
+  - {metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, figure: fig1,
+     claim: "Test 1: every joint ends within 0.1 mm of the target curve Gamma_T"}
+  - {metric: arm.obstacle_min_distance, op: lt, value: 0.025, figure: fig1,
+     claim: "Test 2's obstacle point lies on the free path: without repulsion the arm passes within D/2 = 25 mm of it"}

@@ -1,0 +1,14 @@
+# Test 1 with eq 28 read literally: the constant target theta_T = q_T = pi/4 (a straight arm at 45 deg
+# azimuth and 45 deg elevation) instead of eq 27's (pi/4) s (the default; see _base.yaml). No figures: it
+# records that the controller reaches either reading of the target.
+extends: _base.yaml
+description: "Test 1 with eq 28's constant target pi/4 (the alternative reading)"
+controller:
+  terms:
+    - {type: tentacle_gravity_compensation, name: gravity}
+    - {type: tentacle_shape_pd, name: shape, k1: 12.5, k2: 1.58, target: constant, value: 0.7853981633974483}
+expect:
+  - {metric: arm.final_max_angle_error, op: le, value: 1.0e-4,
+     claim: "Test 1 (eq 28 reading): the arm reaches the constant target shape theta = q = pi/4 (<= 1e-4 rad)"}
+  - {metric: arm.final_tip_to_target_tip, op: le, value: 1.0e-4,
+     claim: "Test 1 (eq 28 reading): the tip ends within 0.1 mm of the target tip (0.4, 0.4, 0.566) m"}

@@ -1,0 +1,41 @@
+# Test 2 (section 4.2): test 1 plus the repulsive potential of eq 23 (eq 38) around an obstacle point
+# (xR, yR, zR); Figs 4-6.
+#
+# Choices the paper leaves open (the obstacle, eta, d0 are NOT given):
+#   point (0.095, 0.785, 0.085) m  ON the free motion's path (test 1): the free tip passes (0.09, 0.785,
+#                  0.09) at t ~ 0.06 s; the point is shifted 5 mm off the plane x = z in which the free arm
+#                  moves (theta ~ q all along: max |theta_k - q_k| = 5e-4 rad), so that the arm is pushed
+#                  round it instead of head-on. The free arm passes 8.6 mm from it (claimed in test1).
+#                  The target shape is 0.203 m from it (> d0), so the repulsion vanishes at p_T, which
+#                  stays the closed loop's exact equilibrium.
+#   d0 = 0.1 m     the influence distance of eq 23 (the paper calls it "a minimum admissible distance"):
+#                  half a link; small against the 0.2 m between the point and the target shape.
+#   eta = 0.02     N m^2 per m of arm (the repulsion is a density along the arm, integrated with 8 midpoint
+#                  points per segment; each point's force goes through its own Jacobian transpose). Measured
+#                  closest approach of the arm's centreline: eta 2e-3 -> 15.8 mm, 5e-3 -> 22.6 mm,
+#                  1e-2 -> 29.8 mm, 2e-2 -> 38.8 mm. 0.02 keeps the arm's SURFACE (radius D/2 = 25 mm)
+#                  clear of the point with a 14 mm margin, without making the motion stiffer than it is.
+extends: _base.yaml
+description: "Test 2: as test 1, plus the repulsive potential of eq 23 around an obstacle point on the free path"
+controller:
+  terms:
+    - {type: tentacle_gravity_compensation, name: gravity}
+    - {type: tentacle_shape_pd, name: shape, k1: 12.5, k2: 1.58, target: linear, value: 0.7853981633974483}
+    - {type: tentacle_repulsion, name: repulsion, point: [0.095, 0.785, 0.085], eta: 0.02, d0: 0.1,
+       points_per_segment: 8}
+figures:
+  - {type: tentacle_arm_3d, id: fig4, caption: "Fig. 4. Motion of the arm towards target position.", until: 1.0}
+  - {type: tentacle_phase, id: fig5, caption: "Fig. 5. Phase portrait of the evolution of the system"}
+  - type: tentacle_coordinates
+    id: fig6
+    caption: "Fig. 6. a. Evolution of the generalized coordinates; b. Evolution of their derivatives; c. Evolution of accelerations of the model"
+    until: 1.0
+expect:
+  - {metric: arm.obstacle_min_distance, op: gt, value: 0.025, figure: fig4,
+     claim: "Test 2: every point of the arm stays clear of the obstacle: min distance > D/2 = 25 mm (the link's radius)"}
+  - {metric: arm.final_max_joint_to_target, op: le, value: 1.0e-3, figure: fig4,
+     claim: "Test 2: the arm still ends near the target shape: every joint within 1 mm of Gamma_T"}
+  - {metric: arm.e_final_abs, op: le, value: 1.0e-3, figure: fig5,
+     claim: "Test 2: the whole-arm error still converges, |e(t_final)| <= 1e-3 rad m"}
+  - {metric: arm.e_dot_final_abs, op: le, value: 1.0e-3, figure: fig5,
+     claim: "Test 2: |e'(t_final)| <= 1e-3 rad m/s"}

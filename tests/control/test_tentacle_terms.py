@@ -1,0 +1,102 @@
+"""Tentacle control terms: shapes, signs, the target readings, gradients of the potentials."""
+
+import math
+
+import numpy as np
+
+from pfnav.control.base import World
+from pfnav.control.tentacle import (
+    TentacleGravityCompensationSpec,
+    TentacleRepulsionSpec,
+    TentacleShapePDSpec,
+    repulsive_force,
+)
+from pfnav.plants.tentacle_arm import TentacleArmSpec
+
+
+def _world(n=4, batch=2):
+    spec = TentacleArmSpec(segments=n)
+    return World(plant=spec.build([spec] * batch), goal=np.zeros((batch, 3)))
+
+
+def test_shape_pd_is_minus_the_gradient_of_the_discretised_eq_15_minus_damping():
+    world = _world(n=4)
+    arm = world.plant
+    spec = TentacleShapePDSpec()
+    term = spec.build([spec, spec], world)
+    target = spec.target_angles(arm)
+    np.testing.assert_allclose(target[:4], math.pi / 4 * arm.s_mid)  # eq 27 at the segment midpoints
+    np.testing.assert_allclose(target[4:], target[:4])
+    rng = np.random.default_rng(1)
+    state = rng.uniform(-1, 1, (2, 16))
+    force = term(0.0, state)
+    assert force.shape == (2, 8)
+
+    def potential(p):  # Pi_att = k1/2 int ((theta - theta_T)^2 + (q - q_T)^2) ds, midpoint rule
+        return 0.5 * 12.5 * arm.h * np.sum((p[:, :8] - target) ** 2, axis=1)
+
+    eps = 1e-6
+    gradient = np.stack([(potential(state + eps * np.eye(16)[j]) - potential(state - eps * np.eye(16)[j])) / (2 * eps)
+                         for j in range(8)], axis=1)
+    np.testing.assert_allclose(force, -gradient - 1.58 * arm.h * state[:, 8:], atol=1e-8)
+    at_target = np.concatenate([np.tile(target, (2, 1)), np.zeros((2, 8))], axis=1)
+    np.testing.assert_allclose(term(0.0, at_target), 0.0, atol=1e-15)
+
+
+def test_constant_target_reading_of_eq_28():
+    world = _world(n=8)
+    spec = TentacleShapePDSpec(target="constant")
+    np.testing.assert_allclose(spec.target_angles(world.plant), math.pi / 4)
+
+
+def test_gravity_compensation_cancels_gravity():
+    world = _world()
+    term = TentacleGravityCompensationSpec().build(None, world)
+    state = np.random.default_rng(2).uniform(-1, 1, (2, 16))
+    state[:, 8:] = 0.0
+    np.testing.assert_allclose(world.plant.accelerations(state, term(0.0, state)), 0.0, atol=1e-9)
+    assert np.all(term(0.0, np.zeros((2, 16)))[:, 4:] > 0)  # holding a horizontal arm up: positive q-torques
+
+
+def test_repulsive_force_is_minus_the_gradient_of_eq_23_and_vanishes_beyond_d0():
+    eta, d0, obstacle = 0.02, 0.1, np.array([0.1, 0.7, 0.1])
+    points = obstacle + np.array([[0.03, 0.0, 0.0], [0.0, -0.05, 0.02], [0.2, 0.0, 0.0]])
+
+    def potential(x):
+        d = np.linalg.norm(x - obstacle, axis=-1)
+        return np.where(d <= d0, 0.5 * eta * (1 / d - 1 / d0) ** 2, 0.0)
+
+    eps = 1e-7
+    gradient = np.stack([(potential(points + eps * e) - potential(points - eps * e)) / (2 * eps) for e in np.eye(3)],
+                        axis=1)
+    np.testing.assert_allclose(repulsive_force(points, obstacle, eta, d0), -gradient, rtol=1e-6, atol=1e-9)
+    np.testing.assert_array_equal(repulsive_force(points, obstacle, eta, d0)[2], 0.0)
+    # points away from the obstacle
+    assert np.all(np.sum(repulsive_force(points[:2], obstacle, eta, d0) * (points[:2] - obstacle), axis=1) > 0)
+
+
+def test_repulsion_acts_on_every_point_of_the_arm_through_its_jacobian():
+    """An obstacle near the arm's MIDDLE (not the tip) gives a generalized force; it is minus the gradient
+    of the integrated potential int Pi_rep ds (midpoint rule of the term's points)."""
+    world = _world(n=4, batch=1)
+    arm = world.plant
+    spec = TentacleRepulsionSpec(point=(0.03, 0.35, 0.0), eta=0.02, d0=0.1, points_per_segment=8)
+    term = spec.build(None, world)
+    state = np.zeros((1, 16))
+    force = term(0.0, state)
+    assert force.shape == (1, 8)
+    assert np.linalg.norm(force) > 0
+    # points of segments 2-3 (y in 0.26-0.44) lie within d0: segments 1-3 are pushed toward -x (theta < 0),
+    # away from x = 0.03; segment 4 (y >= 0.6) moves none of them
+    assert np.all(force[0, :3] < 0)
+    assert force[0, 3] == 0.0
+
+    def potential(p):
+        d = np.linalg.norm(arm.points(p, term.s) - np.array(spec.point), axis=-1)
+        return term.weight * np.sum(np.where(d <= spec.d0, 0.5 * spec.eta * (1 / d - 1 / spec.d0) ** 2, 0.0), axis=1)
+
+    eps = 1e-7
+    state = np.random.default_rng(4).uniform(-0.05, 0.05, (1, 16))
+    gradient = np.array([(potential(state + eps * e) - potential(state - eps * e))[0] / (2 * eps)
+                         for e in np.eye(16)[:8]])
+    np.testing.assert_allclose(term(0.0, state)[0], -gradient, rtol=1e-5, atol=1e-9)

@@ -1,0 +1,73 @@
+"""tentacle: every config's claims hold on freshly computed data, every figure is drawn, and the derived
+files (arm.csv, shapes.csv, accelerations.csv) agree with the logged states."""
+
+import numpy as np
+import pytest
+
+from pfnav.output import read_csv
+from pfnav.runner import run_config
+
+
+@pytest.fixture(scope="module")
+def outcomes(tmp_path_factory):
+    from pfnav.cli import _configs_for
+    from tests.conftest import CONFIGS
+
+    out = tmp_path_factory.mktemp("tentacle")
+    runs = [run_config(f, out=out, workers=1, progress=False) for f in _configs_for("tentacle", CONFIGS)]
+    return {o.name.split("/")[-1]: o for o in runs}
+
+
+def test_every_claim_passes(outcomes):
+    failed = [(name, c.claim, c.measured, c.expected) for name, o in outcomes.items() for c in o.failed_claims]
+    assert not failed
+    assert all(o.claims for o in outcomes.values()), "every tentacle config states claims"
+    assert {"test1", "test2", "test1_constant_target", "convergence"} <= set(outcomes)
+
+
+def test_every_figure_is_drawn(outcomes):
+    drawn = {p.name for o in outcomes.values() for p in o.figures}
+    assert {f"fig{k}.png" for k in range(1, 7)} <= drawn
+
+
+def test_whole_arm_error_is_eq_32_from_the_logged_states(outcomes):
+    run = outcomes["test1"].run_dir
+    series, arm = read_csv(run / "timeseries.csv"), read_csv(run / "arm.csv")
+    h = 0.2
+    s = (np.arange(4) + 0.5) * h
+    e = sum(h * (series[f"theta_{k + 1}"] - np.pi / 4 * s[k] + series[f"q_{k + 1}"] - np.pi / 4 * s[k])
+            for k in range(4))
+    np.testing.assert_allclose(arm["e"], e, atol=1e-12)
+    np.testing.assert_allclose(arm["e"][0], -2 * np.pi / 4 * 0.8**2 / 2, rtol=1e-12)  # -2 int (pi/4) s ds
+    e_dot = sum(h * (series[f"theta_dot_{k + 1}"] + series[f"q_dot_{k + 1}"]) for k in range(4))
+    np.testing.assert_allclose(arm["e_dot"], e_dot, atol=1e-12)
+
+
+def test_accelerations_agree_with_the_logged_velocities(outcomes):
+    run = outcomes["test2"].run_dir
+    series, acc = read_csv(run / "timeseries.csv"), read_csv(run / "accelerations.csv")
+    t = series["t"]
+    late = t > 0.05  # past the stiff start, where the 2 ms samples resolve the motion
+    for name in ("theta_dot_4", "q_dot_2"):
+        numeric = np.gradient(series[name], t)
+        exact = acc[name.replace("_dot_", "_ddot_")]
+        scale = np.max(np.abs(exact[late]))
+        assert np.max(np.abs(numeric[late][1:-1] - exact[late][1:-1])) < 0.05 * scale
+
+
+def test_shapes_start_on_the_y_axis_and_end_on_the_target(outcomes):
+    run = outcomes["test2"].run_dir
+    shapes, target = read_csv(run / "shapes.csv"), read_csv(run / "target_shape.csv")
+    first = shapes["t"] == 0.0
+    np.testing.assert_allclose(shapes["y"][first], [0.0, 0.2, 0.4, 0.6, 0.8], atol=1e-15)
+    np.testing.assert_allclose(shapes["x"][first], 0.0, atol=1e-15)
+    last = shapes["t"] == shapes["t"].max()
+    np.testing.assert_allclose(np.c_[shapes["x"][last], shapes["y"][last], shapes["z"][last]],
+                               np.c_[target["x"], target["y"], target["z"]], atol=1e-6)
+
+
+def test_the_repulsion_changes_the_motion(outcomes):
+    """Test 2's arm passes the obstacle point farther than test 1's free arm and ends on the same shape."""
+    free, avoided = outcomes["test1"].metrics["arm"], outcomes["test2"].metrics["arm"]
+    assert avoided["obstacle_min_distance"] > 4 * free["obstacle_min_distance"]
+    assert free["target_shape_obstacle_distance"] > 0.1  # the target lies beyond d0: p_T is the equilibrium
