@@ -1,0 +1,89 @@
+"""Simulate a harmonic_smc run, then log what the law computed at every logged sample (harmonic_smc Figs 5-8).
+
+Writes ``timeseries.csv`` (the plain simulation) and ``reference.csv``: t, zeta, the three speed profiles of
+eq 8 and vd, phi_d, phi_d', phi_e, s_t, s_r, the commanded torques, and per obstacle j the centre distance
+delta1 (``r_<j>``), V_r, V_theta, beta, the security radius R~ (``radius_<j>``), d_j = delta1 - R~, the
+blending weight mu_j and the distance from the robot point to the obstacle's boundary (``clearance_<j>``).
+Every value is the term's own ``evaluate`` at the logged (t, state), so the figures read exactly what the
+controller used.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat
+
+from pfnav.analysis.base import AnalysisSpec
+from pfnav.registry import register
+
+
+def sliding_metrics(t, s_t, s_r, settle_time: float, eps_t: float, eps_r: float) -> dict:
+    """How close to zero the sliding variables stay after ``settle_time`` (the reaching phase)."""
+    after = t >= settle_time
+    st, sr = np.abs(s_t[after]), np.abs(s_r[after])
+    return {"settle_time": settle_time, "eps_t": eps_t, "eps_r": eps_r,
+            "s_t_max_abs": float(st.max()), "s_t_fraction_within": float(np.mean(st <= eps_t)),
+            "s_r_max_abs": float(sr.max()), "s_r_median_abs": float(np.median(sr)),
+            "s_r_fraction_within": float(np.mean(sr <= eps_r))}
+
+
+def safe_zone_metrics(t, zeta, vd, a0: float, v0: float) -> dict:
+    """Eq 27 from the logged reference: after the ramp (t >= v0/a0), vd < v0 exactly where zeta < v0^2/(2 a0).
+
+    ``zeta_max_below_cruise``: the largest zeta with vd < v0 (the edge of the safe zone seen from inside);
+    ``zeta_min_at_cruise``: the smallest zeta with vd = v0 (seen from outside)."""
+    after = t >= v0 / a0
+    below = after & (vd < v0 - 1e-9)
+    cruise = after & ~below
+    return {"radius_eq27": v0**2 / (2 * a0),
+            "zeta_max_below_cruise": float(zeta[below].max()) if below.any() else None,
+            "zeta_min_at_cruise": float(zeta[cruise].min()) if cruise.any() else None}
+
+
+@register("analysis", "smc_reference")
+class SMCReferenceSpec(AnalysisSpec):
+    """Simulate, then log the harmonic_smc reference, sliding variables and radii per sample (Figs 5-8)."""
+
+    type: Literal["smc_reference"] = "smc_reference"
+    term: str = Field("smc", description="name of the harmonic_smc term")
+    settle_time: NonNegativeFloat = Field(1.0, description="end of the reaching phase for the sliding metrics [s]")
+    eps_t: PositiveFloat = Field(0.05, description="|s_t| band [m/s]")
+    eps_r: PositiveFloat = Field(0.05, description="|s_r| band [rad/s]")
+
+    def execute(self, spec, run_dir: Path) -> dict:
+        from pfnav.analysis.metrics import point_metrics
+        from pfnav.output import write_csv
+        from pfnav.sim.simulate import simulate
+        from pfnav.sim.system import build_system
+
+        system = build_system([spec])
+        result = simulate(system, spec.sim)
+        write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
+        metrics = point_metrics(result, 0)
+        if self.term not in system.term_names:
+            raise ValueError(f"smc_reference: no term named {self.term!r}; terms are {system.term_names}")
+        term = system.terms[system.term_names.index(self.term)]
+        rows = result.rows(0)
+        t, states = result.t[rows], result.states[rows, 0]
+        logged = [term.evaluate(tk, states[k:k + 1]) for k, tk in enumerate(t)]
+        table = {key: np.array([row[key][0] for row in logged]) for key in logged[0]}
+        for name, distance in result.obstacle_distances.items():
+            table[f"clearance_{name}"] = distance[rows, 0]
+        columns = ["t", *table]
+        write_csv(run_dir / "reference.csv", columns, np.column_stack([t, *table.values()]))
+        s = term.spec
+        metrics["sliding"] = sliding_metrics(t, table["s_t"], table["s_r"], self.settle_time, self.eps_t, self.eps_r)
+        metrics["safe_zone"] = safe_zone_metrics(t, table["zeta"], table["vd"], s.a0, s.v0)
+        metrics["security_radius_min"] = {n: float(table[f"radius_{n}"].min()) for n in term.obstacle_names}
+        metrics["security_radius_max"] = {n: float(table[f"radius_{n}"].max()) for n in term.obstacle_names}
+        metrics["centre_min_distance"] = {n: float(table[f"r_{n}"].min()) for n in term.obstacle_names}
+        goal = system.goal[0]
+        metrics["obstacle_goal_min_distance"] = {
+            n: float(min(np.linalg.norm(term.obstacle_states(tk)[0][j] - goal) for tk in t))
+            for j, n in enumerate(term.obstacle_names)}
+        metrics["final_speed"] = float(abs(states[-1, system.plant.state_names.index("vC")]))
+        metrics["final_vd"] = float(table["vd"][-1])
+        return metrics

@@ -1,0 +1,158 @@
+"""Sliding-mode gradient tracking of the time-varying harmonic dipole field (harmonic_smc, Ferrara & Rubagotti).
+
+Reference (eqs 7-8, :mod:`pfnav.control.gradient_reference`) from the field E of each obstacle
+(eq 18 with the collision-cone radius of eqs 14-17, 19-20, :mod:`pfnav.fields.harmonic_dipole`), blended over
+the obstacles by the algorithm of section VI (:mod:`pfnav.fields.obstacle_blend`). Then
+    s_t = vC - vd                       (eq 10)
+    s_r = c phi_e + phi_e',  phi_e = phi - phi_d, wrapped to [-pi, pi)   (eq 11)
+    tau_t = -tau_t~ sign(s_t),  tau_r = -tau_r~ sign(s_r)              (eqs 12-13)
+phi_e' = omega - phi_d', with phi_d' the rate of phi_d along the motion: a central difference over +-fd_step
+in time, moving the robot along its velocity and the obstacles along their motion laws, with the robot's
+velocity in the collision cone held fixed (its rate would need the control itself). Where R~ switches (V_r
+changes sign, R~ saturates at Rbar) phi_d jumps and s_r spikes, as the paper says of sr.
+
+The controller knows only the obstacles' centres (the shape's reference point: a circle's or rectangle's
+centre, a polygon's vertex mean) and their velocities, as in the paper (x_O, y_O, v_Ox, v_Oy of Fig 3).
+``boundary_layer`` > 0 replaces sign(s) by clip(s / boundary_layer, -1, 1); the paper's law (0) is default.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
+
+from pfnav.control.base import Term, TermSpec
+from pfnav.control.gradient_reference import desired_heading, desired_speed, speed_profiles, wrap_angle
+from pfnav.fields.harmonic_dipole import time_varying_field
+from pfnav.fields.obstacle_blend import blend
+from pfnav.registry import register
+
+
+def shape_centre(shape) -> np.ndarray:
+    """The obstacle centre the dipole is placed at (t = 0)."""
+    if hasattr(shape, "center"):
+        return np.asarray(shape.center, dtype=float)
+    if hasattr(shape, "vertices"):
+        return np.mean(np.asarray(shape.vertices, dtype=float), axis=0)
+    raise ValueError(f"harmonic_smc: no centre for a {type(shape).__name__}")
+
+
+@register("term", "harmonic_smc")
+class HarmonicSMCSpec(TermSpec):
+    """Sliding-mode tracking (eqs 10-13) of a collision-cone harmonic dipole field (eqs 7-8, 14-20, sec VI)."""
+
+    type: Literal["harmonic_smc"] = "harmonic_smc"
+    a0: PositiveFloat = Field(0.2, description="maximum acceleration of vd [m/s^2] (eq 8)")
+    v0: PositiveFloat = Field(1.0, description="cruise speed [m/s] (eq 8)")
+    c: PositiveFloat = Field(1.0, description="s_r = c phi_e + phi_e' (eq 11) [1/s]")
+    tau_t: PositiveFloat = Field(2.5, description="tau_t~ [N] (eq 12)")
+    tau_r: PositiveFloat = Field(10.0, description="tau_r~ [N m] (eq 13)")
+    R: PositiveFloat = Field(1.0, description="security radius R [m] (eqs 18-20)")
+    R_max: PositiveFloat = Field(20.0, description="maximum security radius Rbar [m] (eq 19)")
+    h: PositiveFloat = Field(2.0, description="collision-cone gain h (eq 19)")
+    delta_d: NonNegativeFloat = Field(1.0, description="tolerance Delta_d-bar [m] of the blending (sec VI)")
+    collision_cone: bool = Field(True, description="False: R~ = R always (the static dipole of section III)")
+    radius_gradient: bool = Field(True, description="include E2 (eq 26), the gradient through R~(r)")
+    obstacles: list[str] | None = Field(None, description="obstacles in the field (default: all)")
+    boundary_layer: NonNegativeFloat = Field(0.0, description="0: sign(s) (paper); > 0: saturation width")
+    fd_step: PositiveFloat = Field(1e-4, description="time step [s] of the central difference for phi_d'")
+
+    @model_validator(mode="after")
+    def _radii(self):
+        if self.R_max <= self.R:
+            raise ValueError(f"harmonic_smc: R_max (Rbar = {self.R_max}) must exceed R ({self.R})")
+        return self
+
+    @classmethod
+    def example_plant(cls):
+        from pfnav.plants.unicycle_dynamic import UnicycleDynamicSpec
+
+        return UnicycleDynamicSpec()
+
+    def build(self, batch=None, world=None) -> HarmonicSMC:
+        return HarmonicSMC(self, world)
+
+
+class HarmonicSMC(Term):
+    def __init__(self, spec: HarmonicSMCSpec, world):
+        self.spec = spec
+        self.name = spec.label
+        self.plant = world.plant
+        missing = [n for n in ("x", "y", "phi", "vC", "omega") if n not in self.plant.state_names]
+        if missing:
+            raise ValueError(f"harmonic_smc needs a unicycle plant with states x, y, phi, vC, omega; no {missing}")
+        self.index = {n: self.plant.state_names.index(n) for n in ("phi", "vC", "omega")}
+        self.goal = np.asarray(world.goal, dtype=float)
+        chosen = spec.obstacles
+        self.obstacles = [o for o in world.obstacles if chosen is None or o.name in chosen]
+        unknown = sorted(set(chosen or []) - {o.name for o in world.obstacles})
+        if unknown:
+            raise ValueError(f"harmonic_smc: unknown obstacles {unknown}; the world has "
+                             f"{[o.name for o in world.obstacles]}")
+        self.centres = [shape_centre(o.shape) for o in self.obstacles]
+        self.obstacle_names = [o.name for o in self.obstacles]
+
+    def obstacle_states(self, t: float) -> tuple[np.ndarray, np.ndarray]:
+        """Centres and velocities of the field's obstacles at t: ``(n, 2)`` each."""
+        centres = np.array([c + o.motion.offset(t) for c, o in zip(self.centres, self.obstacles, strict=True)])
+        velocities = np.array([o.motion.velocity(t) for o in self.obstacles])
+        return centres.reshape(-1, 2), velocities.reshape(-1, 2)
+
+    def field(self, times, position, robot_velocity):
+        """Blended E ``(K, B, 2)`` at K times ``times`` for positions ``(K, B, 2)``, and diagnostics (K, B, n)."""
+        s = self.spec
+        if not self.obstacles:
+            to_goal = position - self.goal
+            return -to_goal / np.sum(to_goal**2, axis=-1, keepdims=True), {}
+        states = [self.obstacle_states(t) for t in times]
+        centres = np.stack([c for c, _ in states])[:, None]  # (K, 1, n, 2)
+        velocities = np.stack([v for _, v in states])[:, None]
+        E, info = time_varying_field(position[:, :, None], robot_velocity[:, :, None], self.goal[None, :, None],
+                                     centres, velocities, s.R, s.R_max, s.h, s.radius_gradient, s.collision_cone)
+        chosen, mu = blend(E, info["d"], s.delta_d)
+        info["mu"] = mu
+        return chosen, info
+
+    def evaluate(self, t: float, state: np.ndarray) -> dict:
+        """Everything the law computes at (t, state): references, sliding variables, controls, field data."""
+        s = self.spec
+        eps = s.fd_step
+        position = self.plant.task_position(state)
+        velocity = self.plant.task_velocity(state)
+        times = (t, t - eps, t + eps)
+        stacked = np.stack([position, position - eps * velocity, position + eps * velocity])
+        E, info = self.field(times, stacked, np.broadcast_to(velocity, stacked.shape))
+        phi_d_all = desired_heading(E)
+        phi_d = phi_d_all[0]
+        phi_d_rate = wrap_angle(phi_d_all[2] - phi_d_all[1]) / (2 * eps)
+        phi = state[:, self.index["phi"]]
+        omega = state[:, self.index["omega"]]
+        v = state[:, self.index["vC"]]
+        zeta = np.linalg.norm(position - self.goal, axis=1)
+        vd = desired_speed(t, zeta, s.a0, s.v0)
+        phi_e = wrap_angle(phi - phi_d)
+        s_t = v - vd  # eq 10
+        s_r = s.c * phi_e + (omega - phi_d_rate)  # eq 11
+        tau_t = -s.tau_t * self._switch(s_t)  # eq 12
+        tau_r = -s.tau_r * self._switch(s_r)  # eq 13
+        ramp, cruise, approach = speed_profiles(t, zeta, s.a0, s.v0)
+        out = {"zeta": zeta, "v_ramp": ramp, "v_cruise": cruise, "v_approach": approach, "vd": vd,
+               "phi_d": phi_d, "phi_d_rate": phi_d_rate, "phi_e": phi_e, "s_t": s_t, "s_r": s_r,
+               "tau_t": tau_t, "tau_r": tau_r}
+        for key, values in info.items():
+            for j, name in enumerate(self.obstacle_names):
+                out[f"{key}_{name}"] = values[0, :, j]
+        return out
+
+    def _switch(self, s: np.ndarray) -> np.ndarray:
+        width = self.spec.boundary_layer
+        return np.sign(s) if width == 0 else np.clip(s / width, -1.0, 1.0)
+
+    def __call__(self, t: float, state: np.ndarray) -> np.ndarray:
+        out = self.evaluate(t, state)
+        control = np.zeros((state.shape[0], self.plant.n_controls))
+        control[:, self.plant.control_names.index("tau_t")] = out["tau_t"]
+        control[:, self.plant.control_names.index("tau_r")] = out["tau_r"]
+        return control

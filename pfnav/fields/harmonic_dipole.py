@@ -1,0 +1,91 @@
+"""The harmonic dipole potential of harmonic_smc and its collision-cone, time-varying version.
+
+All functions are batched over any leading dimensions (points ``(..., 2)``, scalars ``(...)``).
+
+Static dipole (section III-A): U = -rho0 ln(1/delta0) + rho1 ln(1/delta1) with rho0 = 1, rho1 = R/(R + D),
+delta0 = |p - goal|, delta1 = |p - obstacle centre|, D = |obstacle centre - goal|. So
+E = -grad U = -(p - goal)/delta0^2 + rho1 (p - o)/delta1^2 (eq 6).
+
+Time-varying dipole (eq 18): U = R~/(R~ + D) ln(R~/delta1) - ln(1/delta0), with the security radius R~ raised
+by the collision cone (eqs 14-17, 19-20):
+    V_r = (V_O - V_R) . e,  V_theta = (V_O - V_R) x e    (eq 14; e the unit vector robot -> obstacle)
+    beta = |V_theta| / sqrt(V_theta^2 + V_r^2)           (eq 19)
+    R~ = min(Rbar, R + h / (r beta)) if V_r < 0, else R   (eqs 19-20; r = delta1).
+Where R~ = R + h/(r beta) (not saturated) it depends on r, and -grad U gains the radial term of the proof of
+Theorem 1 (eq 26, printed garbled; this is the derivative of eq 18 through R~(r), beta held fixed):
+    E2(r) = h (D ln(R~/r) + R~ + D) / (r^2 beta (R~ + D)^2)    along (p - o)/r.
+``radius_gradient=False`` drops E2 (the plain dipole with the current R~).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _dot(a, b):
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]
+
+
+def collision_cone(position, robot_velocity, centre, obstacle_velocity):
+    """``(r, V_r, V_theta)`` of eq 14: distance robot-obstacle centre, radial and tangential relative speed.
+
+    V_r < 0: the two approach each other. Eq 16 (with constant velocities a collision is coming iff
+    V_theta^2 <= R^2 V_r^2 / (r^2 - R^2)) is :func:`in_collision_cone`."""
+    rel = np.asarray(centre) - position
+    r = np.sqrt(_dot(rel, rel))
+    e = rel / np.maximum(r, 1e-300)[..., None]
+    w = np.asarray(obstacle_velocity) - robot_velocity
+    return r, _dot(w, e), e[..., 0] * w[..., 1] - e[..., 1] * w[..., 0]
+
+
+def in_collision_cone(r, v_r, v_theta, R):
+    """Eq 16 with V_r < 0 (eq 15): the relative velocity points into the collision cone of radius R."""
+    return (v_r < 0) & (v_theta**2 * (r**2 - R**2) <= R**2 * v_r**2)
+
+
+def security_radius(r, v_r, v_theta, R, R_max, h):
+    """``(R~, beta, grown)``: eqs 19-20; ``grown`` marks where R~ = R + h/(r beta) < Rbar (E2 applies).
+
+    beta = 0 (heading straight at each other) makes h/(r beta) infinite, so R~ = Rbar."""
+    speed = np.hypot(v_theta, v_r)
+    beta = np.divide(np.abs(v_theta), speed, out=np.ones_like(speed), where=speed > 0)
+    with np.errstate(divide="ignore"):
+        raised = R + h / (r * beta)
+    approaching = v_r < 0
+    radius = np.where(approaching, np.minimum(R_max, raised), R)
+    return radius, beta, approaching & (raised < R_max)
+
+
+def dipole_field(position, goal, centre, radius, D):
+    """E = -grad U of the dipole with rho0 = 1, rho1 = radius/(radius + D) (eqs 6, 18 at fixed R~)."""
+    to_goal = position - goal
+    to_obstacle = position - centre
+    rho1 = radius / (radius + D)
+    return (-to_goal / _dot(to_goal, to_goal)[..., None]
+            + (rho1 / _dot(to_obstacle, to_obstacle))[..., None] * to_obstacle)
+
+
+def radius_gradient_term(r, radius, D, beta, h):
+    """E2(r) of eq 26: the radial part of -grad U from R~ = R + h/(r beta) depending on r (> 0 for r < R~)."""
+    return h * (D * np.log(radius / r) + radius + D) / (r**2 * beta * (radius + D) ** 2)
+
+
+def time_varying_field(position, robot_velocity, goal, centre, obstacle_velocity, R, R_max, h,
+                       radius_gradient=True, collision_cone_on=True):
+    """E (eq 18 with eqs 19-20) of one obstacle and its diagnostics.
+
+    Returns ``E (..., 2)`` and a dict of ``(...)`` arrays: r (= delta1), V_r, V_theta, beta, radius (R~),
+    d = r - R~ (the distance used by the multi-obstacle algorithm)."""
+    r, v_r, v_theta = collision_cone(position, robot_velocity, centre, obstacle_velocity)
+    if collision_cone_on:
+        radius, beta, grown = security_radius(r, v_r, v_theta, R, R_max, h)
+    else:
+        radius, beta, grown = np.full_like(r, R), np.ones_like(r), np.zeros(r.shape, dtype=bool)
+    diff = np.asarray(centre) - goal
+    D = np.sqrt(_dot(diff, diff)) * np.ones_like(r)
+    E = dipole_field(position, goal, centre, radius, D)
+    if radius_gradient and np.any(grown):
+        with np.errstate(all="ignore"):
+            e2 = np.where(grown, radius_gradient_term(r, radius, D, beta, h), 0.0)
+        E = E + (e2 / np.maximum(r, 1e-300))[..., None] * (position - centre)
+    return E, {"r": r, "V_r": v_r, "V_theta": v_theta, "beta": beta, "radius": radius, "d": r - radius}

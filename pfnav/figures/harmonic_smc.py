@@ -1,0 +1,155 @@
+"""harmonic_smc figures: the trajectory with robot and obstacles at instants t0..t7 (Fig 4), and panels of
+logged reference quantities vs time (Figs 5-8) read from the run's ``reference.csv``.
+
+Obstacle outlines at an instant come from the config's shape and motion law (geometry, like the workspace
+figures); the robot's pose and every plotted curve come from the run's files.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+from pfnav.figures.base import FigureContext, FigureSpec, new_figure
+from pfnav.registry import lookup, register
+
+
+def _obstacles(config: dict):
+    out = []
+    for i, o in enumerate(config.get("obstacles", [])):
+        shape = lookup("shape", o["shape"]["type"]).model_validate(o["shape"])
+        motion = lookup("motion", o.get("motion", {"type": "static"})["type"]).model_validate(
+            o.get("motion", {"type": "static"}))
+        out.append((o.get("name") or f"obstacle{i}", shape, motion))
+    return out
+
+
+def _outline(shape, offset) -> np.ndarray:
+    """Closed outline ``(k, 2)`` of a shape translated by ``offset``."""
+    if shape.type == "circle":
+        a = np.linspace(0, 2 * np.pi, 60)
+        return np.column_stack([shape.center[0] + shape.radius * np.cos(a),
+                                shape.center[1] + shape.radius * np.sin(a)]) + offset
+    if shape.type == "rectangle":
+        return np.array([[shape.xmin, shape.ymin], [shape.xmax, shape.ymin], [shape.xmax, shape.ymax],
+                         [shape.xmin, shape.ymax], [shape.xmin, shape.ymin]]) + offset
+    return np.vstack([shape.vertices, shape.vertices[:1]]) + offset
+
+
+def _triangle(x, y, phi, size) -> np.ndarray:
+    body = np.array([[1.0, 0.0], [-0.6, 0.5], [-0.6, -0.5], [1.0, 0.0]]) * size
+    c, s = np.cos(phi), np.sin(phi)
+    return body @ np.array([[c, s], [-s, c]]) + [x, y]
+
+
+@register("figure", "smc_trajectory")
+class SMCTrajectorySpec(FigureSpec):
+    """Robot path in the plane with the robot (triangle) and the obstacles at instants t0..t_{n-1} (Fig 4)."""
+
+    type: Literal["smc_trajectory"] = "smc_trajectory"
+    instants: list[float] | None = Field(None, description="times [s]; default: n evenly spaced over the run")
+    n_instants: int = 8
+    extent: tuple[float, float, float, float] = (-15.0, 10.0, -10.0, 10.0)
+    robot_size: float = 0.5
+    security_circles: bool = Field(True, description="dashed security circle R~ of each obstacle per instant")
+
+    def draw(self, ctx: FigureContext):
+        series = ctx.timeseries()
+        reference = ctx.table("reference.csv")
+        t = np.asarray(series["t"])
+        times = self.instants or list(np.linspace(t[0], t[-1], self.n_instants))
+        fig, ax = new_figure(figsize=(9.0, 7.2))
+        ax.plot(series["x"], series["y"], color="C0", lw=1.3, label="robot path")
+        goal = ctx.config.get("controller", {}).get("goal") or [0.0, 0.0]
+        ax.plot(*goal, "k*", ms=12, label="goal")
+        obstacles = _obstacles(ctx.config)
+        colours = ["tab:red", "tab:green", "tab:purple", "tab:brown"]
+        for j, (name, shape, motion) in enumerate(obstacles):
+            track = np.array([shape_ref(shape) + motion.offset(tk) for tk in t])
+            ax.plot(track[:, 0], track[:, 1], ":", color=colours[j % 4], lw=0.9, label=f"{name} centre path")
+        for k, tk in enumerate(times):
+            i = int(np.argmin(np.abs(t - tk)))
+            tri = _triangle(series["x"][i], series["y"][i], series["phi"][i], self.robot_size)
+            ax.fill(tri[:, 0], tri[:, 1], color="C0", alpha=0.85, zorder=4)
+            ax.annotate(f"$t_{k}$", (series["x"][i], series["y"][i]), xytext=(4, 6), textcoords="offset points",
+                        fontsize=8, color="C0")
+            row = reference[min(i, len(reference) - 1)]
+            for j, (name, shape, motion) in enumerate(obstacles):
+                offset = motion.offset(t[i])
+                poly = _outline(shape, offset)
+                ax.fill(poly[:, 0], poly[:, 1], color=colours[j % 4], alpha=0.35 + 0.5 * k / max(1, len(times) - 1),
+                        zorder=3)
+                centre = shape_ref(shape) + offset
+                ax.annotate(f"$t_{k}$", centre, xytext=(4, -10), textcoords="offset points", fontsize=7,
+                            color=colours[j % 4])
+                key = f"radius_{name}"
+                if self.security_circles and key in row:
+                    a = np.linspace(0, 2 * np.pi, 80)
+                    radius = float(row[key])
+                    ax.plot(centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a), "--",
+                            color=colours[j % 4], lw=0.5, alpha=0.6)
+        for j, (name, shape, _) in enumerate(obstacles):
+            ax.fill([], [], color=colours[j % 4], alpha=0.6, label=f"{name} ({shape.type})")
+        ax.plot([], [], "--", color="0.4", lw=0.6, label=r"security circle $\tilde R$ at $t_k$")
+        ax.set(xlim=self.extent[:2], ylim=self.extent[2:], xlabel="x [m]", ylabel="y [m]", title="Robot trajectory")
+        ax.set_aspect("equal")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="lower right", fontsize=7)
+        return fig
+
+
+def shape_ref(shape) -> np.ndarray:
+    from pfnav.control.harmonic_smc import shape_centre
+
+    return shape_centre(shape)
+
+
+class Curve(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    column: str
+    label: str | None = None
+    style: str = "-"
+    width: float = 1.3
+
+
+class Panel(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    curves: list[Curve]
+    title: str = ""
+    ylabel: str = ""
+    hlines: dict[str, float] = Field(default_factory=dict, description="label -> level (dotted guide lines)")
+    ylim: tuple[float, float] | None = None
+
+
+@register("figure", "table_panels")
+class TablePanelsSpec(FigureSpec):
+    """Stacked panels of columns of a run's CSV table vs time (harmonic_smc Figs 5-8 from reference.csv)."""
+
+    type: Literal["table_panels"] = "table_panels"
+    file: str = "reference.csv"
+    panels: list[Panel] = Field(default_factory=lambda: [Panel(curves=[Curve(column="vd")])])
+    height: float = 3.0
+
+    def draw(self, ctx: FigureContext):
+        rows = ctx.table(self.file)
+        data = {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+        fig, axes = new_figure(len(self.panels), 1, figsize=(8.0, self.height * len(self.panels)), squeeze=False)
+        for ax, panel in zip(axes[:, 0], self.panels, strict=True):
+            for curve in panel.curves:
+                if curve.column not in data:
+                    raise ValueError(f"table_panels: no column {curve.column!r} in {self.file}")
+                ax.plot(data["t"], data[curve.column], curve.style, lw=curve.width, label=curve.label or curve.column)
+            for label, level in panel.hlines.items():
+                ax.axhline(level, color="0.4", ls=":", lw=1.0)
+                ax.annotate(label, (data["t"][-1], level), fontsize=8, ha="right", va="bottom", color="0.3")
+            if panel.ylim:
+                ax.set_ylim(*panel.ylim)
+            ax.set(xlabel="t [s]", ylabel=panel.ylabel, title=panel.title)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8, loc="best")
+        fig.tight_layout()
+        return fig
