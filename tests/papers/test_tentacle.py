@@ -71,3 +71,21 @@ def test_the_repulsion_changes_the_motion(outcomes):
     free, avoided = outcomes["test1"].metrics["arm"], outcomes["test2"].metrics["arm"]
     assert avoided["obstacle_min_distance"] > 4 * free["obstacle_min_distance"]
     assert free["target_shape_obstacle_distance"] > 0.1  # the target lies beyond d0: p_T is the equilibrium
+
+
+def test_lsoda_agrees_with_fine_fixed_step_rk4():
+    """The configs' stiff integrator (LSODA) against RK4 at dt = 2e-4 (below its stability limit ~3e-4)."""
+    from pfnav.sim.simulate import simulate
+    from pfnav.sim.system import build_system
+    from pfnav.spec.load import load_spec
+    from tests.conftest import CONFIGS
+
+    path = CONFIGS / "tentacle" / "test1.yaml"
+    results = []
+    for extra in ([], ["sim.integrator=rk4", "sim.dt=2e-4"]):
+        spec = load_spec(path, ["sim.t_final=0.2", *extra])
+        results.append(simulate(build_system([spec]), spec.sim))
+    lsoda, rk4 = results
+    assert lsoda.task_position.shape == rk4.task_position.shape
+    np.testing.assert_allclose(lsoda.task_position, rk4.task_position, atol=1e-7)
+    np.testing.assert_allclose(lsoda.states, rk4.states, atol=1e-3)
