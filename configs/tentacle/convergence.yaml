@@ -17,3 +17,6 @@ expect:
      claim: "e(t) converges as N grows: each doubling of N at least halves its change"}
   - {metric: finest_tip_change, op: le, value: 1.0e-3,
      claim: "N = 16 -> 32 moves the tip by less than 1 mm over the whole motion"}
+figures:
+  - {type: tentacle_convergence, id: convergence,
+     caption: "Not in the paper: the discretised arm converges to the continuum as N grows (second order)"}

@@ -5,7 +5,7 @@ description: "Test 1: free workspace, from theta = q = 0 to theta_T = q_T = (pi/
 analysis:
   type: tentacle_motion
   shape_term: shape
-  # Test 2's obstacle point, only MEASURED here (no repulsion): the free motion passes 8.6 mm from it,
+  # Test 2's obstacle point, only MEASURED here (no repulsion): the free arm's tip passes 7.8 mm from it,
   # i.e. the arm's surface (radius D/2 = 25 mm) would hit it, so the repulsion of test 2 matters.
   obstacle_point: [0.095, 0.785, 0.085]
 figures:

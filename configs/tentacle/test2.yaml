@@ -5,16 +5,19 @@
 #   point (0.095, 0.785, 0.085) m  ON the free motion's path (test 1): the free tip passes (0.09, 0.785,
 #                  0.09) at t ~ 0.06 s; the point is shifted 5 mm off the plane x = z in which the free arm
 #                  moves (theta ~ q all along: max |theta_k - q_k| = 5e-4 rad), so that the arm is pushed
-#                  round it instead of head-on. The free arm passes 8.6 mm from it (claimed in test1).
+#                  round it instead of head-on. The free arm's tip passes 7.8 mm from it (claimed in test1).
 #                  The target shape is 0.203 m from it (> d0), so the repulsion vanishes at p_T, which
 #                  stays the closed loop's exact equilibrium.
 #   d0 = 0.1 m     the influence distance of eq 23 (the paper calls it "a minimum admissible distance"):
 #                  half a link; small against the 0.2 m between the point and the target shape.
 #   eta = 0.02     N m^2 per m of arm (the repulsion is a density along the arm, integrated with 8 midpoint
 #                  points per segment; each point's force goes through its own Jacobian transpose). Measured
-#                  closest approach of the arm's centreline: eta 2e-3 -> 15.8 mm, 5e-3 -> 22.6 mm,
-#                  1e-2 -> 29.8 mm, 2e-2 -> 38.8 mm. 0.02 keeps the arm's SURFACE (radius D/2 = 25 mm)
-#                  clear of the point with a 14 mm margin, without making the motion stiffer than it is.
+#                  closest approach of the arm's centreline (0.5 ms sampling): eta 2e-3 -> 15.5 mm,
+#                  5e-3 -> 22.6 mm, 1e-2 -> 29.6 mm, 2e-2 -> 37.9 mm, 5e-2 -> 50.1 mm; every one ends on the
+#                  target (joints within 4e-8 m). 0.02 keeps the arm's SURFACE (radius D/2 = 25 mm) clear
+#                  of the point with a 13 mm margin. The closest point of the arm is its tip (s = l, at
+#                  t = 0.054 s). The distance is measured at the 2 ms samples; 0.5 ms sampling changes it
+#                  by 0.02 mm.
 extends: _base.yaml
 description: "Test 2: as test 1, plus the repulsive potential of eq 23 around an obstacle point on the free path"
 controller:

@@ -27,14 +27,23 @@ from pfnav.output import write_csv
 from pfnav.registry import register
 
 
-def polyline_distance(joints: np.ndarray, point: np.ndarray) -> np.ndarray:
-    """Minimum distance from ``point`` (3,) to the polylines ``joints`` (T, N + 1, 3), per row (T,)."""
+def polyline_closest(joints: np.ndarray, point: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Minimum distance from ``point`` (3,) to the polylines ``joints`` (T, N + 1, 3) and the arc length
+    (in segment units: 0 = base, N = tip) of the closest point, per row (T,)."""
     start, end = joints[:, :-1], joints[:, 1:]
     direction = end - start
     length2 = np.maximum(np.sum(direction**2, axis=-1), 1e-300)
     fraction = np.clip(np.sum((point - start) * direction, axis=-1) / length2, 0.0, 1.0)
     closest = start + fraction[..., None] * direction
-    return np.min(np.linalg.norm(closest - point, axis=-1), axis=1)
+    distance = np.linalg.norm(closest - point, axis=-1)
+    segment = np.argmin(distance, axis=1)
+    rows = np.arange(len(joints))
+    return distance[rows, segment], segment + fraction[rows, segment]
+
+
+def polyline_distance(joints: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Minimum distance from ``point`` (3,) to the polylines ``joints`` (T, N + 1, 3), per row (T,)."""
+    return polyline_closest(joints, point)[0]
 
 
 def _term(spec, label: str, kind: str):
@@ -85,7 +94,11 @@ class TentacleMotionSpec(AnalysisSpec):
         e, e_dot = _whole_arm(plant, states, target)
         joints = plant.joints(states)  # (T, N + 1, 3)
         obstacle = self._obstacle(spec)
-        distance = polyline_distance(joints, obstacle) if obstacle is not None else np.full(len(t), np.nan)
+        if obstacle is not None:
+            distance, closest_s = polyline_closest(joints, obstacle)
+            closest_s = closest_s * plant.h
+        else:
+            distance = closest_s = np.full(len(t), np.nan)
         write_csv(run_dir / "arm.csv", ["t", "e", "e_dot", "obstacle_distance"],
                   np.column_stack([t, e, e_dot, distance]))
         n_joints = joints.shape[1]
@@ -116,6 +129,7 @@ class TentacleMotionSpec(AnalysisSpec):
         if obstacle is not None:
             k = int(np.argmin(distance))
             metrics["arm"].update(obstacle_min_distance=float(distance[k]), obstacle_min_distance_time=float(t[k]),
+                                  obstacle_min_distance_arc_length=float(closest_s[k]),
                                   obstacle_final_distance=float(distance[-1]),
                                   target_shape_obstacle_distance=float(polyline_distance(target_joints[None],
                                                                                          obstacle)[0]))

@@ -151,5 +151,29 @@ class TentacleCoordinatesSpec(FigureSpec):
         if self.acceleration_linthresh is not None:  # the start's spike (~1e4) and the slow tail (~1) both show
             axes[2].set_yscale("symlog", linthresh=self.acceleration_linthresh)
         axes[0].legend(ncol=2, fontsize=8)
+        n = len(names) // 2
+        gap = max(float(np.max(np.abs(series[f"theta_{k}"] - series[f"q_{k}"]))) for k in range(1, n + 1))
+        if gap < 0.01:  # say so, or the reader looks for the hidden dashed curves
+            axes[0].set_title(f"{panels[0][0]}  ($\\theta_k$ and $q_k$ coincide within {gap:.1g} rad)")
         fig.tight_layout()
+        return fig
+
+
+@register("figure", "tentacle_convergence")
+class TentacleConvergencePlotSpec(FigureSpec):
+    """Change of the tip path and of e(t) per doubling of N, log-log, with an N^-2 guide (tentacle_convergence)."""
+
+    type: Literal["tentacle_convergence"] = "tentacle_convergence"
+
+    def draw(self, ctx: FigureContext):
+        n_to, tip, e = _columns(ctx.table("convergence.csv"), "n_to", "max_tip_change", "max_e_change")
+        fig, ax = new_figure(figsize=(6.5, 4.5))
+        ax.loglog(n_to, tip, "o-", label="max over t of |tip(N) - tip(N/2)| [m]")
+        ax.loglog(n_to, e, "s-", label="max over t of |e(N) - e(N/2)| [rad m]")
+        ax.loglog(n_to, tip[0] * (n_to / n_to[0]) ** -2.0, "k:", label="$\\propto N^{-2}$")
+        ax.set(xlabel="N (segments)", ylabel="change per doubling of N")
+        ax.set_xticks(n_to, [f"{int(v)}" for v in n_to])
+        ax.set_xticks([], minor=True)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
         return fig

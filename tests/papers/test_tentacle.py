@@ -27,7 +27,7 @@ def test_every_claim_passes(outcomes):
 
 def test_every_figure_is_drawn(outcomes):
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {f"fig{k}.png" for k in range(1, 7)} <= drawn
+    assert {f"fig{k}.png" for k in range(1, 7)} | {"convergence.png"} <= drawn
 
 
 def test_whole_arm_error_is_eq_32_from_the_logged_states(outcomes):
