@@ -12,6 +12,7 @@ discretised Pi_att = k/2 int ((theta - theta_T)^2 + (q - q_T)^2) ds (eq 15). Thi
 - ``tentacle_repulsion``: eq 23 around the obstacle POINT (xR, yR, zR), as a density along the whole arm:
   Pi_rep = int_0^l 1/2 eta (1/d(s) - 1/d0)^2 ds (d(s) <= d0), integrated with ``points_per_segment``
   midpoints per segment; each point's force -grad Pi_rep is mapped through its own Jacobian transpose.
+  ``acts_on: tip`` (for comparison only) applies eq 23 at the tip alone, weighted by l.
 """
 
 from __future__ import annotations
@@ -113,6 +114,9 @@ class TentacleRepulsionSpec(TermSpec):
     eta: PositiveFloat = Field(1e-3, description="eta of eq 23 (per m of arm) [N m^2]")
     d0: PositiveFloat = Field(0.1, description="d0 of eq 23: the distance beyond which it vanishes [m]")
     points_per_segment: PositiveInt = Field(8, description="midpoint-rule points per segment")
+    acts_on: Literal["arm", "tip"] = Field(
+        "arm", description="arm: the density along the whole arm (the paper's d(p), eq 25, for every s); tip: "
+        "only at the tip, with weight l (the whole arm's weight at the tip), for comparison")
 
     @classmethod
     def example_plant(cls):
@@ -122,8 +126,11 @@ class TentacleRepulsionSpec(TermSpec):
         _require_arm(world.plant, self.type)
         plant = world.plant
         n = self.points_per_segment
-        s = (np.arange(plant.segments * n) + 0.5) * plant.h / n
-        return Repulsion(self.label, plant, np.asarray(self.point, float), self.eta, self.d0, s, plant.h / n)
+        if self.acts_on == "tip":
+            s, weight = np.array([plant.length]), plant.length
+        else:
+            s, weight = (np.arange(plant.segments * n) + 0.5) * plant.h / n, plant.h / n
+        return Repulsion(self.label, plant, np.asarray(self.point, float), self.eta, self.d0, s, weight)
 
 
 def repulsive_force(points: np.ndarray, obstacle: np.ndarray, eta: float, d0: float) -> np.ndarray:

@@ -100,3 +100,15 @@ def test_repulsion_acts_on_every_point_of_the_arm_through_its_jacobian():
     gradient = np.array([(potential(state + eps * e) - potential(state - eps * e))[0] / (2 * eps)
                          for e in np.eye(16)[:8]])
     np.testing.assert_allclose(term(0.0, state)[0], -gradient, rtol=1e-5, atol=1e-9)
+
+
+def test_tip_only_repulsion_ignores_an_obstacle_near_the_middle():
+    world = _world(n=4, batch=1)
+    state = np.zeros((1, 16))
+    near_middle = dict(point=(0.03, 0.35, 0.0), eta=0.02, d0=0.1)
+    assert np.linalg.norm(TentacleRepulsionSpec(**near_middle, acts_on="arm").build(None, world)(0.0, state)) > 0
+    np.testing.assert_array_equal(TentacleRepulsionSpec(**near_middle, acts_on="tip").build(None, world)(0.0, state),
+                                  0.0)
+    near_tip = dict(point=(0.03, 0.8, 0.0), eta=0.02, d0=0.1)
+    tip = TentacleRepulsionSpec(**near_tip, acts_on="tip").build(None, world)(0.0, state)
+    assert np.all(tip[0, :4] < 0)  # every theta_k moves the tip: all pushed toward -x
