@@ -20,11 +20,30 @@ from pfnav.analysis.base import AnalysisSpec
 from pfnav.registry import register
 
 
-def sliding_metrics(t, s_t, s_r, settle_time: float, eps_t: float, eps_r: float) -> dict:
-    """How close to zero the sliding variables stay after ``settle_time`` (the reaching phase)."""
+def longest_excursion(t, outside) -> float:
+    """The longest stretch of time [s] over which ``outside`` holds at consecutive samples."""
+    longest, start = 0.0, None
+    for k, flag in enumerate(outside):
+        if flag and start is None:
+            start = t[k]
+        if start is not None and (not flag or k == len(t) - 1):
+            longest = max(longest, (t[k] if flag else t[k - 1]) - start)
+            start = None
+    return float(longest)
+
+
+def sliding_metrics(t, s_t, s_r, settle_time: float, eps_t: float, eps_r: float, final_window: float,
+                    final_exclude: float = 0.0) -> dict:
+    """How close to zero the sliding variables stay after ``settle_time`` (the reaching phase), and in the
+    last ``final_window`` seconds of the run but the last ``final_exclude`` seconds (the arrival, where
+    phi_d is undefined at the goal and d/dt sqrt(2 a0 zeta) diverges)."""
     after = t >= settle_time
+    final = (t >= t[-1] - final_window) & (t < t[-1] - final_exclude)
     st, sr = np.abs(s_t[after]), np.abs(s_r[after])
-    return {"settle_time": settle_time, "eps_t": eps_t, "eps_r": eps_r,
+    return {"settle_time": settle_time, "eps_t": eps_t, "eps_r": eps_r, "final_window": final_window,
+            "final_exclude": final_exclude,
+            "s_t_max_abs_final": float(np.abs(s_t[final]).max()), "s_r_max_abs_final": float(np.abs(s_r[final]).max()),
+            "s_r_longest_excursion": longest_excursion(t[after], sr > eps_r),
             "s_t_max_abs": float(st.max()), "s_t_fraction_within": float(np.mean(st <= eps_t)),
             "s_r_max_abs": float(sr.max()), "s_r_median_abs": float(np.median(sr)),
             "s_r_fraction_within": float(np.mean(sr <= eps_r))}
@@ -52,6 +71,8 @@ class SMCReferenceSpec(AnalysisSpec):
     settle_time: NonNegativeFloat = Field(1.0, description="end of the reaching phase for the sliding metrics [s]")
     eps_t: PositiveFloat = Field(0.05, description="|s_t| band [m/s]")
     eps_r: PositiveFloat = Field(0.05, description="|s_r| band [rad/s]")
+    final_window: PositiveFloat = Field(5.0, description="the last seconds of the run for the *_final metrics")
+    final_exclude: NonNegativeFloat = Field(0.25, description="... but the last seconds (arrival at the goal)")
 
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics
@@ -75,7 +96,8 @@ class SMCReferenceSpec(AnalysisSpec):
         columns = ["t", *table]
         write_csv(run_dir / "reference.csv", columns, np.column_stack([t, *table.values()]))
         s = term.spec
-        metrics["sliding"] = sliding_metrics(t, table["s_t"], table["s_r"], self.settle_time, self.eps_t, self.eps_r)
+        metrics["sliding"] = sliding_metrics(t, table["s_t"], table["s_r"], self.settle_time, self.eps_t, self.eps_r,
+                                             self.final_window, self.final_exclude)
         metrics["safe_zone"] = safe_zone_metrics(t, table["zeta"], table["vd"], s.a0, s.v0)
         metrics["security_radius_min"] = {n: float(table[f"radius_{n}"].min()) for n in term.obstacle_names}
         metrics["security_radius_max"] = {n: float(table[f"radius_{n}"].max()) for n in term.obstacle_names}

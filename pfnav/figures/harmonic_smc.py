@@ -57,7 +57,7 @@ class SMCTrajectorySpec(FigureSpec):
 
     def draw(self, ctx: FigureContext):
         series = ctx.timeseries()
-        reference = ctx.table("reference.csv")
+        reference = ctx.table("reference.csv") if (ctx.run_dir / "reference.csv").exists() else []
         t = np.asarray(series["t"])
         times = self.instants or list(np.linspace(t[0], t[-1], self.n_instants))
         fig, ax = new_figure(figsize=(9.0, 7.2))
@@ -75,7 +75,7 @@ class SMCTrajectorySpec(FigureSpec):
             ax.fill(tri[:, 0], tri[:, 1], color="C0", alpha=0.85, zorder=4)
             ax.annotate(f"$t_{k}$", (series["x"][i], series["y"][i]), xytext=(4, 6), textcoords="offset points",
                         fontsize=8, color="C0")
-            row = reference[min(i, len(reference) - 1)]
+            row = reference[min(i, len(reference) - 1)] if reference else {}
             for j, (name, shape, motion) in enumerate(obstacles):
                 offset = motion.offset(t[i])
                 poly = _outline(shape, offset)
@@ -148,8 +148,20 @@ class TablePanelsSpec(FigureSpec):
                 ax.annotate(label, (data["t"][-1], level), fontsize=8, ha="right", va="bottom", color="0.3")
             if panel.ylim:
                 ax.set_ylim(*panel.ylim)
+                self._note_clipped(ax, data, panel)
             ax.set(xlabel="t [s]", ylabel=panel.ylabel, title=panel.title)
             ax.grid(alpha=0.3)
             ax.legend(fontsize=8, loc="best")
         fig.tight_layout()
         return fig
+
+    @staticmethod
+    def _note_clipped(ax, data, panel) -> None:
+        """Say how many samples lie beyond the y-limits (e.g. the s_r spikes where R~ switches)."""
+        low, high = panel.ylim
+        values = np.concatenate([data[c.column] for c in panel.curves])
+        outside = (values < low) | (values > high)
+        if outside.any():
+            text = f"{int(outside.sum())} samples beyond the axis (range {values.min():.3g} .. {values.max():.3g})"
+            ax.annotate(text,
+                        (0.01, 0.03), xycoords="axes fraction", fontsize=7, color="0.3")

@@ -1,0 +1,37 @@
+# Ablation (not in the paper): the collision cone switched off, R~ = R = 1 m always: the static dipole of
+# section III with the section VI switching, against the same moving obstacles. The term is otherwise the
+# scenario's (the paper test checks). Its claims record what it measured, whatever the outcome.
+extends: _scene.yaml
+description: "Static security radius R~ = R (no collision cone) in the moving-obstacle scene."
+controller:
+  goal: [0.0, 0.0]
+  goal_tolerance: 0.02
+  terms:
+    - type: harmonic_smc
+      name: smc
+      a0: 0.2
+      v0: 1.0
+      c: 1.0
+      tau_t: 2.5
+      tau_r: 10.0
+      R: 1.0
+      R_max: 20.0
+      h: 2.0
+      delta_d: 0.0
+      radius_gradient: true
+      boundary_layer: 0.0
+      collision_cone: false
+figures:
+  - type: smc_trajectory
+    id: static_radius
+    caption: "Not in the paper: the scenario with the collision cone off (R~ = R = 1 m): the static dipole of section III against the moving obstacles."
+    security_circles: false
+expect:
+  # Measured: reached in 17.7 s, 0.51 m from obstacle 1's boundary (the scenario: 32 s, 1.87 m).
+  - {metric: collided, op: eq, value: false, figure: static_radius,
+     claim: "with R~ = R the robot still misses the obstacles in this scene (measured 0.51 m from obstacle 1)"}
+  - metric: obstacle_min_distance.obstacle1
+    op: le
+    value_from: {run: harmonic_smc/scenario, factor: 0.5}
+    figure: static_radius
+    claim: "the collision cone keeps the robot at least twice as far from obstacle 1 as the static radius does (it reacts earlier)"

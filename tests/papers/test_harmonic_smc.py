@@ -1,0 +1,59 @@
+"""harmonic_smc: every config's claims hold on freshly computed data, figures are drawn, configs agree."""
+
+import numpy as np
+import pytest
+import yaml
+
+from pfnav.output import read_csv
+from pfnav.runner import run_config
+
+
+@pytest.fixture(scope="module")
+def outcomes(tmp_path_factory):
+    from pfnav.cli import _configs_for
+    from pfnav.figures.base import draw_figures
+    from tests.conftest import CONFIGS
+
+    out = tmp_path_factory.mktemp("hsmc")
+    runs = [run_config(f, out=out, workers=2, progress=False, draw=False)
+            for f in _configs_for("harmonic_smc", CONFIGS)]
+    from pfnav.runner import reevaluate_claims
+
+    for outcome in runs:  # static_radius compares with the scenario: re-check once all ran
+        reevaluate_claims(outcome, out)
+        outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
+    return {o.name.split("/")[-1]: o for o in runs}
+
+
+def test_every_claim_passes(outcomes):
+    failed = [(name, c.claim, c.measured, c.expected) for name, o in outcomes.items() for c in o.failed_claims]
+    assert not failed
+    assert all(o.claims for o in outcomes.values()), "every harmonic_smc config states claims"
+
+
+def test_every_figure_is_drawn(outcomes):
+    drawn = {p.name for o in outcomes.values() for p in o.figures}
+    assert {f"fig{k}.png" for k in range(4, 9)} <= drawn
+
+
+def test_reference_csv_is_what_the_law_computed(outcomes):
+    """vd = min of the three profiles (eq 8) and s_t = vC - vd (eq 10) at every logged sample."""
+    run = outcomes["scenario"].run_dir
+    ref, series = read_csv(run / "reference.csv"), read_csv(run / "timeseries.csv")
+    np.testing.assert_allclose(ref["t"], series["t"])
+    np.testing.assert_allclose(ref["vd"], np.minimum.reduce([ref["v_ramp"], ref["v_cruise"], ref["v_approach"]]))
+    np.testing.assert_allclose(ref["s_t"], series["vC"] - ref["vd"], atol=1e-12)
+    np.testing.assert_allclose(ref["zeta"], np.hypot(series["x"], series["y"]), atol=1e-12)
+    for name in ("obstacle1", "obstacle2"):
+        assert np.all((ref[f"radius_{name}"] >= 1.0) & (ref[f"radius_{name}"] <= 20.0))
+        np.testing.assert_allclose(ref[f"d_{name}"], ref[f"r_{name}"] - ref[f"radius_{name}"], atol=1e-12)
+
+
+def test_configs_share_the_scenario_term(configs):
+    """The comparison configs repeat the scene's term; only `obstacles` / `collision_cone` may differ."""
+    base = yaml.safe_load((configs / "harmonic_smc" / "_scene.yaml").read_text())["controller"]
+    for name, allowed in (("threat_no_field", {"obstacles"}), ("static_radius", {"collision_cone"})):
+        other = yaml.safe_load((configs / "harmonic_smc" / f"{name}.yaml").read_text())["controller"]
+        assert other["goal"] == base["goal"] and other["goal_tolerance"] == base["goal_tolerance"]
+        a, b = base["terms"][0], other["terms"][0]
+        assert {k: v for k, v in b.items() if k not in allowed} == a, name
