@@ -165,3 +165,41 @@ class TablePanelsSpec(FigureSpec):
             text = f"{int(outside.sum())} samples beyond the axis (range {values.min():.3g} .. {values.max():.3g})"
             ax.annotate(text,
                         (0.01, 0.03), xycoords="axes fraction", fontsize=7, color="0.3")
+
+
+@register("figure", "dipole_gradient_lines")
+class DipoleGradientLinesSpec(FigureSpec):
+    """Theorem 2: the gradient lines of each case from ``gradient_lines.csv``, with the security circle."""
+
+    type: Literal["dipole_gradient_lines"] = "dipole_gradient_lines"
+    columns: int = 3
+
+    def draw(self, ctx: FigureContext):
+        from pfnav.output import read_csv
+
+        lines = read_csv(ctx.run_path(None) / "gradient_lines.csv")
+        t1 = read_csv(ctx.run_path(None) / "theorem1.csv")
+        cases = ctx.config["analysis"]["cases"]
+        rows = int(np.ceil(len(cases) / self.columns))
+        fig, axes = new_figure(rows, self.columns, figsize=(4.2 * self.columns, 4.0 * rows), squeeze=False)
+        for index, (ax, case) in enumerate(zip(axes.ravel(), cases, strict=False)):
+            mine = lines["case"] == index
+            for k in np.unique(lines["line"][mine]):
+                sel = mine & (lines["line"] == k)
+                ax.plot(lines["x"][sel], lines["y"][sel], color="C0", lw=0.6)
+            inside = t1["case"] == index
+            ax.scatter(t1["r"][inside] * np.cos(t1["phi"][inside]), t1["r"][inside] * np.sin(t1["phi"][inside]),
+                       s=0.3, c=np.where(t1["E_r"][inside] > 0, 0.0, 1.0), cmap="coolwarm", vmin=0, vmax=1)
+            ax.plot(0, 0, "ko", ms=4)
+            ax.plot(case["D"], 0, "r*", ms=10)
+            beta = case.get("beta")
+            ax.set_title(f"{case['name']}: D = {case['D']:g}" + (f", beta = {beta:g}" if beta else ""), fontsize=9)
+            span = max(16.0, case["D"] + 2)
+            ax.set(xlim=(-span, span), ylim=(-span, span))
+            ax.set_aspect("equal")
+            ax.grid(alpha=0.3)
+        for ax in axes.ravel()[len(cases):]:
+            ax.axis("off")
+        fig.suptitle("Gradient lines of eq 18 (blue) end at the goal (star); points inside the security circle "
+                     "(blue: E_r > 0, red: E_r <= 0)", fontsize=9)
+        return fig

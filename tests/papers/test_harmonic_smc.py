@@ -33,7 +33,7 @@ def test_every_claim_passes(outcomes):
 
 def test_every_figure_is_drawn(outcomes):
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {f"fig{k}.png" for k in range(4, 9)} <= drawn
+    assert {f"fig{k}.png" for k in range(4, 9)} | {"theorems.png", "threat_no_field.png"} <= drawn
 
 
 def test_reference_csv_is_what_the_law_computed(outcomes):
