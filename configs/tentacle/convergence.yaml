@@ -15,6 +15,8 @@ expect:
      claim: "The tip trajectory converges as N grows: each doubling of N at least halves its change"}
   - {metric: e_change_ratio_max, op: le, value: 0.5,
      claim: "e(t) converges as N grows: each doubling of N at least halves its change"}
+  - {metric: observed_order_tip_min, op: ge, value: 1.8,
+     claim: "The discretisation is second order: log2 of the change ratio of the tip path >= 1.8 (2 expected)"}
   - {metric: finest_tip_change, op: le, value: 1.0e-3,
      claim: "N = 16 -> 32 moves the tip by less than 1 mm over the whole motion"}
 figures:

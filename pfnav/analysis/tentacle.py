@@ -46,6 +46,16 @@ def polyline_distance(joints: np.ndarray, point: np.ndarray) -> np.ndarray:
     return polyline_closest(joints, point)[0]
 
 
+def _build(build_system, specs):
+    """build_system, with a build error (e.g. a tentacle term on another plant) as one SpecError paragraph."""
+    from pfnav.spec.errors import SpecError
+
+    try:
+        return build_system(specs)
+    except ValueError as exc:
+        raise SpecError(specs[0].name, str(exc)) from None
+
+
 def _term(spec, label: str, kind: str):
     terms = {t.label: t for t in spec.controller.terms}
     term = terms.get(label)
@@ -83,7 +93,7 @@ class TentacleMotionSpec(AnalysisSpec):
         from pfnav.sim.simulate import simulate
         from pfnav.sim.system import build_system
 
-        system = build_system([spec])
+        system = _build(build_system, [spec])
         plant = system.plant
         result = simulate(system, spec.sim)
         write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
@@ -153,7 +163,7 @@ class TentacleConvergenceSpec(AnalysisSpec):
         runs = []
         for n in self.segments:
             point = spec.model_copy(update={"plant": spec.plant.model_copy(update={"segments": n})})
-            system = build_system([point])
+            system = _build(build_system, [point])
             result = simulate(system, spec.sim)
             if result.status[0] != "ok":
                 raise ValueError(f"tentacle_convergence: N = {n} failed: {result.errors[0]}")

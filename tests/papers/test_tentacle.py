@@ -89,3 +89,13 @@ def test_lsoda_agrees_with_fine_fixed_step_rk4():
     assert lsoda.task_position.shape == rk4.task_position.shape
     np.testing.assert_allclose(lsoda.task_position, rk4.task_position, atol=1e-7)
     np.testing.assert_allclose(lsoda.states, rk4.states, atol=1e-3)
+
+
+def test_a_tentacle_term_on_another_plant_is_one_spec_error(write_yaml, tmp_path):
+    from pfnav.spec.errors import SpecError
+
+    path = write_yaml("bad.yaml", "name: bad\nplant: {type: point_mass_2d}\n"
+                      "controller: {terms: [{type: tentacle_shape_pd, name: shape}]}\n"
+                      "analysis: {type: tentacle_motion}\n")
+    with pytest.raises(SpecError, match="acts on a tentacle_arm plant"):
+        run_config(path, out=tmp_path / "out", progress=False, draw=False)
