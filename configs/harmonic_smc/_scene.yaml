@@ -17,7 +17,8 @@ plant:
   # (lower bound J-); the controller knows neither (its gains are the paper's). Note: with m = 11 the
   # translational reaching condition is marginal: the torque bound gives |vC'| >= (tau_t~ - N_t+)/m+ =
   # 2/11 = 0.18 m/s^2 < a0 = 0.2 = |vd'| on the ramp and on the goal approach, so s_t lags there by a few
-  # cm/s (it sits at +0.04 m/s during the final approach); tau_t~ >= m+ a0 + N_t+ = 2.7 N would remove it.
+  # cm/s (measured: |s_t| <= 0.022 m/s after 1 s, largest on the ramp and the final approach);
+  # tau_t~ >= m+ a0 + N_t+ = 2.7 N would remove it.
   mass: 11.0
   inertia: 9.0
   # Disturbances N(t) = 0.5 sin(w t): w not given. w_t = 1 rad/s (period 6.3 s) and w_r = 2 rad/s (3.1 s):
@@ -45,11 +46,11 @@ controller:
       R_max: 20.0
       h: 2.0
       # Delta_d-bar: not given. 0 m = only the obstacle with the nearest security circle (eq 28). Chosen by
-      # a scan of Delta_d-bar in {0, 0.1, 0.25, 0.5, 1, 2} m over obstacle 2's heading in {10, ..., 30} deg
-      # (see heading_sweep.yaml for the sweep at this value): 0 was the only value with no collision at
-      # any heading (1 m collides at 17 deg, 2 m at 20 deg: blending two dipoles of comparable weight gives
-      # a field that leads between the two obstacles). The chattering that the paper fears from hard
-      # switching did not show up: the radii change slowly compared with the heading loop.
+      # an exploratory scan (an earlier obstacle-1 start and obstacle-2 headings 10-30 deg, most of which
+      # cross the safe zone): Delta_d-bar = 0 and 0.1 m had no collision at any of 7 headings, 1 m
+      # collided at 17 deg, 2 m at 20 deg (blending two dipoles of comparable weight can lead between the
+      # two obstacles). The chattering that the paper fears from hard switching did not show up: the
+      # radii change slowly compared with the heading loop.
       delta_d: 0.0
       # The paper's eq 26 (printed garbled) is the gradient of eq 18 through R~(r) = R + h/(r beta): kept
       # (radius_gradient: true), beta held fixed in the gradient as in the proof of Theorem 1.
@@ -80,8 +81,9 @@ obstacles:
 sim:
   t_final: 80.0
   # dt: the sign() law switches at most once per step; with RK4 at 5 ms the chattering of vC is
-  # ~ tau_t~/m dt = 1e-3 m/s and of s_r ~ tau_r~/J dt = 6e-3 rad/s (halving dt halves both and changes no
-  # claim; 5 ms keeps the whole paper check under a minute).
+  # ~ tau_t~/m dt = 1e-3 m/s and of s_r ~ tau_r~/J dt = 6e-3 rad/s. Checked at 2.5 ms: every claim holds,
+  # the scenario's clearances 1.654 / 0.516 m (5 ms: 1.654 / 0.542 m), arrival 34.9 s (35.4 s); 5 ms keeps
+  # the paper check near 30 s.
   dt: 0.005
   record_dt: 0.05
   stop_at_goal: true

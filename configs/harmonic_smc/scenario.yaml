@@ -6,7 +6,7 @@ analysis:
   type: smc_reference
   term: smc
   # Sliding variables "steered to zero": measured after a 1 s reaching phase. eps_t = 0.05 m/s: s_t
-  # may lag by up to ~0.04 m/s where the torque bound is marginal (m = 11, see _scene.yaml). s_r spikes
+  # may lag by a few cm/s where the torque bound is marginal (m = 11, see _scene.yaml). s_r spikes
   # where R~ switches (V_r changes sign, R~ saturates; the paper says so of sr): the claim is on the
   # fraction of time with |s_r| <= eps_r = 0.05 rad/s and on the median.
   settle_time: 1.0
@@ -79,7 +79,7 @@ expect:
   - {metric: reached, op: eq, value: true, figure: fig4,
      claim: "Fig 4: the robot correctly avoids the obstacles and reaches the goal point (within 2 cm)"}
   - {metric: final_time, op: le, value: 60.0, figure: fig4,
-     claim: "the robot reaches the goal in finite time (measured ~32 s; t_final is 80 s)"}
+     claim: "the robot reaches the goal in finite time (measured 35.4 s; t_final is 80 s)"}
   - {metric: final_speed, op: le, value: 0.1, figure: fig5,
      claim: "... and then it stops: |vC| < 0.1 m/s at the goal, where vd = sqrt(2 a0 zeta) -> 0"}
   - {metric: collided, op: eq, value: false, figure: fig6, claim: "the robot never enters an obstacle"}
@@ -116,7 +116,7 @@ expect:
   # s_r: NOT near zero all the time here. Each time the field switches (R~ jumps, the nearest obstacle
   # changes, the robot finds itself inside a grown security circle) phi_d jumps by up to pi and the
   # robot, turning at <= tau_r~/J ~ 1.1 rad/s^2 while moving at v0, needs seconds to regain s_r = 0
-  # (sliding.s_r_fraction_within ~ 0.4, s_r_longest_excursion ~ 10 s in metrics.json). What holds: s_r is
+  # (sliding.s_r_fraction_within = 0.71, s_r_longest_excursion = 4.3 s in metrics.json). What holds: s_r is
   # steered back to zero after the last switch and stays there to the goal.
   - {metric: sliding.s_r_max_abs_final, op: le, value: 0.05, figure: fig8,
      claim: "Fig 8: s_r is steered to zero: |s_r| <= 0.05 rad/s over the last 5 s before arrival"}

@@ -27,7 +27,7 @@ figures:
     caption: "Not in the paper: the scenario with the collision cone off (R~ = R = 1 m): the static dipole of section III against the moving obstacles."
     security_circles: false
 expect:
-  # Measured: reached in 17.7 s, 0.51 m from obstacle 1's boundary (the scenario: 32 s, 1.87 m).
+  # Measured: reached in 17.7 s, 0.51 m from obstacle 1's boundary (the scenario: 35.4 s, 1.65 m).
   - {metric: collided, op: eq, value: false, figure: static_radius,
      claim: "with R~ = R the robot still misses the obstacles in this scene (measured 0.51 m from obstacle 1)"}
   - metric: obstacle_min_distance.obstacle1

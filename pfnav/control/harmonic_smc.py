@@ -8,7 +8,8 @@ the obstacles by the algorithm of section VI (:mod:`pfnav.fields.obstacle_blend`
     tau_t = -tau_t~ sign(s_t),  tau_r = -tau_r~ sign(s_r)              (eqs 12-13)
 phi_e' = omega - phi_d', with phi_d' the rate of phi_d along the motion: a central difference over +-fd_step
 in time, moving the robot along its velocity and the obstacles along their motion laws, with the robot's
-velocity in the collision cone held fixed (its rate would need the control itself). Where R~ switches (V_r
+velocity in the collision cone held fixed (its rate would need the control itself) and the obstacles'
+velocities those at t. Where R~ switches (V_r
 changes sign, R~ saturates at Rbar) phi_d jumps and s_r spikes, as the paper says of sr.
 
 The controller knows only the obstacles' centres (the shape's reference point: a circle's or rectangle's
@@ -24,7 +25,7 @@ import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from pfnav.control.base import Term, TermSpec
-from pfnav.control.gradient_reference import desired_heading, desired_speed, speed_profiles, wrap_angle
+from pfnav.control.gradient_reference import desired_heading, speed_profiles, wrap_angle
 from pfnav.fields.harmonic_dipole import time_varying_field
 from pfnav.fields.obstacle_blend import blend
 from pfnav.registry import register
@@ -94,11 +95,14 @@ class HarmonicSMC(Term):
         self.centres = [shape_centre(o.shape) for o in self.obstacles]
         self.obstacle_names = [o.name for o in self.obstacles]
 
+    def obstacle_centres(self, t: float) -> np.ndarray:
+        """Centres of the field's obstacles at t, ``(n, 2)``."""
+        return np.array([c + o.motion.offset(t) for c, o in zip(self.centres, self.obstacles, strict=True)])
+
     def obstacle_states(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Centres and velocities of the field's obstacles at t: ``(n, 2)`` each."""
-        centres = np.array([c + o.motion.offset(t) for c, o in zip(self.centres, self.obstacles, strict=True)])
         velocities = np.array([o.motion.velocity(t) for o in self.obstacles])
-        return centres.reshape(-1, 2), velocities.reshape(-1, 2)
+        return self.obstacle_centres(t).reshape(-1, 2), velocities.reshape(-1, 2)
 
     def field(self, times, position, robot_velocity):
         """Blended E ``(K, B, 2)`` at K times ``times`` for positions ``(K, B, 2)``, and diagnostics (K, B, n)."""
@@ -106,9 +110,9 @@ class HarmonicSMC(Term):
         if not self.obstacles:
             to_goal = position - self.goal
             return -to_goal / np.sum(to_goal**2, axis=-1, keepdims=True), {}
-        states = [self.obstacle_states(t) for t in times]
-        centres = np.stack([c for c, _ in states])[:, None]  # (K, 1, n, 2)
-        velocities = np.stack([v for _, v in states])[:, None]
+        # Centres at every time; the obstacle velocity of the first time (the +-fd_step shifts are 1e-4 s).
+        centres = np.stack([self.obstacle_centres(t) for t in times])[:, None]  # (K, 1, n, 2)
+        velocities = np.array([o.motion.velocity(times[0]) for o in self.obstacles]).reshape(1, 1, -1, 2)
         E, info = time_varying_field(position[:, :, None], robot_velocity[:, :, None], self.goal[None, :, None],
                                      centres, velocities, s.R, s.R_max, s.h, s.radius_gradient, s.collision_cone)
         chosen, mu = blend(E, info["d"], s.delta_d)
@@ -131,13 +135,13 @@ class HarmonicSMC(Term):
         omega = state[:, self.index["omega"]]
         v = state[:, self.index["vC"]]
         zeta = np.linalg.norm(position - self.goal, axis=1)
-        vd = desired_speed(t, zeta, s.a0, s.v0)
+        ramp, cruise, approach = speed_profiles(t, zeta, s.a0, s.v0)
+        vd = np.minimum(np.minimum(ramp, cruise), approach)  # eq 8
         phi_e = wrap_angle(phi - phi_d)
         s_t = v - vd  # eq 10
         s_r = s.c * phi_e + (omega - phi_d_rate)  # eq 11
         tau_t = -s.tau_t * self._switch(s_t)  # eq 12
         tau_r = -s.tau_r * self._switch(s_r)  # eq 13
-        ramp, cruise, approach = speed_profiles(t, zeta, s.a0, s.v0)
         out = {"zeta": zeta, "v_ramp": ramp, "v_cruise": cruise, "v_approach": approach, "vd": vd,
                "phi_d": phi_d, "phi_d_rate": phi_d_rate, "phi_e": phi_e, "s_t": s_t, "s_r": s_r,
                "tau_t": tau_t, "tau_r": tau_r}
