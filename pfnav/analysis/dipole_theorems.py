@@ -51,8 +51,9 @@ def case_field(points: np.ndarray, case: TheoremCase, R: float, R_max: float, h:
 
 @register("analysis", "dipole_theorems")
 class DipoleTheoremsSpec(AnalysisSpec):
-    """Theorem 1 (flow away from the obstacle inside the security circle) and Theorem 2 (gradient lines end
-    at the goal) of harmonic_smc, checked numerically for the eq-18 dipole."""
+    """harmonic_smc Theorems 1-2 for the eq-18 dipole: outward flow inside R~, gradient lines end at the goal.
+
+    Theorem 1 on a polar grid (sign of the radial component); Theorem 2 by integrating gradient lines."""
 
     type: Literal["dipole_theorems"] = "dipole_theorems"
     R: PositiveFloat = 1.0
