@@ -1,5 +1,11 @@
 """harmonic_smc: every config's claims hold on freshly computed data, figures are drawn, configs agree."""
 
+import functools
+import json
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
 import numpy as np
 import pytest
 import yaml
@@ -8,20 +14,45 @@ from pfnav.output import read_csv
 from pfnav.runner import run_config
 
 
+@dataclass
+class Outcome:
+    """What a worker process sends back (run outcomes hold unpicklable spec models)."""
+
+    path: Path
+    name: str
+    run_dir: Path
+    claims: list
+    figures: list = field(default_factory=list)
+
+    @property
+    def failed_claims(self):
+        return [c for c in self.claims if not c.passed]
+
+
+def _run(path, out):
+    outcome = run_config(path, out=out, workers=1, progress=False, draw=False)
+    return Outcome(Path(path), outcome.name, outcome.run_dir, outcome.claims)
+
+
 @pytest.fixture(scope="module")
 def outcomes(tmp_path_factory):
+    from pfnav.analysis.claims import evaluate
     from pfnav.cli import _configs_for
     from pfnav.figures.base import draw_figures
+    from pfnav.spec.load import load_spec
     from tests.conftest import CONFIGS
 
     out = tmp_path_factory.mktemp("hsmc")
-    runs = [run_config(f, out=out, workers=2, progress=False, draw=False)
-            for f in _configs_for("harmonic_smc", CONFIGS)]
-    from pfnav.runner import reevaluate_claims
-
-    for outcome in runs:  # static_radius compares with the scenario: re-check once all ran
-        reevaluate_claims(outcome, out)
-        outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
+    files = _configs_for("harmonic_smc", CONFIGS)
+    # The configs are independent: two at a time (this machine has 2 cores), sweeps on one worker each.
+    with ProcessPoolExecutor(2) as pool:
+        runs = list(pool.map(functools.partial(_run, out=out), files))
+    for run in runs:  # after all runs: static_radius compares with the scenario (value_from)
+        spec = load_spec(run.path)
+        if any(c.value_from is not None for c in spec.expect):
+            metrics = json.loads((run.run_dir / "metrics.json").read_text())
+            run.claims = [evaluate(c, metrics, None, out) for c in spec.expect]
+        run.figures = draw_figures(spec, run.run_dir, out)
     return {o.name.split("/")[-1]: o for o in runs}
 
 
