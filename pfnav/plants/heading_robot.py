@@ -11,7 +11,8 @@ from typing import Literal
 
 import numpy as np
 
-from pfnav.plants.base import Plant, PlantSpec
+from pfnav.plants.base import PlantSpec
+from pfnav.plants.vehicle import PlanarVehicle
 from pfnav.registry import register
 
 
@@ -27,27 +28,13 @@ class HeadingRobotSpec(PlantSpec):
         return HeadingRobot()
 
 
-class HeadingRobot(Plant):
+class HeadingRobot(PlanarVehicle):
     state_names = ("x", "y", "phi", "v")
     control_names = ("phi_rate", "v_rate")
-    task_names = ("x", "y")
 
     def derivative(self, t, state, control):
         phi, v = state[:, 2], state[:, 3]
         return np.stack([v * np.cos(phi), v * np.sin(phi), control[:, 0], control[:, 1]], axis=1)
-
-    def heading(self, state: np.ndarray) -> np.ndarray:
-        return state[:, 2]
-
-    def speed(self, state: np.ndarray) -> np.ndarray:
-        return state[:, 3]
-
-    def task_position(self, state):
-        return state[:, 0:2]
-
-    def task_velocity(self, state):
-        phi, v = state[:, 2], state[:, 3]
-        return np.stack([v * np.cos(phi), v * np.sin(phi)], axis=1)
 
     def jacobian(self, state):
         """d(x', y') / d(phi, v): the velocity Jacobian (heading terms do not use ``to_generalized``)."""

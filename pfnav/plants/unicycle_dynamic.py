@@ -15,7 +15,8 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
-from pfnav.plants.base import Plant, PlantSpec
+from pfnav.plants.base import PlantSpec
+from pfnav.plants.vehicle import PlanarVehicle
 from pfnav.registry import register
 
 
@@ -41,10 +42,9 @@ class UnicycleDynamicSpec(PlantSpec):
         return UnicycleDynamic(**{name: self.stacked(batch, name) for name in self.batch_fields})
 
 
-class UnicycleDynamic(Plant):
+class UnicycleDynamic(PlanarVehicle):
     state_names = ("x", "y", "phi", "vC", "omega")
     control_names = ("tau_t", "tau_r")
-    task_names = ("x", "y")
 
     def __init__(self, mass, inertia, Nt_amplitude, Nt_frequency, Nt_phase, Nr_amplitude, Nr_frequency, Nr_phase):
         self.mass, self.inertia = np.asarray(mass, float), np.asarray(inertia, float)
@@ -63,21 +63,8 @@ class UnicycleDynamic(Plant):
                          (control[:, 0] - n_t) / self.mass,  # eq 2
                          (control[:, 1] - n_r) / self.inertia], axis=1)  # eq 3
 
-    def heading(self, state: np.ndarray) -> np.ndarray:
-        return state[:, 2]
-
-    def speed(self, state: np.ndarray) -> np.ndarray:
-        return state[:, 3]
-
     def turn_rate(self, state: np.ndarray) -> np.ndarray:
         return state[:, 4]
-
-    def task_position(self, state):
-        return state[:, 0:2]
-
-    def task_velocity(self, state):
-        phi, v = state[:, 2], state[:, 3]
-        return np.stack([v * np.cos(phi), v * np.sin(phi)], axis=1)
 
     def jacobian(self, state):
         """d(x', y') / d(vC, phi): the velocity Jacobian (the SMC acts on vC and phi directly, not via J^T)."""
