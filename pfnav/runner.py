@@ -76,15 +76,24 @@ def run_config(
     return outcome
 
 
-def reevaluate_claims(outcome: RunOutcome, out: str | Path) -> None:
-    """Re-check the claims that compare with another run (``value_from``), once every run of a batch of
-    configs is done, so that the order in which configs ran does not matter; rewrites claims.json."""
-    if not any(claim.value_from is not None for claim in outcome.spec.expect):
-        return
-    outcome.claims = [evaluate(c, outcome.metrics, outcome.points, Path(out)) for c in outcome.spec.expect]
+def recheck_cross_run_claims(spec, metrics: dict, points, run_dir: Path, out: str | Path) -> list | None:
+    """Re-check a run's claims when some compare with another run (``value_from``), once every run of a
+    batch of configs is done, so that the order in which configs ran does not matter; rewrites
+    claims.json. Returns the new claims, or None when the spec has no cross-run claim."""
+    if not any(claim.value_from is not None for claim in spec.expect):
+        return None
+    claims = [evaluate(c, metrics, points, Path(out)) for c in spec.expect]
     from pfnav.output import write_text_atomic
 
-    write_text_atomic(outcome.run_dir / "claims.json", json.dumps([c.as_dict() for c in outcome.claims], indent=2))
+    write_text_atomic(Path(run_dir) / "claims.json", json.dumps([c.as_dict() for c in claims], indent=2))
+    return claims
+
+
+def reevaluate_claims(outcome: RunOutcome, out: str | Path) -> None:
+    """:func:`recheck_cross_run_claims` for an in-memory outcome."""
+    claims = recheck_cross_run_claims(outcome.spec, outcome.metrics, outcome.points, outcome.run_dir, out)
+    if claims is not None:
+        outcome.claims = claims
 
 
 def _run_single(spec, run_dir: Path) -> dict:

@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from pfnav.output import read_csv
-from pfnav.runner import run_config
+from pfnav.runner import recheck_cross_run_claims, run_config
 
 
 @dataclass
@@ -36,7 +36,6 @@ def _run(path, out):
 
 @pytest.fixture(scope="module")
 def outcomes(tmp_path_factory):
-    from pfnav.analysis.claims import evaluate
     from pfnav.cli import _configs_for
     from pfnav.figures.base import draw_figures
     from pfnav.spec.load import load_spec
@@ -49,9 +48,8 @@ def outcomes(tmp_path_factory):
         runs = list(pool.map(functools.partial(_run, out=out), files))
     for run in runs:  # after all runs: static_radius compares with the scenario (value_from)
         spec = load_spec(run.path)
-        if any(c.value_from is not None for c in spec.expect):
-            metrics = json.loads((run.run_dir / "metrics.json").read_text())
-            run.claims = [evaluate(c, metrics, None, out) for c in spec.expect]
+        metrics = json.loads((run.run_dir / "metrics.json").read_text())
+        run.claims = recheck_cross_run_claims(spec, metrics, None, run.run_dir, out) or run.claims
         run.figures = draw_figures(spec, run.run_dir, out)
     return {o.name.split("/")[-1]: o for o in runs}
 
