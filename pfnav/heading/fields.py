@@ -73,6 +73,7 @@ class NLADParams:
     robot_radius: float  # m, R of eq 20
     sensor_angles: tuple[float, ...]  # rad, sensor directions relative to the heading
     periodic: str = "images"  # how eq 18 lives on the circle: "images" | "principal"
+    virtual_direction: str = "axis"  # psi_i: sensor axis (eq 18) | "bearing" (the cone ray that hit)
 
 
 def nlad_lambda(d, beta1: float, beta2: float):
@@ -126,11 +127,13 @@ def nlad_terms(phi, psi_t, psi_obs, d_obs, p: NLADParams) -> HeadingTerms:
     return HeadingTerms(target, obstacle, target + obstacle)
 
 
-def fig2_readings(d, p: NLADParams, obstacle_radius: float = 0.0, max_range: float = np.inf) -> np.ndarray:
+def fig2_readings(d, p: NLADParams, obstacle_radius: float = 0.0, max_range: float = np.inf,
+                  with_rays: bool = False):
     """Sensor readings (shape d.shape + (n,), metres, inf = nothing seen) in the Fig-2 scenario.
 
     Geometry in the module docstring: obstacle straight ahead at rim distance ``d``; disc of radius
-    ``obstacle_radius`` (0: thin pole) or ``inf`` (wall perpendicular to the heading).
+    ``obstacle_radius`` (0: thin pole) or ``inf`` (wall perpendicular to the heading). ``with_rays``: also
+    the direction (relative to the heading) of the cone ray that gave each reading (the "bearing").
     """
     d = np.asarray(d, dtype=float)[..., None]
     theta = wrap_angle(np.asarray(p.sensor_angles, dtype=float))
@@ -148,22 +151,42 @@ def fig2_readings(d, p: NLADParams, obstacle_radius: float = 0.0, max_range: flo
             hit = (disc >= 0.0) & (cos_b > 0.0)
             ray = np.where(hit, dist * cos_b - np.sqrt(np.maximum(disc, 0.0)), np.inf)
     reading = ray - R
-    return np.where(reading <= max_range, reading, np.inf)
+    reading = np.where(reading <= max_range, reading, np.inf)
+    return (reading, beta) if with_rays else reading
 
 
 def nlad_fig2_terms(phi, d, p: NLADParams, obstacle_radius: float = 0.0, heading: float = 0.0,
                     max_range: float = np.inf) -> HeadingTerms:
     """NLAD field in the Fig-2 scenario at obstacle distance ``d`` (m); target direction = ``heading``."""
     phi = np.asarray(phi, dtype=float)
-    d_i = fig2_readings(_align(d, phi.ndim), p, obstacle_radius, max_range)
-    psi_i = heading + np.asarray(p.sensor_angles, dtype=float)
+    d_i, ray = fig2_readings(_align(d, phi.ndim), p, obstacle_radius, max_range, with_rays=True)
+    psi_i = heading + (ray if p.virtual_direction == "bearing" else np.asarray(p.sensor_angles, dtype=float))
     return nlad_terms(phi, heading, psi_i, d_i, p)
 
 
 def nlad_fig2_field(p: NLADParams, obstacle_radius: float = 0.0, heading: float = 0.0,
                     max_range: float = np.inf) -> Callable[[np.ndarray, np.ndarray], np.ndarray]:
-    """``field(phi, d) -> total f`` for :func:`pfnav.analysis.fixed_points.fixed_points_on_grid`."""
-    return lambda phi, d: nlad_fig2_terms(phi, d, p, obstacle_radius, heading, max_range).total
+    """``field(phi, d) -> total f`` for :func:`pfnav.analysis.fixed_points.fixed_points_on_grid`.
+
+    Same values as :func:`nlad_fig2_terms`; a call at one distance (the finder's scalar refinement) reuses
+    the virtual obstacles of the previous call at that distance and keeps only the sensors that see it.
+    """
+    last: dict = {}
+
+    def field(phi, d):
+        d = np.asarray(d, dtype=float)
+        if d.size != 1:
+            return nlad_fig2_terms(phi, d, p, obstacle_radius, heading, max_range).total
+        key = float(d.ravel()[0])
+        if last.get("d") != key:
+            d_i, ray = fig2_readings(np.array([key]), p, obstacle_radius, max_range, with_rays=True)
+            seen = np.isfinite(d_i[0])
+            psi = heading + (ray[0] if p.virtual_direction == "bearing" else np.asarray(p.sensor_angles))
+            last.update(d=key, psi=psi[seen], d_i=d_i[0][seen])
+        phi = np.asarray(phi, dtype=float)
+        return nlad_terms(phi, heading, last["psi"], last["d_i"], p).total.reshape(np.broadcast(phi, d).shape)
+
+    return field
 
 
 # ------------------------------------------------------------------------------------------------ PFM
@@ -283,5 +306,5 @@ def check_relaxation_hierarchy(lambda_t: float, beta1: float, c1: float, c2: flo
     checks = [("lambda_t", lambda_t, "c1", c1, "the velocity must relax faster than the target term"),
               ("beta1", beta1, "c2", c2, "the velocity must relax faster than the obstacle repulsion"),
               ("lambda_t", lambda_t, "beta1", beta1, "obstacle avoidance must take precedence")]
-    return [f"eq 25 violated: {a} << {b} required ({b}/{a} = {vb / va:.3g} < {factor:g}); {why}"
+    return [f"eq 25 violated: {a} << {b} required ({b} = {vb:.3g} < {factor:g} x {a} = {factor * va:.3g}); {why}"
             for a, va, b, vb, why in checks if not vb >= factor * va]

@@ -17,6 +17,7 @@ from pfnav.heading.fields import (
     PFMFig2Params,
     check_relaxation_hierarchy,
     khatib_fig2_forces,
+    nlad_fig2_field,
     nlad_fig2_terms,
     pfm_fig2_terms,
 )
@@ -30,8 +31,10 @@ class _Strict(BaseModel):
 class NLADLawSpec(_Strict):
     """NLAD gains (eqs 19, 22) and the sensor ring (eq 20)."""
 
-    lambda_t: PositiveFloat = 1.0
-    beta1: PositiveFloat = float(np.exp(3.25))
+    # Any sign / zero accepted: a broken configuration (target term off or reversed, no repulsion) must run
+    # and fail its claims, not be rejected as bad input.
+    lambda_t: float = 1.0
+    beta1: NonNegativeFloat = float(np.exp(3.25))
     beta2: PositiveFloat = 0.2
     periodic: Literal["images", "principal"] = "images"
     sensors: SensorRingSpec = SensorRingSpec()
@@ -41,14 +44,16 @@ class NLADLawSpec(_Strict):
     def params(self) -> NLADParams:
         return self.sensors.nlad_params(self.beta1, self.beta2, self.lambda_t, self.periodic)
 
-    def pitchfork_formula(self) -> float:
-        """d* = beta2 ln(beta1 / lambda_t) (section 4.2.3, printed garbled)."""
+    def pitchfork_formula(self) -> float | None:
+        """d* = beta2 ln(beta1 / lambda_t) (section 4.2.3, printed garbled); None if beta1/lambda_t <= 0."""
+        if self.lambda_t == 0 or self.beta1 / self.lambda_t <= 0:
+            return None
         return float(self.beta2 * np.log(self.beta1 / self.lambda_t))
 
     def hierarchy_warnings(self, factor: float = 10.0) -> list[str]:
         """Eq 25; the velocity rates are checked only when c1, c2 are given."""
         inf = float("inf")
-        found = check_relaxation_hierarchy(self.lambda_t, self.beta1, self.c1 or inf, self.c2 or inf, factor)
+        found = check_relaxation_hierarchy(abs(self.lambda_t), self.beta1, self.c1 or inf, self.c2 or inf, factor)
         return found
 
 
@@ -82,6 +87,8 @@ class HeadingLawSpec(_Strict):
 
     def field(self):
         """``field(phi, d) -> total`` for :func:`pfnav.analysis.fixed_points.fixed_points_on_grid`."""
+        if self.law == "nlad":
+            return nlad_fig2_field(self.nlad.params(), self.obstacle_radius, max_range=self.nlad.sensors.max_range)
         return lambda phi, d: self.terms(phi, d).total
 
     def force_direction(self, d) -> np.ndarray:

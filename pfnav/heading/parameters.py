@@ -86,11 +86,18 @@ ROBOT_RADIUS = 0.2  # m
 D_PITCHFORK = 0.65  # m, paper (Fig 5)
 D_BACK = 0.20  # m, paper (Fig 5)
 BETA1 = LAMBDA_T * float(np.exp(D_PITCHFORK / BETA2))  # 25.79 /s
-DTHETA = float(np.deg2rad(88.75))  # rad (exact solution 88.7515 deg)
-SENSOR_ANGLES = (0.0, np.pi / 2, np.pi, -np.pi / 2)  # rad, relative to the heading
+# Default layout (not fitted to the back transition): 10 sensors 36 deg apart, cones 1.5 x the spacing.
+SENSOR_COUNT = 10
+DTHETA = float(np.deg2rad(54.0))  # rad
+SENSOR_ANGLES = tuple(float(a) for a in np.deg2rad(np.arange(SENSOR_COUNT) * 360.0 / SENSOR_COUNT))
+# Documented alternative (the earlier default): four wide cones, dtheta fitted to the 20 cm back transition.
+FOUR_CONES_DTHETA = float(np.deg2rad(88.75))  # rad (exact solution 88.7515 deg)
+FOUR_CONES_ANGLES = (0.0, np.pi / 2, np.pi, -np.pi / 2)
 
 PAPER_NLAD = NLADParams(beta1=BETA1, beta2=BETA2, lambda_t=LAMBDA_T, dtheta=DTHETA,
                         robot_radius=ROBOT_RADIUS, sensor_angles=SENSOR_ANGLES)
+FOUR_CONES_NLAD = NLADParams(beta1=BETA1, beta2=BETA2, lambda_t=LAMBDA_T, dtheta=FOUR_CONES_DTHETA,
+                             robot_radius=ROBOT_RADIUS, sensor_angles=FOUR_CONES_ANGLES)
 PAPER_PFM = PFMFig2Params(xi=1.0, eta=0.02, d0=0.5, target_gap=0.5, k=1.0)
 
 
@@ -133,9 +140,9 @@ def derive_dtheta(d_back: float, lambda_t: float, beta1: float, beta2: float, ro
 
 def derive_parameters(d_pitchfork: float = D_PITCHFORK, d_back: float = D_BACK, lambda_t: float = LAMBDA_T,
                       beta2: float = BETA2, robot_radius: float = ROBOT_RADIUS,
-                      sensor_angles: tuple[float, ...] = SENSOR_ANGLES) -> NLADParams:
-    """The derivation above as a function (unrounded beta1 and dtheta)."""
+                      sensor_angles: tuple[float, ...] = FOUR_CONES_ANGLES) -> NLADParams:
+    """The four-cone derivation above as a function (unrounded beta1 and dtheta)."""
     beta1 = lambda_t * float(np.exp(d_pitchfork / beta2))
     dtheta = derive_dtheta(d_back, lambda_t, beta1, beta2, robot_radius)
-    return dataclasses.replace(PAPER_NLAD, beta1=beta1, beta2=beta2, lambda_t=lambda_t, dtheta=dtheta,
+    return dataclasses.replace(FOUR_CONES_NLAD, beta1=beta1, beta2=beta2, lambda_t=lambda_t, dtheta=dtheta,
                                robot_radius=robot_radius, sensor_angles=tuple(sensor_angles))

@@ -9,14 +9,21 @@ along any ray of the cone, rays cast from the robot centre: reading = ray length
 * circles (any motion): exact, the cone ray closest to the disc centre;
 * other shapes: ``n_rays`` rays spread evenly over the cone, each sphere-traced on the signed distance.
 
-Where the virtual obstacle sits (psi_i, eq 18; the paper: "the direction in which the obstacle lies"):
-``virtual_direction="bearing"`` (default) puts it on the ray that gave the reading, i.e. the obstacle's
-direction within the cone, fixed in the world while the robot turns; ``"axis"`` puts it on the sensor
-axis phi + theta_i (robot-fixed). With "axis", a sensor's forcelet at the current heading is
--lambda_i theta_i exp(-theta_i^2 / 2 sigma_i^2) whatever the heading: the central sensor (theta = 0)
-never pushes, and with one wide central cone the robot has no left/right information and drives into
-the head-on obstacle (measured in the Fig-2 scene). In the Fig-2 snapshot (pole straight ahead) both
-give psi_1 = phi, the setting of the Fig 3-6 analyses.
+Layout (the paper: "n low-level distance sensors"; neither n nor the cones are given): ``count`` sensors
+spread evenly over ``arc_deg`` centred on the heading (360: a full ring, spacing 360/count, one sensor at 0;
+less: a front arc from -arc/2 to +arc/2), or explicit ``angles_deg``. Default: 10 sensors, 36 deg apart,
+cones of 54 deg (1.5 x the spacing, so every direction is seen by one or two sensors); choice and its
+measured consequences in pfnav/heading/PARAMETERS.md.
+
+Where the virtual obstacle sits (psi_i, eq 18: "each sensor i specifies a virtual obstacle in the
+direction psi_i if an obstruction is detected in that direction"): ``virtual_direction="axis"`` (default,
+eq 18 as printed) puts it on the sensor axis phi + theta_i (robot-fixed), so a sensor's forcelet at the
+current heading is -lambda_i theta_i exp(-theta_i^2 / 2 sigma_i^2) whatever the heading and the central
+sensor never pushes: the robot turns away once a side sensor sees the obstacle (this needs enough
+sensors with overlapping cones; with one wide central cone the robot drives into a head-on obstacle).
+``"bearing"`` (documented alternative) puts it on the cone ray that gave the reading, i.e. at the
+obstacle's direction within the cone, fixed in the world while the robot turns. In the Fig-2 snapshot
+(pole straight ahead, seen by the central sensor only) both give psi_1 = phi.
 """
 
 from __future__ import annotations
@@ -35,16 +42,29 @@ class SensorRingSpec(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
     robot_radius: NonNegativeFloat = 0.2  # m, R of eq 20
-    angles_deg: tuple[float, ...] = (0.0, 90.0, 180.0, -90.0)  # sensor directions relative to the heading
-    dtheta_deg: PositiveFloat = 88.75  # full sensitivity angle of each sensor (eq 20)
+    count: PositiveInt = Field(10, description="number of sensors, spread evenly over arc_deg")
+    arc_deg: float = Field(360.0, gt=0.0, le=360.0, description="360: a ring; less: a front arc")
+    angles_deg: tuple[float, ...] | None = Field(None, description="explicit directions (replace count/arc)")
+    dtheta_deg: PositiveFloat = Field(54.0, lt=180.0, description="full sensitivity angle of a sensor (eq 20)")
     max_range: PositiveFloat = float("inf")  # m, beyond this a sensor reads nothing
-    virtual_direction: Literal["bearing", "axis"] = "bearing"
+    virtual_direction: Literal["bearing", "axis"] = "axis"
     n_rays: PositiveInt = Field(15, description="rays per cone for non-circular shapes")
     trace_steps: PositiveInt = Field(48, description="sphere-tracing iterations per ray")
 
     @property
+    def directions_deg(self) -> np.ndarray:
+        """Sensor directions relative to the heading, degrees."""
+        if self.angles_deg is not None:
+            return np.asarray(self.angles_deg, dtype=float)
+        if self.arc_deg >= 360.0:
+            return np.arange(self.count) * (360.0 / self.count)
+        if self.count == 1:
+            return np.zeros(1)
+        return np.linspace(-self.arc_deg / 2, self.arc_deg / 2, self.count)
+
+    @property
     def angles(self) -> np.ndarray:
-        return np.deg2rad(np.asarray(self.angles_deg, dtype=float))
+        return np.deg2rad(self.directions_deg)
 
     @property
     def dtheta(self) -> float:
@@ -52,7 +72,8 @@ class SensorRingSpec(BaseModel):
 
     def nlad_params(self, beta1: float, beta2: float, lambda_t: float, periodic: str = "images") -> NLADParams:
         return NLADParams(beta1=beta1, beta2=beta2, lambda_t=lambda_t, dtheta=self.dtheta,
-                          robot_radius=self.robot_radius, sensor_angles=tuple(self.angles), periodic=periodic)
+                          robot_radius=self.robot_radius, sensor_angles=tuple(self.angles), periodic=periodic,
+                          virtual_direction=self.virtual_direction)
 
 
 def _circle_reading(p, axis, half, center, radius):
