@@ -158,22 +158,27 @@ def schema():
 
 
 def _print_claims(outcomes) -> int:
-    """The claims table; returns the number of failed claims."""
+    """The claims table with each claim's kind; returns the number of failed claims (of any kind: a failed
+    check or a changed finding fails CI too)."""
     from rich.console import Console
     from rich.table import Table
 
+    from pfnav.report import summary_line
+
     table = Table(title="claims", show_lines=False)
-    for column in ("run", "claim", "metric", "measured", "expected", "result"):
+    for column in ("run", "kind", "claim", "metric", "measured", "expected", "result"):
         table.add_column(column, overflow="fold")
     failed = 0
     for outcome in outcomes:
         for claim in outcome.claims:
             failed += not claim.passed
             verdict = "[green]pass[/green]" if claim.passed else "[red]FAIL[/red]"
-            table.add_row(outcome.name, claim.claim, claim.metric, str(claim.measured), claim.expected, verdict)
+            table.add_row(outcome.name, claim.kind or "-", claim.claim, claim.metric, str(claim.measured),
+                          claim.expected, verdict)
     if table.row_count:
         Console(file=sys.stdout, width=160).print(table)
         typer.echo(f"{table.row_count - failed} passed, {failed} failed")
+        typer.echo(summary_line([c for o in outcomes for c in o.claims]))
     return failed
 
 

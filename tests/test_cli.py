@@ -181,3 +181,28 @@ expect:
     assert result.exit_code == 0, result.output
     claims = json.loads((tmp_path / "out" / "demo" / "a_compare" / "claims.json").read_text())
     assert claims[0]["passed"] and "demo/b_reference" in claims[0]["expected"]
+
+
+def test_report_gives_each_figure_a_verdict_and_each_paper_a_summary(tmp_path, write_yaml):
+    claims = """
+expect:
+  - {kind: paper, metric: state_min.x, op: ge, value: 0.0, figure: figA, claim: "x stays >= 0",
+     quote: "the position never crosses the bound"}
+  - {kind: finding, metric: final_time, op: gt, value: 1.0, figure: figA, claim: "runs long",
+     quote: "settles at once", note: "it takes seconds"}
+  - {kind: check, metric: peak_control, op: gt, value: 0.0, claim: "the controller acts"}
+"""
+    write_yaml("configs/demo/a.yaml", SPEC.split("expect:")[0] + claims)
+    result = invoke("reproduce", "demo", "--configs", tmp_path / "configs", "--out", tmp_path / "out")
+    assert result.exit_code == 0, result.output
+    assert "paper statements reproduced 1/2 (1 not reproduced: findings); checks 1/1 ok" in result.output
+    report = (tmp_path / "out" / "REPORT.md").read_text()
+    assert "Summary: paper statements reproduced 1/2" in report
+    assert "| partly (1/2 statements) |" in report
+    assert "Not reproduced (findings)" in report and "it takes seconds" in report
+    kinds = [c["kind"] for c in json.loads((tmp_path / "out" / "demo" / "a" / "claims.json").read_text())]
+    assert kinds == ["paper", "finding", "check"]
+    broken = SPEC.split("expect:")[0].replace("gain: 2.0", "gain: 0.0") + claims  # PPC off: x goes negative
+    write_yaml("configs/demo/a.yaml", broken)
+    failed = invoke("check", "demo", "--configs", tmp_path / "configs", "--out", tmp_path / "out")
+    assert failed.exit_code == 1 and "1 paper claims failed" in failed.output

@@ -11,6 +11,9 @@ from typing import Any
 SYMBOL = {"ge": ">=", "le": "<=", "gt": ">", "lt": "<", "eq": "==", "approx": "~="}
 
 
+KINDS = ("paper", "check", "finding")
+
+
 @dataclass
 class ClaimResult:
     claim: str
@@ -19,6 +22,15 @@ class ClaimResult:
     expected: str
     passed: bool
     figure: str | None = None
+    kind: str | None = None
+    quote: str | None = None
+    note: str | None = None
+
+    @property
+    def reproduces(self) -> bool:
+        """A paper statement reproduced: a passing ``paper`` claim (a passing ``finding`` only pins a
+        difference from the paper, a ``check`` is not reproduction)."""
+        return self.kind == "paper" and self.passed
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -62,10 +74,37 @@ def reference_value(claim, out: Path | None) -> tuple[Any, str]:
     return scaled, f"{label}" + (f" ({float(value):.6g})" if scale else "") + f" = {scaled:.6g}"
 
 
+def wilson_interval(successes: int, trials: int, confidence: float = 0.95) -> tuple[float, float]:
+    """The Wilson score interval of a binomial proportion (scipy's ``binomtest``)."""
+    if trials == 0:
+        return 0.0, 1.0
+    from scipy.stats import binomtest
+
+    interval = binomtest(successes, trials).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(interval.low), float(interval.high)
+
+
+def rate_text(successes: int, trials: int) -> str:
+    low, high = wilson_interval(successes, trials)
+    share = successes / trials if trials else float("nan")
+    return f"{successes}/{trials} = {share:.0%} (95% Wilson {low:.0%}-{high:.0%})"
+
+
+def _rate_bounds(claim) -> str:
+    parts = []
+    if claim.min_rate is not None:
+        parts.append(f">= {claim.min_rate:.0%}")
+    if claim.max_rate is not None:
+        parts.append(f"<= {claim.max_rate:.0%}")
+    return " and ".join(parts)
+
+
 def expected_text(claim, value_text: str | None = None) -> str:
     text = f"{SYMBOL[claim.op]} {value_text if value_text is not None else claim.value}"
     if claim.op == "approx":
         text += f" (rel {claim.rel:g}, abs {claim.abs:g})"
+    if claim.over == "rate":
+        return f"rate of points with {claim.metric} {text}: {_rate_bounds(claim)}"
     if claim.over:
         text = f"{claim.over}: {text}" if claim.over in ("all", "any") else f"{claim.over} {text}"
     return text
@@ -80,7 +119,14 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
         passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     else:
         values = [lookup(p, claim.metric) for p in (points or [])]
-        if claim.over in ("all", "any"):
+        if claim.over == "rate":
+            checks = [value is not None and compare(v, claim.op, value, claim.rel, claim.abs) for v in values]
+            successes, trials = sum(checks), len(checks)
+            share = successes / trials if trials else None
+            measured = rate_text(successes, trials)
+            passed = share is not None and (claim.min_rate is None or share >= claim.min_rate) and (
+                claim.max_rate is None or share <= claim.max_rate)
+        elif claim.over in ("all", "any"):
             checks = [value is not None and compare(v, claim.op, value, claim.rel, claim.abs) for v in values]
             passed = bool(checks) and (all(checks) if claim.over == "all" else any(checks))
             measured = f"{sum(checks)}/{len(checks)} points"
@@ -94,4 +140,34 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
     if isinstance(measured, float):
         measured = float(f"{measured:.6g}")
     expected = expected_text(claim, value_text)
-    return ClaimResult(claim.claim, claim.metric, measured, expected, bool(passed), claim.figure)
+    return ClaimResult(claim.claim, claim.metric, measured, expected, bool(passed), claim.figure,
+                       claim.kind, claim.quote, claim.note)
+
+
+def summarise(claims: list[ClaimResult]) -> dict:
+    """Counts per kind: paper statements reproduced / stated, findings, checks (and their passes)."""
+    paper = [c for c in claims if c.kind == "paper"]
+    findings = [c for c in claims if c.kind == "finding"]
+    checks = [c for c in claims if c.kind == "check"]
+    return {
+        "paper_reproduced": sum(c.passed for c in paper),
+        "paper_stated": len(paper) + len(findings),
+        "paper_failed": sum(not c.passed for c in paper),
+        "findings": len(findings),
+        "findings_changed": sum(not c.passed for c in findings),
+        "checks": len(checks),
+        "checks_failed": sum(not c.passed for c in checks),
+        "unaudited": sum(c.kind is None for c in claims),
+    }
+
+
+def figure_verdict(claims: list[ClaimResult]) -> str:
+    """A figure's verdict from its claims: every paper statement about it reproduced and no finding ->
+    reproduced; some reproduced but a failure or a finding -> partly; none reproduced -> not reproduced."""
+    statements = [c for c in claims if c.kind in ("paper", "finding")]
+    if not statements:
+        return "no paper claim"
+    reproduced = sum(c.reproduces for c in statements)
+    if reproduced == len(statements):
+        return "reproduced"
+    return "partly" if reproduced else "not reproduced"

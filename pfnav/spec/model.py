@@ -50,23 +50,45 @@ class ClaimReference(Strict):
     factor: float = Field(1.0, description="compare with factor * the other run's value")
 
 
-class ClaimSpec(Strict):
-    """A paper claim checked from the simulated data: ``metric op value`` (or ``op factor * other run's``)."""
+ClaimKind = Literal["paper", "check", "finding"]
 
+
+class ClaimSpec(Strict):
+    """A claim checked from the simulated data: ``metric op value`` (or ``op factor * other run's``).
+
+    ``kind`` says what a pass means: ``paper`` — one of the paper's statements reproduced (threshold from the
+    paper or physics); ``check`` — a sanity or construction property, not counted as reproduction;
+    ``finding`` — a paper statement this reproduction does not reproduce, the measured behaviour pinned as a
+    regression guard (``note`` says what was measured instead and why)."""
+
+    kind: ClaimKind | None = Field(None, description="paper | check | finding (None: not yet audited)")
     metric: str = Field(description="dotted path in metrics.json (per sweep point when `over` is set)")
     op: Literal["ge", "le", "gt", "lt", "eq", "approx"]
     value: float | bool | None = None
     value_from: ClaimReference | None = None
     rel: float = 0.0
     abs: float = 0.0
-    over: Literal["all", "any", "mean", "min", "max"] | None = None
-    claim: str = Field(description="the paper's sentence this checks")
+    over: Literal["all", "any", "mean", "min", "max", "rate"] | None = None
+    min_rate: float | None = Field(None, ge=0.0, le=1.0, description="over: rate — lowest passing fraction")
+    max_rate: float | None = Field(None, ge=0.0, le=1.0, description="over: rate — highest passing fraction")
+    claim: str = Field(description="what is checked, in words")
+    quote: str | None = Field(None, description="the paper's own sentence (required for paper and finding)")
+    note: str | None = Field(None, description="finding: what was measured instead and why; check: why a check")
     figure: str | None = None
 
     @_model_validator(mode="after")
     def _one_value(self):
         if (self.value is None) == (self.value_from is None):
             raise ValueError("a claim needs exactly one of `value` and `value_from`")
+        if self.kind in ("paper", "finding") and not (self.quote or "").strip():
+            raise ValueError(f"a `{self.kind}` claim needs `quote:`, the paper's own sentence")
+        if self.kind == "finding" and not (self.note or "").strip():
+            raise ValueError("a `finding` needs `note:`: what was measured instead of the paper's statement, and why")
+        has_bounds = self.min_rate is not None or self.max_rate is not None
+        if (self.over == "rate") != has_bounds:
+            raise ValueError("`over: rate` goes with `min_rate` and/or `max_rate` (fractions of sweep points)")
+        if has_bounds and self.min_rate is not None and self.max_rate is not None and self.min_rate > self.max_rate:
+            raise ValueError(f"min_rate ({self.min_rate}) exceeds max_rate ({self.max_rate})")
         return self
 
 
