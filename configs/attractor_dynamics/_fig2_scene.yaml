@@ -1,8 +1,9 @@
 # attractor_dynamics, the Fig-2 scenario as a time simulation (base file, not run on its own):
 # "The robot is facing an obstacle and behind this obstacle there is a target to be reached."
 # The paper gives no geometry; the numbers below are the ones of the Fig 3-5 analyses
-# (pfnav/heading/PARAMETERS.md): a small disc (r = 0.1 m, well below the 0.75 m up to which only the
-# central sensor sees it) straight ahead, the target 0.5 m behind its surface on the same line.
+# (pfnav/heading/PARAMETERS.md): a small disc (r = 0.1 m) straight ahead, the target 0.5 m behind its
+# surface on the same line. The robot is a disc of radius R = 0.2 m (eq 20's R): it collides when its
+# centre comes within R of the obstacle's surface, i.e. when min_clearance (centre to surface) < 0.2 m.
 paper: attractor_dynamics
 plant:
   type: heading_robot        # states x, y, phi, v; controls phi' and v' (eqs 16-17)
@@ -16,10 +17,10 @@ controller:
 # distance axis, heading straight at the obstacle (phi = 0 = psi_t), at rest.
 initial: {x: -1.8, y: 0.0, phi: 0.0, v: 0.0}
 sim:
-  t_final: 60.0              # the NLAD robot arrives at ~41 s (measured); PFM runs settle earlier
-  dt: 0.01                   # RK4 step; stiffest rate c2 w = 260 exp(-d/0.2) (eq 24) is 52 /s at the closest
-                             # measured rim distance 0.31 m: dt * rate = 0.5, well inside RK4 stability (2.78)
+  t_final: 60.0              # the NLAD robot arrives at ~40 s (measured); PFM runs settle earlier
+  dt: 0.01                   # RK4 step; stiffest rate c2 w = 260 exp(-d/0.2) (eq 24) is ~ 13 /s at the
+                             # closest measured rim distance (~0.3 m): dt * rate << 2.78 (RK4 stability)
   record_dt: 0.05            # Fig 7 samples (attractors are computed at each of them)
-  seed: 7                    # seed of the stochastic force (NLAD); any seed, stated for reproducibility
+  seed: 7                    # seed of the stochastic force; any seed, stated for reproducibility
   stop_at_goal: true
   goal_speed_tolerance: 0.05 # m/s

@@ -1,20 +1,21 @@
-# Fig-2 comparison, PFM with the sine heading law eq 15: same robot start, obstacle and target as fig7_nlad_approach.
+# Fig-2 comparison, PFM with the sine heading law eq 15, 20 perturbed runs (see _fig2_comparison.yaml).
 # F = F_a + F_r (eqs 6-7) at the robot centre, d measured from the rim of the same R = 0.2 m robot.
-extends: _fig2_scene.yaml
-description: PFM heading law eq 15 with the eq-27 speed law in the Fig-2 scene.
+extends: _fig2_comparison.yaml
+description: PFM heading law eq 15 + eq-27 speed (v >= 0) + stochastic force, 20 perturbed starts.
 controller:
   terms:
     # Khatib gains of the Fig 3-4 analyses: xi = 1 /s^2, eta = 0.02 m^3/s^2, d0 = 0.5 m (the repulsion acts
     # within 0.5 m of the obstacle surface); k = 1 (s/m, multiplied by |F|).
     - {type: pfm_heading, name: heading, law: sine, k: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2}
-    # Speed, eq 27 (the polar form of eq 9): v' = |F| cos(phi - psi_F) - kd v, kd = 1 /s.
-    - {type: pfm_speed, name: speed, kd: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2}
+    - {type: heading_noise, name: noise, strength: 1.0e-3, hold: 0.05}
+    # Speed, eq 27 (the polar form of eq 9): v' = |F| cos(phi - psi_F) - kd v, kd = 1 /s, kept v >= 0
+    # (eq 26 holds "for v > 0"; without it the robot backs away from the obstacle when F reverses).
+    - {type: pfm_speed, name: speed, kd: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2, min_speed: 0.0}
 expect:
-  - {metric: min_clearance, op: ge, value: 0.2, figure: fig2_comparison,
-     claim: "Fig-2 scene: the PFM robot (same R = 0.2 m) does not collide (centre clearance >= R)"}
-  # Measured: eq 15 never leaves the symmetry line; the robot comes to rest at the critical point of U in
-  # front of the obstacle (the saddle of khatib_critical_points.yaml): x = -0.485 m, 1.985 m from the target.
-  - {metric: reached, op: eq, value: false, figure: fig2_comparison,
-     claim: "Fig-2 scene: PFM eq 15 stops in front of the obstacle (the local minimum of U on the line)"}
-  - {metric: state_max.y, op: le, value: 1.0e-9, figure: fig2_comparison,
-     claim: "Fig-2 scene: PFM eq 15 stays on the symmetry line (one attractor, psi_F, on the line)"}
+  - {kind: finding, figure: fig2_comparison, metric: final_goal_error, op: ge, value: 1.0, over: rate, max_rate: 0.0,
+     quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",
+     claim: "Fig-2 scene: PFM eq 15 trapped in front of the obstacle (>= 1 m from the target at 60 s) in none of the 20 perturbed runs",
+     note: "The critical point of U in front of the pole is a saddle, not a minimum (khatib_critical_points: 1 sink, 1 saddle): PFM eq 15 stops there only from the exact symmetric start without noise (measured earlier: x = -0.485 m). With the stochastic force and +-2 cm / +-2 deg start perturbations it is trapped in 0/20 runs."}
+  - {kind: check, figure: fig2_comparison, metric: state_min.v, op: ge, value: -1.0e-6, over: all,
+     claim: "The PFM speed stays >= 0 (eq 26 needs v > 0)",
+     note: "Guaranteed by the min_speed projection of pfm_speed; shown to document the choice."}

@@ -1,4 +1,8 @@
 # Fig 5: bifurcation diagram of the NLAD heading dynamics (eq 23 without f_stoch) vs obstacle distance.
+# What is fitted (see _heading_laws.yaml): beta1, so that the pitchfork formula gives 65 cm; claims on the
+# pitchfork's position are checks. Not fitted: the sensor ring (10 sensors, 54 deg cones), so the back
+# transition (paper: 20 cm) and the regime structure are measured results. fig5_robustness.yaml sweeps
+# the parameters the paper does not give.
 extends: _bifurcation.yaml
 description: Fixed points of the NLAD heading dynamics vs distance to the obstacle (Fig-2 snapshot).
 analysis:
@@ -8,33 +12,66 @@ figures:
     id: fig5
     caption: "Fig. 5. Bifurcation diagram for the NLAD approach using Eq. 23."
 expect:
-  - {metric: bands.beyond_65cm.min_attractors, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, beyond 65 cm: an attractor and a repeller (min number of attractors)"}
-  - {metric: bands.beyond_65cm.max_attractors, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, beyond 65 cm: an attractor and a repeller (max number of attractors)"}
-  - {metric: bands.beyond_65cm.min_repellers, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, beyond 65 cm: an attractor and a repeller (min number of repellers)"}
-  - {metric: bands.beyond_65cm.max_repellers, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, beyond 65 cm: an attractor and a repeller (max number of repellers)"}
-  - {metric: bands.from_65_to_20cm.min_attractors, op: eq, value: 2, figure: fig5,
-     claim: "Fig 5, from 65 cm to 20 cm: two attractors and two repellers (min number of attractors)"}
-  - {metric: bands.from_65_to_20cm.max_attractors, op: eq, value: 2, figure: fig5,
-     claim: "Fig 5, from 65 cm to 20 cm: two attractors and two repellers (max number of attractors)"}
-  - {metric: bands.from_65_to_20cm.min_repellers, op: eq, value: 2, figure: fig5,
-     claim: "Fig 5, from 65 cm to 20 cm: two attractors and two repellers (min number of repellers)"}
-  - {metric: bands.from_65_to_20cm.max_repellers, op: eq, value: 2, figure: fig5,
-     claim: "Fig 5, from 65 cm to 20 cm: two attractors and two repellers (max number of repellers)"}
-  - {metric: bands.from_20_to_10cm.min_attractors, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, from 20 cm to 10 cm: one attractor and one repeller (min number of attractors)"}
-  - {metric: bands.from_20_to_10cm.max_attractors, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, from 20 cm to 10 cm: one attractor and one repeller (max number of attractors)"}
-  - {metric: bands.from_20_to_10cm.min_repellers, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, from 20 cm to 10 cm: one attractor and one repeller (min number of repellers)"}
-  - {metric: bands.from_20_to_10cm.max_repellers, op: eq, value: 1, figure: fig5,
-     claim: "Fig 5, from 20 cm to 10 cm: one attractor and one repeller (max number of repellers)"}
-  - {metric: pitchfork.within_resolution, op: eq, value: true, figure: fig5,
-     claim: "The pitchfork (attractor at psi_t becomes a repeller) lies at d* = beta2 ln(beta1/lambda_t) within the 1 mm grid"}
-  - {metric: pitchfork.measured, op: approx, value: 0.65, abs: 0.001, figure: fig5,
-     claim: "A supercritical pitchfork at 65 cm"}
-  - {metric: pitchfork.formula, op: approx, value: 0.65, abs: 1.0e-9, figure: fig5,
-     claim: "d* = beta2 ln(beta1/lambda_t) = 0.65 m with the derived beta1, beta2, lambda_t"}
+  # --- the three regimes, 2.5 cm clear of the paper's thresholds (the paper's precision) ---
+  - {kind: paper, figure: fig5, metric: bands.beyond_67cm.min_attractors, op: eq, value: 1,
+     quote: "When distance is greater than 65 cm the dynamics presents an attractor and an repeller.",
+     claim: "Fig 5, 67.5 cm to 1.5 m: one attractor at every distance (min)"}
+  - {kind: paper, figure: fig5, metric: bands.beyond_67cm.max_attractors, op: eq, value: 1,
+     quote: "When distance is greater than 65 cm the dynamics presents an attractor and an repeller.",
+     claim: "Fig 5, 67.5 cm to 1.5 m: one attractor at every distance (max)"}
+  - {kind: paper, figure: fig5, metric: bands.beyond_67cm.min_repellers, op: eq, value: 1,
+     quote: "When distance is greater than 65 cm the dynamics presents an attractor and an repeller.",
+     claim: "Fig 5, 67.5 cm to 1.5 m: one repeller at every distance (min)"}
+  - {kind: paper, figure: fig5, metric: bands.beyond_67cm.max_repellers, op: eq, value: 1,
+     quote: "When distance is greater than 65 cm the dynamics presents an attractor and an repeller.",
+     claim: "Fig 5, 67.5 cm to 1.5 m: one repeller at every distance (max)"}
+  - {kind: paper, figure: fig5, metric: bands.from_62_to_22cm.min_attractors, op: eq, value: 2,
+     quote: "From 65 cm to 20 cm the dynamics exhibits two attractors and two repellers.",
+     claim: "Fig 5, 22.5 to 62.5 cm: two attractors at every distance (min)"}
+  - {kind: paper, figure: fig5, metric: bands.from_62_to_22cm.max_attractors, op: eq, value: 2,
+     quote: "From 65 cm to 20 cm the dynamics exhibits two attractors and two repellers.",
+     claim: "Fig 5, 22.5 to 62.5 cm: two attractors at every distance (max)"}
+  - {kind: paper, figure: fig5, metric: bands.from_62_to_22cm.min_repellers, op: eq, value: 2,
+     quote: "From 65 cm to 20 cm the dynamics exhibits two attractors and two repellers.",
+     claim: "Fig 5, 22.5 to 62.5 cm: two repellers at every distance (min)"}
+  - {kind: paper, figure: fig5, metric: bands.from_62_to_22cm.max_repellers, op: eq, value: 2,
+     quote: "From 65 cm to 20 cm the dynamics exhibits two attractors and two repellers.",
+     claim: "Fig 5, 22.5 to 62.5 cm: two repellers at every distance (max)"}
+  - {kind: paper, figure: fig5, metric: bands.from_17_to_10cm.min_attractors, op: eq, value: 1,
+     quote: "Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
+     claim: "Fig 5, 10 to 17.5 cm: one attractor at every distance (min)"}
+  - {kind: paper, figure: fig5, metric: bands.from_17_to_10cm.max_attractors, op: eq, value: 1,
+     quote: "Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
+     claim: "Fig 5, 10 to 17.5 cm: one attractor at every distance (max)"}
+  - {kind: paper, figure: fig5, metric: bands.from_17_to_10cm.min_repellers, op: eq, value: 1,
+     quote: "Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
+     claim: "Fig 5, 10 to 17.5 cm: one repeller at every distance (min)"}
+  - {kind: paper, figure: fig5, metric: bands.from_17_to_10cm.max_repellers, op: eq, value: 1,
+     quote: "Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
+     claim: "Fig 5, 10 to 17.5 cm: one repeller at every distance (max)"}
+  - {kind: paper, figure: fig5, metric: n_transitions, op: eq, value: 2,
+     quote: "as the distance to the obstacle changes there are changes in the number and nature of the fixed points (Fig. 5). When distance is greater than 65 cm ... From 65 cm to 20 cm ... Finally, from 20 cm to 10 cm",
+     claim: "Exactly two changes of the fixed-point counts between 10 cm and 1.5 m (1 mm grid)"}
+  - {kind: paper, figure: fig5, metric: regimes.paper_picture, op: eq, value: true,
+     quote: "When distance is greater than 65 cm the dynamics presents an attractor and an repeller. From 65 cm to 20 cm the dynamics exhibits two attractors and two repellers. Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
+     claim: "The counts from far to near are exactly 1+1, 2+2, 1+1"}
+  # --- the measured thresholds ---
+  - {kind: paper, figure: fig5, metric: thresholds.lower, op: approx, value: 0.20, abs: 0.025,
+     quote: "Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
+     claim: "The near transition (2+2 -> 1+1) lies at 20 cm within the paper's 2.5 cm precision (not fitted)"}
+  - {kind: check, figure: fig5, metric: thresholds.upper, op: approx, value: 0.65, abs: 0.025,
+     claim: "The far transition (1+1 -> 2+2) lies at 65 cm",
+     note: "beta1 is fitted so that d* = beta2 ln(beta1/lambda_t) = 0.65 m; only the central sensor sees the pole there, so this holds by construction."}
+  - {kind: check, figure: fig5, metric: pitchfork.formula_error, op: le, value: 1.0e-6,
+     claim: "The measured pitchfork (f'(psi_t) = 0, brentq) is d* = beta2 ln(beta1/lambda_t) to 1 um",
+     note: "Verifies the (corrected) formula on the computed field: f'(psi_t) = -lambda_t + beta1 exp(-d/beta2) with one sensor seeing the pole."}
+  # --- the nature of the bifurcations ---
+  - {kind: paper, figure: fig5, metric: pitchfork.supercritical, op: eq, value: true,
+     quote: "A pitch-fork (supercritical) bifurcation occurred, i.e., an attractor (stable fixed point) became a repeller (unstable fixed point) and two new attractors appear.",
+     claim: "At the far transition the attractor at psi_t becomes a repeller between two attractors that leave it continuously (offset ~ sqrt(d* - d), exponent 0.5 +- 0.15)"}
+  - {kind: paper, figure: fig5, metric: pitchfork.new_attractors, op: eq, value: 2,
+     quote: "two new attractors appear. These two attractors correspond to the two possibilities for the motion of the robot, turning right or left.",
+     claim: "Two new attractors, one on each side of psi_t, 1 to 8 mm inside the pitchfork"}
+  - {kind: check, figure: fig5, metric: back.attractor_at_back, op: eq, value: true,
+     claim: "Below the near transition the one attractor is the back, psi_t + pi (turn around)",
+     note: "The paper does not say where the attractor lies; by the scene's symmetry it can only be psi_t or psi_t + pi, and psi_t is the obstacle's repeller."}

@@ -35,29 +35,56 @@ def heading_offsets(t: np.ndarray, phi: np.ndarray, rows: np.ndarray) -> np.ndar
     return out
 
 
+def excursions(t: np.ndarray, outside: np.ndarray) -> list[tuple[float, float]]:
+    """Maximal runs of consecutive samples flagged ``outside``: [(t_start, t_end)] (sample times)."""
+    flags = np.concatenate([[False], outside, [False]])
+    starts = np.flatnonzero(~flags[:-1] & flags[1:])
+    ends = np.flatnonzero(flags[:-1] & ~flags[1:]) - 1
+    return [(float(t[a]), float(t[b])) for a, b in zip(starts, ends, strict=True)]
+
+
 def tracking_metrics(t, offsets, settle_time: float, angle_deg: float) -> dict:
+    """How far the heading is from the nearest attractor: after ``settle_time`` and over the whole run.
+
+    An excursion is a run of samples farther than ``angle_deg`` (or without any attractor); its duration
+    counts from its first to one sample past its last outside sample.
+    """
     after = t >= settle_time
     deg = np.rad2deg(offsets)
-    outside = np.flatnonzero(~(deg <= angle_deg))  # nan (no attractor) counts as outside
+    outside_flags = ~(deg <= angle_deg)  # nan (no attractor) counts as outside
+    outside = np.flatnonzero(outside_flags)
     stays_from = float(t[0]) if len(outside) == 0 else (float(t[outside[-1] + 1]) if outside[-1] + 1 < len(t)
                                                          else None)
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    runs = excursions(t, outside_flags)
+    durations = [b - a + dt for a, b in runs]
+    worst = int(np.nanargmax(deg)) if np.any(np.isfinite(deg)) else 0
     return {"settle_time": settle_time, "angle_deg": angle_deg,
             "max_offset_deg": float(np.nanmax(deg[after])) if np.any(after) else None,
             "samples_without_attractor": int(np.sum(np.isnan(deg[after]))),
             "fraction_within": float(np.mean(deg[after] <= angle_deg)) if np.any(after) else None,
-            "stays_within_from": stays_from, "max_offset_deg_whole_run": float(np.nanmax(deg))}
+            "stays_within_from": stays_from, "max_offset_deg_whole_run": float(np.nanmax(deg)),
+            "time_of_max_offset": float(t[worst]),
+            "excursions": len(runs), "time_outside": float(sum(durations)),
+            "longest_excursion": float(max(durations)) if durations else 0.0,
+            "excursion_intervals": [[a, b + dt] for a, b in runs]}
 
 
 def _worst(per_realisation: list[dict]) -> dict:
     """The tracking metrics of the worst realisation, field by field (largest offset, latest time)."""
     worst = dict(per_realisation[0])
-    for key in ("max_offset_deg", "samples_without_attractor", "max_offset_deg_whole_run"):
+    for key in ("max_offset_deg", "samples_without_attractor", "max_offset_deg_whole_run", "excursions",
+                "time_outside", "longest_excursion"):
         values = [m[key] for m in per_realisation]
         worst[key] = None if any(v is None for v in values) else max(values)
+    worst["min_max_offset_deg_whole_run"] = min(m["max_offset_deg_whole_run"] for m in per_realisation)
+    worst["min_longest_excursion"] = min(m["longest_excursion"] for m in per_realisation)
     fractions = [m["fraction_within"] for m in per_realisation]
     worst["fraction_within"] = None if any(f is None for f in fractions) else min(fractions)
     stays = [m["stays_within_from"] for m in per_realisation]
     worst["stays_within_from"] = None if any(v is None for v in stays) else max(stays)
+    worst.pop("excursion_intervals", None)
+    worst.pop("time_of_max_offset", None)
     return worst
 
 
@@ -91,8 +118,11 @@ class HeadingAttractorsSpec(AnalysisSpec):
             t, phi, found = self._attractors(spec, system, result, heading, b)
             if b == 0:
                 write_csv(found, run_dir / "attractors.csv")
-            per_realisation.append(tracking_metrics(t, heading_offsets(t, phi, found), self.settle_time,
-                                                    self.angle_deg))
+            tracking = tracking_metrics(t, heading_offsets(t, phi, found), self.settle_time, self.angle_deg)
+            n_att = np.array([np.sum((found["d"] == tk) & (found["kind"] == "attractor")) for tk in t])
+            two = np.flatnonzero(n_att >= 2)
+            tracking["first_two_attractors_time"] = float(t[two[0]]) if len(two) else None
+            per_realisation.append(tracking)
         metrics["tracking"] = _worst(per_realisation)
         metrics["tracking_per_realisation"] = per_realisation
         reached = [point_metrics(result, b)["reached"] for b in range(self.realisations)]
@@ -117,6 +147,9 @@ class HeadingAttractorsSpec(AnalysisSpec):
 
         def field(phi, index):
             i = np.asarray(index, dtype=int)[:, 0]
+            if len(i) == 1:  # the finder's scalar refinement: only the sensors that see something
+                seen = np.isfinite(d_i[i[0]])
+                return nlad_terms(phi, psi_t[i], psi_i[i][:, seen], d_i[i][:, seen], params).total
             return nlad_terms(phi, psi_t[i], psi_i[i], d_i[i], params).total
 
         found = fixed_points_on_grid(field, np.arange(len(t), dtype=float), n_grid=self.n_grid)

@@ -4,6 +4,7 @@ F = F_a + F_r (eqs 6-7, any obstacle shape) at the robot's position, psi_F its d
     eq 14 (linear): phi' = -k wrap(phi - psi_F)       eq 15 (sine): phi' = -k |F| sin(phi - psi_F)
     eq 26 (polar):  phi' = -(|F| / v) sin(phi - psi_F)  (eq 15 with k = 1/v; needs v > 0)
     eq 27 (speed, the polar form of eq 9):  v' = |F| cos(phi - psi_F) - kd v
+    (optionally kept v >= v_min: v' >= -(v - v_min) / brake_time; the robot brakes but does not reverse)
 Eqs 26 + 27 on the heading robot are the damped point mass of eqs 9-10 written in polar coordinates.
 (the paper: "proportional to the projection of the velocity vector in the direction of the negative
 gradient"). With ``robot_radius`` R, d is measured from the robot's rim (the obstacle grown by R).
@@ -90,6 +91,10 @@ class PFMSpeedSpec(KhatibForceSpec):
 
     type: Literal["pfm_speed"] = "pfm_speed"
     kd: NonNegativeFloat = Field(1.0, description="1/s, damping (eq 9)")
+    min_speed: float | None = Field(None, description="m/s; keep v >= min_speed (eq 26 needs v > 0) by limiting "
+                                    "the braking to (v - min_speed)/brake_time. None: eq 27 as printed (v may turn "
+                                    "negative)")
+    brake_time: PositiveFloat = Field(0.05, description="s, time constant of the fastest braking with min_speed")
 
     batch_fields = ("xi", "eta", "d0", "kd")
 
@@ -100,9 +105,14 @@ class PFMSpeedSpec(KhatibForceSpec):
 class PFMSpeed(_KhatibForce):
     def __init__(self, spec: PFMSpeedSpec, batch, world: World):
         super().__init__(spec, batch, world)
-        self.kd = spec.stacked(batch, "kd")
+        self.kd, self.min_speed, self.brake_time = spec.stacked(batch, "kd"), spec.min_speed, spec.brake_time
 
     def __call__(self, t, state):
         magnitude, psi_f = self.force(t, state)
-        rate = magnitude * np.cos(self.plant.heading(state) - psi_f) - self.kd * self.plant.speed(state)
+        v = self.plant.speed(state)
+        rate = magnitude * np.cos(self.plant.heading(state) - psi_f) - self.kd * v
+        if self.min_speed is not None:
+            # braking at most exponential toward min_speed: the exact solution never crosses it, and RK4
+            # keeps it for dt < ~2.5 brake_time (dt = 0.01 s here)
+            rate = np.maximum(rate, -(v - self.min_speed) / self.brake_time)
         return np.stack([np.zeros_like(rate), rate], axis=1)

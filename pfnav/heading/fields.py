@@ -37,6 +37,7 @@ from typing import NamedTuple
 import numpy as np
 
 TWO_PI = 2.0 * np.pi
+IMAGES = TWO_PI * np.arange(-2, 3)  # 2 pi k, |k| <= 2: the periodic images of eq 18
 
 
 class HeadingTerms(NamedTuple):
@@ -99,8 +100,8 @@ def forcelet(phi, psi, lam, sigma, periodic: str = "images"):
     if periodic == "principal":
         shape = delta * np.exp(-(delta**2) / two_s2)
     elif periodic == "images":
-        shifted = [delta + TWO_PI * k for k in range(-2, 3)]
-        shape = sum(x * np.exp(-(x**2) / two_s2) for x in shifted)
+        x = delta[..., None] + IMAGES  # trailing axis: the images k = -2..2
+        shape = np.sum(x * np.exp(-(x**2) / two_s2[..., None]), axis=-1)
     else:
         raise ValueError(f"periodic must be 'images' or 'principal', not {periodic!r}")
     return lam * shape

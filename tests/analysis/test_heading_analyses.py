@@ -32,9 +32,37 @@ def test_pitchfork_finder_agrees_with_the_formula_for_random_parameters(tmp_path
     spec = HeadingBifurcationSpec(heading=HeadingLawSpec(law="nlad", nlad=nlad), distances=grid, n_grid=1024)
     metrics = spec.execute(Named, tmp_path)
     assert metrics["pitchfork"]["formula"] == pytest.approx(d_star, rel=1e-12)
-    assert metrics["pitchfork"]["within_resolution"], metrics["pitchfork"]
+    assert metrics["pitchfork"]["formula_error"] < 1e-8, metrics["pitchfork"]
+    assert metrics["pitchfork"]["supercritical"] and metrics["pitchfork"]["new_attractors"] == 2
+    assert metrics["pitchfork"]["branch_exponent"] == pytest.approx(0.5, abs=0.05)
+    assert metrics["thresholds"]["upper"] == pytest.approx(d_star, abs=2e-6)  # bisection on the counts
+    assert metrics["regimes"]["sequence"] == "1+1 > 2+2" and not metrics["regimes"]["paper_picture"]
     rows = read_csv(tmp_path / "bifurcation.csv")
     assert set(rows["kind"]) <= {"attractor", "repeller"}
+
+
+def test_default_ring_regimes_thresholds_and_back(tmp_path):
+    """Count-bisected thresholds agree with the slope sign changes at psi_t and pi (two independent routes)."""
+    from pfnav.heading.parameters import PAPER_NLAD, back_transition_distance
+
+    spec = HeadingBifurcationSpec(heading=HeadingLawSpec(law="nlad"), n_grid=512,
+                                  distances=DistanceGridSpec(d_min=0.1, d_max=1.0, step=0.005))
+    m = spec.execute(Named, tmp_path)
+    assert m["regimes"] == {"sequence": "1+1 > 2+2 > 1+1", "count": 3, "paper_picture": True}
+    assert m["n_transitions"] == 2
+    assert m["thresholds"]["lower"] == pytest.approx(m["back"]["measured"], abs=2e-6)
+    assert m["back"]["measured"] == pytest.approx(back_transition_distance(PAPER_NLAD, 0.1), abs=1e-8)
+    assert m["thresholds"]["upper"] == pytest.approx(m["pitchfork"]["measured"], abs=2e-6)
+    assert m["back"]["attractor_at_back"] and m["pitchfork"]["supercritical"]
+
+
+def test_subcritical_or_missing_pitchfork_is_not_reported_supercritical(tmp_path):
+    """No obstacle force (beta1 = 0): no transition at all; a reversed target (lambda_t < 0): psi_t repels."""
+    for nlad in (NLADLawSpec(beta1=0.0), NLADLawSpec(lambda_t=-1.0)):
+        spec = HeadingBifurcationSpec(heading=HeadingLawSpec(law="nlad", nlad=nlad), n_grid=256,
+                                      distances=DistanceGridSpec(d_min=0.1, d_max=1.0, step=0.01))
+        m = spec.execute(Named, tmp_path)
+        assert not m["pitchfork"]["supercritical"] and not m["regimes"]["paper_picture"]
 
 
 def test_pfm_linear_bands_and_psi_f(tmp_path):

@@ -8,9 +8,9 @@ from pfnav.heading import fields as F
 from pfnav.heading.parameters import (
     BETA1,
     BETA2,
-    DTHETA,
+    FOUR_CONES_DTHETA as DTHETA,  # the fitted four-cone alternative on a thin pole (PARAMETERS.md 1-6)
+    FOUR_CONES_NLAD as PAPER_NLAD,
     LAMBDA_T,
-    PAPER_NLAD,
     PAPER_PFM,
     back_transition_distance,
     derive_dtheta,
@@ -19,6 +19,21 @@ from pfnav.heading.parameters import (
 )
 
 DS = np.round(np.arange(0.1025, 1.5, 0.005), 6)  # never exactly on a threshold
+
+
+def test_default_ring_on_the_fig2_disc_has_the_papers_regimes():
+    """10 sensors, 54 deg cones, 0.1 m disc: 1+1 / 2+2 / 1+1 with the near transition not fitted (0.19 m);
+    on a thin pole only the central sensor ever sees it and the near regime disappears."""
+    from pfnav.heading.parameters import PAPER_NLAD as RING
+
+    ds = np.round(np.arange(0.1025, 1.0, 0.01), 6)
+    c = counts(fixed_points_on_grid(F.nlad_fig2_field(RING, 0.1), ds, n_grid=1024), ds)
+    assert all(n == ((1, 1) if d > 0.65 else (2, 2) if d > 0.1905 else (1, 1)) for d, n in c.items()), c
+    assert back_transition_distance(RING, obstacle_radius=0.1) == pytest.approx(0.1905, abs=5e-4)
+    thin = counts(fixed_points_on_grid(F.nlad_fig2_field(RING, 0.0), ds[:5], n_grid=1024), ds[:5])
+    assert set(thin.values()) == {(2, 2)}
+    seen = F.fig2_readings(np.array([0.15, 0.5]), RING, obstacle_radius=0.1)
+    assert np.isfinite(seen[0, [0, 1, 9]]).all() and np.isinf(seen[1, 1:]).all()
 
 
 def test_pfm_linear_one_attractor_at_every_distance():

@@ -22,14 +22,22 @@ def test_disc_straight_ahead_matches_fig2_readings(radius):
     psi, reading = cone_readings(position, np.zeros(len(d)), [disc(radius)], 0.0, RING)
     np.testing.assert_allclose(reading, fig2_readings(d, PAPER_NLAD, obstacle_radius=radius), atol=1e-12)
     np.testing.assert_allclose(psi[:, 0], 0.0, atol=1e-12)
-    assert psi.shape == reading.shape == (4, 4)
+    assert psi.shape == reading.shape == (4, 10)
+
+
+def test_layouts():
+    np.testing.assert_allclose(RING.directions_deg, np.arange(10) * 36.0)
+    front = SensorRingSpec(count=5, arc_deg=180.0)
+    np.testing.assert_allclose(front.directions_deg, [-90, -45, 0, 45, 90])
+    np.testing.assert_allclose(SensorRingSpec(angles_deg=(0.0, 90.0)).angles, [0.0, np.pi / 2])
+    assert SensorRingSpec(count=1, arc_deg=90.0).directions_deg.tolist() == [0.0]
 
 
 def test_bearing_stays_on_the_obstacle_while_axis_turns_with_the_robot():
     position = np.array([[-1.0, 0.0], [-1.0, 0.0]])
     phi = np.array([0.0, 0.3])  # obstacle 0.3 rad off the axis: still inside the central cone
-    bearing, d_b = cone_readings(position, phi, [disc()], 0.0, RING)
-    axis, d_a = cone_readings(position, phi, [disc()], 0.0, RING.model_copy(update={"virtual_direction": "axis"}))
+    bearing, d_b = cone_readings(position, phi, [disc()], 0.0, RING.model_copy(update={"virtual_direction": "bearing"}))
+    axis, d_a = cone_readings(position, phi, [disc()], 0.0, RING)
     np.testing.assert_allclose(bearing[:, 0], 0.0, atol=1e-12)
     np.testing.assert_allclose(axis[:, 0], phi)
     np.testing.assert_allclose(d_b, d_a)
