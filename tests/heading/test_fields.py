@@ -8,8 +8,6 @@ from pfnav.heading import fields as F
 from pfnav.heading.parameters import (
     BETA1,
     BETA2,
-    FOUR_CONES_DTHETA as DTHETA,  # the fitted four-cone alternative on a thin pole (PARAMETERS.md 1-6)
-    FOUR_CONES_NLAD as PAPER_NLAD,
     LAMBDA_T,
     PAPER_PFM,
     back_transition_distance,
@@ -17,6 +15,10 @@ from pfnav.heading.parameters import (
     derive_parameters,
     pitchfork_distance,
 )
+from pfnav.heading.parameters import (
+    FOUR_CONES_DTHETA as DTHETA,  # the fitted four-cone alternative on a thin pole (PARAMETERS.md 1-6)
+)
+from pfnav.heading.parameters import FOUR_CONES_NLAD as PAPER_NLAD
 
 DS = np.round(np.arange(0.1025, 1.5, 0.005), 6)  # never exactly on a threshold
 
