@@ -1,4 +1,6 @@
 # Fig 3: bifurcation diagram of the PFM linear heading law (eq 30 = eq 14) in the Fig-2 scenario.
+# On the circle eq 30 jumps at psi_F + pi (a sign change - to +, not a zero): drawn as a dashed line,
+# not as a fixed point; the paper draws eq 30 on the line, where it has no jump.
 extends: _bifurcation.yaml
 description: Fixed points of phi' = -k wrap(phi - psi_F) vs distance to the obstacle.
 analysis:
@@ -8,9 +10,18 @@ figures:
     id: fig3
     caption: "Fig. 3. Bifurcation diagram for PFM using the linear system (30)."
 expect:
-  - {metric: bands.everywhere.min_attractors, op: eq, value: 1, figure: fig3,
-     claim: "Fig 3: the linear law has exactly one attractor at every distance (minimum count)"}
-  - {metric: bands.everywhere.max_attractors, op: eq, value: 1, figure: fig3,
-     claim: "Fig 3: the linear law has exactly one attractor at every distance (maximum count)"}
-  - {metric: max_attractor_offset_from_psi_f, op: le, value: 1.0e-9, figure: fig3,
-     claim: "Eq 30: the attractor is psi_F, the direction of the total force"}
+  - {kind: paper, figure: fig3, metric: bands.everywhere.min_attractors, op: eq, value: 1,
+     quote: "We can observe that the number of fixed points doesn't change if we change the distance to the obstacle.",
+     claim: "Fig 3: the linear law has exactly one attractor at every distance 0.1-1.5 m (minimum count)"}
+  - {kind: paper, figure: fig3, metric: bands.everywhere.max_attractors, op: eq, value: 1,
+     quote: "we can see that it has only one fixed point, psi_F, which is asymptotically stable - an attractor",
+     claim: "Fig 3: the linear law has exactly one attractor at every distance 0.1-1.5 m (maximum count)"}
+  - {kind: paper, figure: fig3, metric: zeros, op: eq, value: 1401,
+     quote: "we can see that it has only one fixed point",
+     claim: "Fig 3: exactly one zero of f per distance (1401 distances)"}
+  - {kind: check, figure: fig3, metric: max_attractor_offset_from_psi_f, op: le, value: 1.0e-9,
+     claim: "Eq 30: the attractor is psi_F, the direction of the total force",
+     note: "Eq 30 vanishes only at psi_F by construction; checks the finder and the force direction."}
+  - {kind: check, figure: fig3, metric: jumps, op: eq, value: 1401,
+     claim: "On the circle eq 30 jumps once per distance, at psi_F + pi (not a fixed point)",
+     note: "The wrap of phi - psi_F to (-pi, pi] puts a sign change there by construction; the paper, on the line, has none."}

@@ -8,11 +8,18 @@ figures:
     id: fig4
     caption: "Fig. 4. Bifurcation diagram for PFM using the nonlinear system (31)."
 expect:
-  - {metric: bands.everywhere.min_attractors, op: eq, value: 1, figure: fig4,
+  - {kind: paper, figure: fig4, metric: bands.everywhere.min_attractors, op: eq, value: 1,
+     quote: "For the case of the nonlinear system (31), we have two fixed points - an attractor and a repeller.",
      claim: "Fig 4: one attractor at every distance (minimum count)"}
-  - {metric: bands.everywhere.max_attractors, op: eq, value: 1, figure: fig4,
+  - {kind: paper, figure: fig4, metric: bands.everywhere.max_attractors, op: eq, value: 1,
+     quote: "For the case of the nonlinear system (31), we have two fixed points - an attractor and a repeller.",
      claim: "Fig 4: one attractor at every distance (maximum count)"}
-  - {metric: bands.everywhere.min_repellers, op: eq, value: 1, figure: fig4,
+  - {kind: paper, figure: fig4, metric: bands.everywhere.min_repellers, op: eq, value: 1,
+     quote: "For the case of the nonlinear system (31), we have two fixed points - an attractor and a repeller.",
      claim: "Fig 4: one repeller at every distance (minimum count)"}
-  - {metric: bands.everywhere.max_repellers, op: eq, value: 1, figure: fig4,
+  - {kind: paper, figure: fig4, metric: bands.everywhere.max_repellers, op: eq, value: 1,
+     quote: "For the case of the nonlinear system (31), we have two fixed points - an attractor and a repeller.",
      claim: "Fig 4: one repeller at every distance (maximum count)"}
+  - {kind: paper, figure: fig4, metric: n_transitions, op: eq, value: 0,
+     quote: "We can observe that the number of fixed points doesn't change if we change the distance to the obstacle.",
+     claim: "Fig 4: the counts never change between 0.1 and 1.5 m"}

@@ -17,10 +17,19 @@ analysis:
   box: [[-1.5, 1.5], [-1.5, 1.5]]
   n_grid: 121
 expect:
-  - {metric: n_sinks, op: eq, value: 1, claim: "(i) the minimum of U (the goal) is a sink for kd > 0"}
-  - {metric: n_saddles, op: eq, value: 1, claim: "(ii) the critical point in front of the obstacle is a saddle"}
-  - {metric: sinks_are_minima, op: eq, value: true, claim: "Sinks are minima of U"}
-  - {metric: max_closed_form_deviation, op: le, value: 1.0e-9, claim: "Eqs 12-13 give the eigenvalues of eq 11"}
-  - {metric: quadratic_well_deviation, op: le, value: 1.0e-12,
-     claim: "Single quadratic well: mu = (-kd +- sqrt(kd^2 - 4 xi))/2, each double"}
-  - {metric: goal_sink_error, op: le, value: 1.0e-6, claim: "The sink is at the goal"}
+  - {kind: paper, metric: n_sinks, op: eq, value: 1,
+     quote: "k_d > 0, Re(mu_i) < 0, i = 1, ..., 4, then X_0 is a sink of (10);",
+     claim: "(i) the minimum of U (the goal) is a sink for kd > 0"}
+  - {kind: paper, metric: n_saddles, op: eq, value: 1,
+     quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",
+     claim: "The extra critical point of U (in front of the obstacle) is a saddle of eq 10, not a sink",
+     note: "Here the sum gives a saddle (a minimum on the symmetry line only), which is why perturbed PFM runs pass the obstacle (fig2_pfm_*)."}
+  - {kind: check, metric: sinks_are_minima, op: eq, value: true, claim: "Sinks are minima of U",
+     note: "Eqs 12-13 with kd > 0: a sink iff the Hessian is positive definite; checks the Hessian classification."}
+  - {kind: check, metric: max_closed_form_deviation, op: le, value: 1.0e-9, claim: "Eqs 12-13 give the eigenvalues of eq 11",
+     note: "Algebra of the paper's closed form against numpy's eigenvalues."}
+  - {kind: check, metric: quadratic_well_deviation, op: le, value: 1.0e-12,
+     claim: "Single quadratic well: mu = (-kd +- sqrt(kd^2 - 4 xi))/2, each double",
+     note: "Analytic case without obstacle."}
+  - {kind: check, metric: goal_sink_error, op: le, value: 1.0e-6, claim: "The sink is at the goal",
+     note: "U has its minimum at the goal when the goal is outside d0 of the obstacle (construction)."}

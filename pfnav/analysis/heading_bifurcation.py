@@ -118,8 +118,8 @@ def refine(probe: _Probe, lo: float, hi: float, tol: float) -> float:
 def thresholds(probe: _Probe, changes: list[tuple], tol: float) -> dict:
     if not changes:
         return {"upper": None, "lower": None}
-    out = {}
-    for name, (lo, hi, _, _) in (("upper", changes[-1]), ("lower", changes[0])):
+    out = {"upper": None, "lower": None}
+    for name, (lo, hi, _, _) in (("upper", changes[-1]), ("lower", changes[0]))[: min(len(changes), 2)]:
         out[name] = refine(probe, lo, hi, tol)
         out[f"{name}_bracket"] = [float(lo), float(hi)]
     return out
@@ -194,6 +194,7 @@ class HeadingBifurcationSpec(AnalysisSpec):
     n_grid: PositiveInt = Field(2048, description="heading samples on the circle before brentq refinement")
     bands: list[DistanceBandSpec] = Field(default_factory=list)
     refine_tol: PositiveFloat = Field(1e-6, description="m, bisection tolerance of the refined thresholds")
+    # thresholds.lower is the nearest transition only when there are two or more
     window_deg: PositiveFloat = Field(45.0, description="neighbourhood of psi_t in which the pitchfork "
                                       "branches are looked for")
 
@@ -230,3 +231,90 @@ class HeadingBifurcationSpec(AnalysisSpec):
         for warning in metrics["warnings"]:
             print(f"warning: {spec.name}: {warning}", file=sys.stderr)
         return metrics
+
+
+class PaperThresholdsSpec(BaseModel):
+    """The paper's Fig-5 distances and the precision they are read with (multiples of 5 cm: +-2.5 cm)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    upper: float = 0.65
+    lower: float = 0.20
+    tolerance: float = 0.025
+
+
+def _fraction(values: list) -> dict:
+    from pfnav.analysis.claims import wilson_interval
+
+    k, n = int(sum(bool(v) for v in values)), len(values)
+    low, high = wilson_interval(k, n)
+    return {"k": k, "n": n, "rate": k / n if n else None, "wilson_low": low, "wilson_high": high}
+
+
+@register("analysis", "heading_bifurcation_sweep")
+class HeadingBifurcationSweepSpec(HeadingBifurcationSpec):
+    """heading_bifurcation at every point of ``points`` (paths relative to ``analysis``), sweep.csv rows.
+
+    Interim, until the engine sweeps analysis kinds: the same per-point metrics as a heading_bifurcation
+    run, one ``sweep.csv`` row per point (``runs/<i>/`` holds its bifurcation.csv and metrics.json), and
+    rates over the points with 95 % Wilson intervals: the paper's three regimes, a supercritical
+    pitchfork, the back attractor, and each threshold within ``paper.tolerance`` of the paper's value."""
+
+    type: Literal["heading_bifurcation_sweep"] = "heading_bifurcation_sweep"
+    points: dict = Field(description="a sweep spec (grid / zip / random) over paths inside `analysis`")
+    paper: PaperThresholdsSpec = PaperThresholdsSpec()
+
+    def execute(self, spec, run_dir: Path) -> dict:
+        import copy
+
+        from pydantic import ValidationError
+
+        from pfnav.output import write_json
+        from pfnav.runner import _write_sweep_csv
+        from pfnav.spec.errors import SpecError
+        from pfnav.spec.load import set_path
+        from pfnav.sweep.expand import SweepSpec, expand
+
+        try:
+            params = expand(SweepSpec.model_validate(self.points))
+        except ValidationError as exc:
+            raise SpecError(spec.name, f"field `analysis.points`: {exc.errors()[0]['msg']}") from None
+        base = self.model_dump(mode="json", exclude={"points", "paper"})
+        base["type"] = "heading_bifurcation"
+        points = []
+        for index, point in enumerate(params):
+            data = copy.deepcopy(base)
+            try:
+                for key, value in point.items():
+                    set_path(data, key, value)
+                one = HeadingBifurcationSpec.model_validate(data)
+            except (ValueError, KeyError, IndexError) as exc:
+                points.append({"status": "failed", "error": str(exc).splitlines()[0]})
+                continue
+            point_dir = run_dir / "runs" / str(index)
+            point_dir.mkdir(parents=True)
+            metrics = {"status": "ok", "error": None, **one.execute(spec, point_dir)}
+            write_json(point_dir / "metrics.json", metrics)
+            points.append(metrics)
+        _write_sweep_csv(run_dir / "sweep.csv", params, points)
+        ok = [m for m in points if m["status"] == "ok"]
+        tol = self.paper.tolerance
+
+        def near(m, key, value):
+            found = m["thresholds"][key]
+            return found is not None and abs(found - value) <= tol
+
+        rates = {
+            "paper_picture": _fraction([m["regimes"]["paper_picture"] for m in ok]),
+            "supercritical": _fraction([m.get("pitchfork", {}).get("supercritical") for m in ok]),
+            "back_attractor": _fraction([m.get("back", {}).get("attractor_at_back") for m in ok]),
+            "upper_near_paper": _fraction([near(m, "upper", self.paper.upper) for m in ok]),
+            "lower_near_paper": _fraction([near(m, "lower", self.paper.lower) for m in ok]),
+            "paper_picture_at_paper_distances": _fraction(
+                [m["regimes"]["paper_picture"] and near(m, "upper", self.paper.upper)
+                 and near(m, "lower", self.paper.lower) for m in ok]),
+        }
+        found = {key: [m["thresholds"][key] for m in ok if m["thresholds"][key] is not None]
+                 for key in ("upper", "lower")}
+        return {"points": len(points), "ok": len(ok), "failed": len(points) - len(ok),
+                "parameters": sorted({k for point in params for k in point}), "rates": rates,
+                "range": {key: {"min": min(v), "max": max(v)} if v else None for key, v in found.items()}}

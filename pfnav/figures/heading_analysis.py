@@ -37,30 +37,39 @@ def _fixed_point_marks(ax, rows: list[dict], size: float = 40) -> None:
 
 @register("figure", "bifurcation_diagram")
 class BifurcationDiagramSpec(FigureSpec):
-    """Fixed points phi* vs distance to the obstacle from bifurcation.csv (attractor_dynamics Figs 3-5)."""
+    """Fixed points phi* vs distance to the obstacle from bifurcation.csv (attractor_dynamics Figs 3-5).
+
+    Zeros of f are drawn as points (attractors green, repellers red). A jump of f (eq 30 at psi_F + pi) is
+    not a fixed point in the paper's sense: it is drawn as a thin dashed grey line, labelled as such. The
+    dotted guides are the measured transitions (metrics ``thresholds``), never typed-in distances."""
 
     type: Literal["bifurcation_diagram"] = "bifurcation_diagram"
 
     def draw(self, ctx: FigureContext):
         rows = ctx.table("bifurcation.csv")
         fig, ax = new_figure(figsize=(7.5, 4.5))
+        jumps = [r for r in rows if not np.isfinite(float(r["slope"]))]
+        if jumps:
+            d, phi = _column(jumps, "d"), np.rad2deg(_column(jumps, "phi"))
+            order = np.argsort(d)
+            d, phi = d[order], phi[order]
+            phi = np.where(np.abs(np.diff(phi, prepend=phi[0])) > 90, np.nan, phi)  # break where the jump moves
+            ax.plot(d, phi, color="0.55", ls="--", lw=0.8, label="jump of f (sign change, not a fixed point)")
         for style in (ATTRACTOR, REPELLER):
-            sel = [r for r in rows if r["kind"] == style["label"]]
-            d, phi, slope = _column(sel, "d"), np.rad2deg(_column(sel, "phi")), _column(sel, "slope")
-            jump = ~np.isfinite(slope)
-            if (~jump).any():
-                ax.scatter(d[~jump], phi[~jump], s=3, color=style["color"], label=style["label"])
-            if jump.any():
-                ax.scatter(d[jump], phi[jump], s=3, color=style["color"], alpha=0.35,
-                           label=f"{style['label']} (jump of f)")
+            sel = [r for r in rows if r["kind"] == style["label"] and np.isfinite(float(r["slope"]))]
+            if sel:
+                ax.scatter(_column(sel, "d"), np.rad2deg(_column(sel, "phi")), s=3, color=style["color"],
+                           label=style["label"])
+        thresholds = ctx.metrics().get("thresholds", {})
+        marks = sorted({v for k, v in thresholds.items() if k in ("upper", "lower") and v is not None})
+        for k, d in enumerate(marks):
+            ax.axvline(d, color="0.4", ls=":", lw=1, label="measured transitions" if k == 0 else None)
+            ax.annotate(f"{d * 100:.1f} cm", (d, 170), xytext=(3, 0), textcoords="offset points", fontsize=8)
         law = ctx.config["analysis"]["heading"]["law"]
-        if law == "nlad":
-            for d in (0.65, 0.2):
-                ax.axvline(d, color="0.5", ls=":", lw=1)
         ax.set(xlabel="distance to the obstacle d [m]", ylabel="fixed point phi* [deg]", ylim=(-185, 185),
                yticks=range(-180, 181, 45), title=f"{law}: fixed points of phi' = f(phi)")
         ax.grid(alpha=0.3)
-        ax.legend(markerscale=4, loc="lower right")
+        ax.legend(markerscale=4, loc="lower right", fontsize=8)
         return fig
 
 

@@ -43,17 +43,42 @@ class HeadingAttractorsFigureSpec(FigureSpec):
 
 @register("figure", "trajectories")
 class TrajectoriesSpec(FigureSpec):
-    """Robot paths of several runs in one plane with the obstacles and the target (Fig-2 comparison)."""
+    """Robot paths of several runs in one plane with the obstacles and the target (Fig-2 comparison).
+
+    A sweep run draws every point's path (thin) and counts its outcomes from sweep.csv: reached, collided
+    (centre clearance below the robot radius ``robot_radius``) and trapped (>= ``trap_distance`` from
+    the target at the end)."""
 
     type: Literal["trajectories"] = "trajectories"
     runs: dict[str, str] = Field(description="legend label -> run name (this run: its own name)")
+    robot_radius: float = Field(0.2, description="m, for the collision count")
+    trap_distance: float = Field(1.0, description="m, final distance to the target counted as trapped")
+
+    def _outcome(self, rows: list[dict]) -> str:
+        def number(r, key):
+            value = r.get(key, "")
+            return float(value) if value not in ("", "None") else float("nan")
+
+        n = len(rows)
+        reached = sum(r.get("reached") == "True" for r in rows)
+        collided = sum(number(r, "min_clearance") < self.robot_radius for r in rows)
+        trapped = sum(number(r, "final_goal_error") >= self.trap_distance for r in rows)
+        return f"reached {reached}/{n}, collided {collided}/{n}, trapped {trapped}/{n}"
 
     def draw(self, ctx: FigureContext):
         import matplotlib.patches as patches
 
-        fig, ax = new_figure(figsize=(8, 5))
+        fig, ax = new_figure(figsize=(8, 5.5))
         for (label, run), color in zip(self.runs.items(), ("tab:blue", "tab:orange", "tab:green", "tab:purple"),
                                        strict=False):
+            if (ctx.run_path(run) / "sweep.csv").exists():
+                points = ctx.sweep_points(run)
+                paths = [series for _, series in points if series is not None]
+                for k, series in enumerate(paths):
+                    ax.plot(series["x"], series["y"], color=color, lw=0.7, alpha=0.6,
+                            label=f"{label}: {self._outcome([r for r, _ in points])}" if k == 0 else None)
+                    ax.plot(series["x"][-1], series["y"][-1], "o", color=color, ms=3)
+                continue
             series = ctx.timeseries(run)
             reached = ctx.metrics(run).get("reached")
             ax.plot(series["x"], series["y"], color=color, lw=1.6,
@@ -63,11 +88,13 @@ class TrajectoriesSpec(FigureSpec):
             shape = obstacle["shape"]
             if shape["type"] == "circle":
                 ax.add_patch(patches.Circle(shape["center"], shape["radius"], color="0.3"))
+                ax.add_patch(patches.Circle(shape["center"], shape["radius"] + self.robot_radius, fill=False,
+                                            ls=":", color="0.3", label="collision: robot centre inside"))
         goal = ctx.config["controller"]["goal"]
         start = ctx.config["initial"]
         ax.plot(*goal, "*", color="gold", ms=16, mec="k", label="target")
         ax.plot(start["x"], start["y"], "ks", ms=6, label="start")
         ax.set(xlabel="x [m]", ylabel="y [m]", aspect="equal")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2)
+        ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=1)
         return fig

@@ -46,6 +46,8 @@ class SensorRingSpec(BaseModel):
     arc_deg: float = Field(360.0, gt=0.0, le=360.0, description="360: a ring; less: a front arc")
     angles_deg: tuple[float, ...] | None = Field(None, description="explicit directions (replace count/arc)")
     dtheta_deg: PositiveFloat = Field(54.0, lt=180.0, description="full sensitivity angle of a sensor (eq 20)")
+    cone_to_spacing: PositiveFloat | None = Field(None, description="if set, dtheta = this x the spacing of the "
+                                                  "layout (replaces dtheta_deg; for sweeps over count)")
     max_range: PositiveFloat = float("inf")  # m, beyond this a sensor reads nothing
     virtual_direction: Literal["bearing", "axis"] = "axis"
     n_rays: PositiveInt = Field(15, description="rays per cone for non-circular shapes")
@@ -67,7 +69,18 @@ class SensorRingSpec(BaseModel):
         return np.deg2rad(self.directions_deg)
 
     @property
+    def spacing_deg(self) -> float:
+        """Angle between neighbouring sensors (the smallest gap of an explicit layout)."""
+        d = np.sort(np.mod(self.directions_deg, 360.0))
+        if len(d) < 2:
+            return 360.0
+        gaps = np.diff(np.concatenate([d, [d[0] + 360.0]])) if self.arc_deg >= 360.0 or self.angles_deg else np.diff(d)
+        return float(np.min(gaps))
+
+    @property
     def dtheta(self) -> float:
+        if self.cone_to_spacing is not None:
+            return float(np.deg2rad(min(self.cone_to_spacing * self.spacing_deg, 179.0)))
         return float(np.deg2rad(self.dtheta_deg))
 
     def nlad_params(self, beta1: float, beta2: float, lambda_t: float, periodic: str = "images") -> NLADParams:
