@@ -2,10 +2,11 @@
 extends: _heading_laws.yaml
 analysis:
   type: heading_bifurcation
-  # 0.10 ... 1.50 m (Fig 5's "from 20 cm to 10 cm" sets the near end) in 1 mm steps; 2048 headings per
-  # distance before brentq refinement; thresholds refined by bisection on the counts to 1 um.
+  # 0.10 ... 1.50 m (Fig 5's "from 20 cm to 10 cm" sets the near end) in 1 mm steps; 1024 headings per
+  # distance before brentq refinement (close pairs inside a cell are found by the finder's rescue step);
+  # thresholds refined by bisection on the counts to 1 um.
   distances: {d_min: 0.1, d_max: 1.5, step: 0.001}
-  n_grid: 2048
+  n_grid: 1024
   # Counts are taken strictly inside each band. The paper's distances (65, 20, 10 cm) are multiples of
   # 5 cm, so each stands for +-2.5 cm: the bands keep that margin around 65 and 20 cm, and a regime
   # claim holds only if the measured transition lies within 2.5 cm of the paper's.

@@ -20,7 +20,7 @@ sim:
   t_final: 60.0              # the NLAD robot arrives at ~40 s (measured); PFM runs settle earlier
   dt: 0.01                   # RK4 step; stiffest rate c2 w = 260 exp(-d/0.2) (eq 24) is ~ 13 /s at the
                              # closest measured rim distance (~0.3 m): dt * rate << 2.78 (RK4 stability)
-  record_dt: 0.05            # Fig 7 samples (attractors are computed at each of them)
+  record_dt: 0.1             # logged samples; Fig 7's attractors are found at each (10 per second)
   seed: 7                    # seed of the stochastic force; any seed, stated for reproducibility
   stop_at_goal: true
   goal_speed_tolerance: 0.05 # m/s

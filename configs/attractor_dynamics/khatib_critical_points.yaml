@@ -20,10 +20,9 @@ expect:
   - {kind: paper, metric: n_sinks, op: eq, value: 1,
      quote: "k_d > 0, Re(mu_i) < 0, i = 1, ..., 4, then X_0 is a sink of (10);",
      claim: "(i) the minimum of U (the goal) is a sink for kd > 0"}
-  - {kind: paper, metric: n_saddles, op: eq, value: 1,
-     quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",
+  - {kind: check, metric: n_saddles, op: eq, value: 1,
      claim: "The extra critical point of U (in front of the obstacle) is a saddle of eq 10, not a sink",
-     note: "Here the sum gives a saddle (a minimum on the symmetry line only), which is why perturbed PFM runs pass the obstacle (fig2_pfm_*)."}
+     note: "The paper's footnote allows 'a minimum other than the target's position'; with a disc obstacle the sum gives a saddle of U (a minimum on the symmetry line only), hence a saddle of eq 10 by eqs 12-13. This is why perturbed PFM runs pass the obstacle (fig2_pfm_*)."}
   - {kind: check, metric: sinks_are_minima, op: eq, value: true, claim: "Sinks are minima of U",
      note: "Eqs 12-13 with kd > 0: a sink iff the Hessian is positive definite; checks the Hessian classification."}
   - {kind: check, metric: max_closed_form_deviation, op: le, value: 1.0e-9, claim: "Eqs 12-13 give the eigenvalues of eq 11",

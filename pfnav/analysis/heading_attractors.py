@@ -160,4 +160,4 @@ class HeadingAttractorsSpec(AnalysisSpec):
         velocity = {t.label: t for t in spec.controller.terms}.get(self.velocity_term or "")
         inf = float("inf")
         c1, c2 = (velocity.c1, velocity.c2) if velocity is not None else (inf, inf)
-        return check_relaxation_hierarchy(heading.lambda_t, heading.beta1, c1, c2)
+        return check_relaxation_hierarchy(abs(heading.lambda_t), heading.beta1, c1, c2)

@@ -18,7 +18,7 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, PositiveFloat
+from pydantic import Field, NonNegativeFloat, PositiveFloat
 
 from pfnav.control.base import Term, TermSpec, World
 from pfnav.heading.fields import nlad_terms
@@ -45,8 +45,9 @@ class NLADHeadingSpec(TermSpec):
     """NLAD heading rate f_tar + f_obs from distance sensors (attractor_dynamics eqs 18-23)."""
 
     type: Literal["nlad_heading"] = "nlad_heading"
-    lambda_t: PositiveFloat = Field(1.0, description="1/s, target attraction (eq 22)")
-    beta1: PositiveFloat = Field(BETA1_PAPER, description="1/s, maximal repulsion (eq 19)")
+    # gains may be zero or (lambda_t) negative: a broken configuration runs and fails its claims
+    lambda_t: float = Field(1.0, description="1/s, target attraction (eq 22)")
+    beta1: NonNegativeFloat = Field(BETA1_PAPER, description="1/s, maximal repulsion (eq 19)")
     beta2: PositiveFloat = Field(0.2, description="m, decay length of the repulsion (eq 19)")
     periodic: Literal["images", "principal"] = "images"
     sensors: SensorRingSpec = SensorRingSpec()
@@ -86,9 +87,9 @@ class NLADVelocitySpec(TermSpec):
     """NLAD path-velocity dynamics -c1 (v - V_tar) - c2 (v - V_obs) (attractor_dynamics eq 24)."""
 
     type: Literal["nlad_velocity"] = "nlad_velocity"
-    c1: PositiveFloat = Field(10.0, description="1/s, target-speed relaxation rate (eq 24)")
-    c2: PositiveFloat = Field(260.0, description="1/s, obstacle-speed relaxation rate at contact (eq 24)")
-    psi_dot_max: PositiveFloat = Field(0.5, description="rad/s, maximal shift rate of the fixed points")
+    c1: NonNegativeFloat = Field(10.0, description="1/s, target-speed relaxation rate (eq 24)")
+    c2: NonNegativeFloat = Field(260.0, description="1/s, obstacle-speed relaxation rate at contact (eq 24)")
+    psi_dot_max: NonNegativeFloat = Field(0.5, description="rad/s, maximal shift rate of the fixed points")
     v_max: PositiveFloat = Field(0.3, description="m/s, speed limit")
     beta2: PositiveFloat = Field(0.2, description="m, obstacle weight decay (as eq 19)")
     sensors: SensorRingSpec = SensorRingSpec()

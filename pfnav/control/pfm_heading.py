@@ -60,7 +60,7 @@ class PFMHeadingSpec(KhatibForceSpec):
 
     type: Literal["pfm_heading"] = "pfm_heading"
     law: Literal["linear", "sine", "polar"] = "linear"
-    k: PositiveFloat = Field(1.0, description="1/s (eq 14) or s/m (eq 15)")
+    k: NonNegativeFloat = Field(1.0, description="1/s (eq 14) or s/m (eq 15)")
 
     batch_fields = ("xi", "eta", "d0", "k")
 

@@ -31,9 +31,14 @@ class HeadingAttractorsFigureSpec(FigureSpec):
         points = ax.scatter(ta, np.rad2deg(pa), c=strength, cmap="Greens", vmin=0, vmax=np.percentile(strength, 98),
                             marker="D", s=14, edgecolors="none", label="attractors", zorder=2)
         ax.plot(t, np.rad2deg(phi), color="black", lw=1.4, label="heading phi(t)", zorder=3)
-        tracking = ctx.metrics().get("tracking", {})
+        metrics = ctx.metrics()
+        tracking = metrics.get("tracking", {})
         if tracking.get("settle_time"):
             ax.axvline(tracking["settle_time"], color="0.5", ls=":", lw=1, label="settling time")
+        drawn = (metrics.get("tracking_per_realisation") or [{}])[0]  # realisation 0 is the one drawn
+        for k, (a, b) in enumerate(drawn.get("excursion_intervals", [])):
+            ax.axvspan(a, b, color="tab:red", alpha=0.15, lw=0,
+                       label=f"heading > {drawn['angle_deg']:g} deg from every attractor" if k == 0 else None)
         fig.colorbar(points, ax=ax, label="attractor strength |f'(phi*)| [1/s]")
         ax.set(xlabel="t [s]", ylabel="heading [deg]", ylim=(-185, 185), yticks=range(-180, 181, 45))
         ax.grid(alpha=0.3)

@@ -1,0 +1,70 @@
+"""attractor_dynamics power tests: break one physical ingredient, and a `paper` claim must fail.
+
+Each test names the ingredient it breaks and the claim that catches it. Grids are coarsened (5 mm, 512
+headings) to keep them fast; the broken physics moves the counts by far more than that."""
+
+import pytest
+
+from tests.conftest import CONFIGS
+from tests.power import failing_paper_claims
+
+PAPER = CONFIGS / "attractor_dynamics"
+COARSE = ["analysis.distances.step=0.005", "analysis.n_grid=512"]
+
+
+def failing(config, overrides, tmp_path):
+    return {c.claim for c in failing_paper_claims(PAPER / config, overrides, tmp_path)}
+
+
+def test_literal_wrapped_forcelet_breaks_the_regimes(tmp_path):
+    """Ingredient: eq 18 on the circle (periodic images). The literal wrapped forcelet adds a jump attractor
+    at the back; caught by 'The counts from far to near are exactly 1+1, 2+2, 1+1' and the band counts."""
+    claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.periodic=principal"], tmp_path)
+    assert "The counts from far to near are exactly 1+1, 2+2, 1+1" in claims
+
+
+def test_no_obstacle_forcelet_has_no_bifurcation(tmp_path):
+    """Ingredient: the obstacle forcelet (beta1 -> 0). Caught by the 22.5-62.5 cm band (two attractors)
+    and the supercritical pitchfork claim."""
+    claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.beta1=0"], tmp_path)
+    assert "Fig 5, 22.5 to 62.5 cm: two attractors at every distance (min)" in claims
+    assert any(c.startswith("At the far transition the attractor at psi_t becomes a repeller") for c in claims)
+
+
+def test_reversed_target_term(tmp_path):
+    """Ingredient: the sign of lambda_t (eq 22, the target attracts). Caught by the far band (one attractor
+    and one repeller beyond 67.5 cm) and the regime sequence."""
+    claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.lambda_t=-1.0"], tmp_path)
+    assert "The counts from far to near are exactly 1+1, 2+2, 1+1" in claims
+    assert any(c.startswith("At the far transition") for c in claims)
+
+
+@pytest.mark.parametrize("override", ["analysis.heading.nlad.beta2=0.4", "analysis.heading.nlad.beta1=77.37"])
+def test_a_beta_off_by_a_factor(tmp_path, override):
+    """Ingredient: the repulsion's size (beta2 x 2, or beta1 x 3): the far transition moves to 1.3 m or
+    0.87 m. Caught by the band claims beyond 67.5 cm / 22.5-62.5 cm."""
+    claims = failing("fig5_nlad.yaml", [*COARSE, override], tmp_path)
+    assert any(c.startswith("Fig 5, 67.5 cm to 1.5 m") or c.startswith("Fig 5, 22.5 to 62.5 cm") for c in claims)
+
+
+def test_narrow_cones_lose_the_back_attractor(tmp_path):
+    """Ingredient: the sensor cone (eq 20's dtheta, 54 -> 36 deg). The back never turns attracting; caught
+    by 'The near transition (2+2 -> 1+1) lies at 20 cm' and the 10-17.5 cm band."""
+    claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.sensors.dtheta_deg=36"], tmp_path)
+    assert any(c.startswith("The near transition (2+2 -> 1+1) lies at 20 cm") for c in claims)
+    assert "Fig 5, 10 to 17.5 cm: one attractor at every distance (min)" in claims
+
+
+def test_nlad_without_obstacle_term_does_not_get_around(tmp_path):
+    """Ingredient: the obstacle forcelet in the time simulation (beta1 -> 0): nothing turns the heading off
+    the pole, eq 24 slows the robot to a stop in front of it; caught by 'the NLAD robot goes around the
+    obstacle to the target in every perturbed run'."""
+    claims = failing("fig2_nlad.yaml", ["controller.terms[0].beta1=0", "sweep.random.n=2"], tmp_path)
+    assert "Fig-2 scene: the NLAD robot goes around the obstacle to the target in every perturbed run" in claims
+
+
+def test_pfm_sine_without_repulsion_collides(tmp_path):
+    """Ingredient: Khatib's repulsive potential (eta -> 0) in eqs 15/27: caught by the no-collision rate."""
+    overrides = ["controller.terms[0].eta=0", "controller.terms[2].eta=0", "sweep.random.n=2", "sim.t_final=10"]
+    claims = failing("fig2_pfm_sine.yaml", overrides, tmp_path)
+    assert any("never touches the obstacle" in c for c in claims)
