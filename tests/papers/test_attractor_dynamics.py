@@ -67,7 +67,8 @@ def test_fig2_runs_share_noise_and_start_perturbations(outcomes):
     for name in ("fig2_nlad", "fig2_pfm_linear", "fig2_pfm_sine"):
         with open(outcomes[name].run_dir / "sweep.csv") as handle:
             starts[name] = [(r["initial.y"], r["initial.phi"]) for r in csv.DictReader(handle)]
-    assert len(starts["fig2_nlad"]) == 20 and starts["fig2_nlad"] == starts["fig2_pfm_linear"] == starts["fig2_pfm_sine"]
+    assert len(starts["fig2_nlad"]) == 20
+    assert starts["fig2_nlad"] == starts["fig2_pfm_linear"] == starts["fig2_pfm_sine"]
     specs = [outcomes[n].spec.controller.terms for n in starts]
     noise = [[t for t in terms if t.type == "heading_noise"] for terms in specs]
     assert all(len(n) == 1 and n[0] == noise[0][0] for n in noise)
