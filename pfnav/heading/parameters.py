@@ -1,69 +1,71 @@
-"""NLAD / PFM heading parameters the paper does not give, derived from its Fig-5 thresholds.
+"""NLAD / PFM heading parameters the paper does not give: what is fitted, what is chosen, what is measured.
 
-Derivation (also in ``PARAMETERS.md`` next to this file; units m, s, rad)
-=======================================================================
+Derivation and measurements (also in ``PARAMETERS.md`` next to this file; units m, s, rad)
+=========================================================================================
 
-Setting. Fig-2 scenario (see :mod:`pfnav.heading.fields`): the robot faces the obstacle at rim distance d,
-the target lies straight behind it, psi_t = 0. Four sensors at theta = 0, +90, 180, -90 deg, each with a
-cone of dtheta = 88.75 deg (nearly contiguous, 1.25 deg blind gaps at +-45 and +-135 deg). A thin pole
-(in fact any disc of radius < 0.75 m, for d >= 0.1 m) straight ahead lies only in the central cone, so
-there is one virtual obstacle, psi_1 = psi_t = 0 at d_1 = d, exactly the setting of the paper's formula:
+Setting. Fig-2 scenario (see :mod:`pfnav.heading.fields`): the robot (radius R) faces a disc obstacle of
+radius 0.1 m at rim distance d, the target lies straight behind it, psi_t = 0. Sensor i (direction
+theta_i on the robot, cone dtheta) reads the distance along the cone ray nearest the obstacle and puts a
+virtual obstacle at psi_i = phi + theta_i (eq 18), frozen at the pose while f(phi) is scanned:
 
-    f(phi) = -lambda_t sin(phi) + lambda(d) S_sigma(phi),  lambda(d) = beta1 exp(-d/beta2)   (eqs 19, 22)
-    S_sigma(phi) = sum_k x_k exp(-x_k^2 / (2 sigma^2)),  x_k = wrap(phi) + 2 pi k             (eq 18)
-    sigma(d) = atan(tan(dtheta/2) + R/(R + d))                                                 (eq 20)
+    f(phi) = -lambda_t sin(phi) + sum_i lambda_i S_sigma_i(phi - theta_i),  lambda_i = beta1 exp(-d_i/beta2)
+    S_sigma(x) = sum_k x_k exp(-x_k^2 / (2 sigma^2)), x_k = wrap(x) + 2 pi k,   sigma_i = atan(tan(dtheta/2)
+    + R/(R + d_i))                                                                  (eqs 18-20, 22)
 
 S_sigma is eq 18 made 2 pi-periodic by its images (a smooth field on the circle; see ``forcelet``).
 
-1. Symmetry: f is odd about phi = 0 and about phi = pi, so 0 (obstacle = target direction) and pi (back)
-   are fixed points at every distance and all others come in +- pairs. The number of fixed points can
-   only change by symmetric pitchforks at 0 or at pi (or by pairs of saddle-nodes).
+A. The default (pfnav's NLAD everywhere)
+----------------------------------------
+* Chosen, round: lambda_t = 1 /s (sets the time unit: fixed points depend on beta1/lambda_t only),
+  beta2 = 0.2 m, R = 0.2 m.
+* FITTED to the paper's 65 cm: beta1 = lambda_t exp(0.65/beta2) = e^3.25 = 25.79 /s. At 65 cm only the
+  central sensor sees the disc (a side sensor at 36 deg needs d < 0.339 m), so f'(0) = -lambda_t +
+  beta1 exp(-d/beta2) and the pitchfork sits at d* = beta2 ln(beta1/lambda_t) = 0.65 m (the printed
+  "gamma* = -beta2 exp(-lambda_t/beta1)" is garbled). Supercritical: f = (lambda - lambda_t) phi +
+  (lambda_t/6 - lambda/(2 sigma^2)) phi^3 + ..., the cubic coefficient is < 0 at lambda = lambda_t.
+  Claims on the 65 cm are therefore checks.
+* CHOSEN, not fitted to the 20 cm: the sensor ring, "n low-level distance sensors": 10 sensors 36 deg
+  apart, cones dtheta = 54 deg = 1.5 x the spacing (every direction seen by one or two sensors). Picked
+  among the round layouts "n evenly spaced sensors, cone 1.5 x spacing": n = 6, 8, 10, 12 put the near
+  transition at 0.207, 0.213, 0.191, 0.138 m (5 mm grid). Mechanism: below 0.339 m the two sensors at
+  +-36 deg also see the disc; their forcelets plus the central one's widening tails (eq 20) push the two
+  side attractors to the back, where they merge into one attractor at pi (a pitchfork at pi, read with d
+  increasing). On a thin pole (radius 0) only the central sensor ever sees it and there is no near
+  regime: the disc's size matters.
+* Measured (fig5_nlad.yaml, 1 mm grid, thresholds bisected on the counts to 1 um): exactly two
+  transitions, 1+1 -> 2+2 at 0.6500 m (supercritical, branch offset ~ (d* - d)^0.501) and 2+2 -> 1+1 at
+  0.1905 m (f'(pi) = 0 at 0.190512 m by brentq); the near regime's attractor is pi. Fixed points
+  (phi rad, f' 1/s): 0.8 m: A 0 (-0.53), R pi (+1.00); 0.6 m: A +-0.496 (-0.48), R 0 (+0.28), R pi;
+  0.5 m: A +-0.895 (-1.30), R 0 (+1.12); 0.3 m: A +-2.166 (-1.60), R 0 (+6.08), R pi (+0.77); 0.15 m:
+  A pi (-0.72), R 0 (+17.5). The side sensors switch on at 0.339 m, where the attractor branches jump
+  (from +-80 to +-110 deg; the counts do not change).
+* Robustness (fig5_sweep_*.yaml, one value varied, 5 mm grid; near / far transition in m):
+  dtheta 36, 42: only 1+1 > 2+2 (no near regime); 48: 0.143; 54: 0.191; 60: 0.238 (far 0.657, not a
+  smooth pitchfork: side sensors switch on there); 66: 0.284; 72: 0.327 -> 20 +- 2.5 cm at 54 deg only.
+  beta2 0.10 ... 0.30: three regimes always, far 0.335 ... 0.975 (= 3.25 beta2), near 0.134 ... 0.222.
+  R 0.10 ... 0.30: three regimes always, near 0.130, 0.166, 0.191, 0.207, 0.214.
+  beta1/lambda_t e^2.75 ... e^3.75: three regimes always, far 0.55 ... 0.75, near 0.153 ... 0.228.
+  Layouts n = 6 ... 16 x cone 1.25 ... 1.75 spacing: three regimes in 11 of 15; near 0.10 ... 0.47 m.
+  The paper's picture (1+1, 2+2, 1+1 with a supercritical pitchfork) is robust; its 20 cm is not: it
+  is a property of the cone and the robot size, which the paper does not give.
 
-2. Pitchfork at 0 (65 cm). f'(0) = -lambda_t + lambda(d) S'_sigma(0), S'_sigma(0) = 1 up to images
-   of relative size < 1e-6. So f'(0) = -lambda_t + beta1 exp(-d/beta2): far away the target term wins and
-   phi = 0 is an attractor; the slope changes sign where the repulsion rate equals the attraction rate,
-       d* = beta2 ln(beta1 / lambda_t)
-   (the printed "gamma* = -beta2 exp(-lambda_t/beta1)" is garbled). Expanding, f = (lambda - lambda_t) phi
-   + (lambda_t/6 - lambda/(2 sigma^2)) phi^3 + ...; at lambda = lambda_t the cubic coefficient is
-   lambda_t (1/6 - 1/(2 sigma^2)) < 0 (sigma < sqrt 3): supercritical, as d decreases through d* the
-   attractor at 0 becomes a repeller and hands over to two attractors +-phi_a (turn left / right).
-
-3. Pitchfork at pi (20 cm). f'(pi) = +lambda_t + lambda(d) S'_sigma(pi), with
-   S'_sigma(pi) = 2 (1 - pi^2/sigma^2) exp(-pi^2/(2 sigma^2)) < 0 (plus negligible images): the two tails
-   of the obstacle forcelet reach the back from both sides and both push the heading toward pi. The
-   target's repeller at the back survives while lambda_t > 2 lambda(d) (pi^2/sigma^2 - 1) exp(-pi^2/(2
-   sigma^2)). As the robot approaches, lambda grows (eq 19) and sigma widens (eq 20: 50.5 deg at 65 cm,
-   55.9 deg at 20 cm, 58.7 deg at 10 cm), so the tail at the back grows much faster than lambda alone.
-   At d_b the back turns into an attractor and absorbs the two side attractors (a supercritical pitchfork
-   at pi, read with d increasing): 1 attractor (turn back, pi) + 1 repeller (the obstacle, 0) below d_b.
-   Nothing else happens in between, so the counts are 1+1 (d > d*), 2+2 (d_b < d < d*), 1+1 (d < d_b).
-
-4. Numbers. lambda_t = 1 /s (sets the time unit: fixed points are unchanged if lambda_t and beta1 are
-   scaled together), beta2 = 0.2 m and R = 0.2 m (round). From d* = 0.65 m:
-       beta1 = lambda_t exp(d*/beta2) = e^3.25 = 25.79 /s.
-   From d_b = 0.20 m: lambda(0.2)/lambda_t = e^((0.65 - 0.2)/0.2) = e^2.25 = 9.488, so the back condition
-   needs (pi^2/sigma^2 - 1) exp(-pi^2/(2 sigma^2)) = 1/(2 * 9.488) = 0.0527, i.e. sigma(0.2) = 0.9761 rad
-   (55.93 deg), tan(dtheta/2) = tan(0.9761) - R/(R + 0.2) = 1.4784 - 0.5 = 0.9784,
-       dtheta = 88.7515 deg, rounded to 88.75 deg (d_b = 0.19999 m; 90 deg would give 0.207 m).
-   lambda(d) = 15.6 /s at 0.1 m, 9.49 at 0.2 m, 1.00 at 0.65 m.
-
-5. Eq 25. lambda_t << beta1 holds (ratio 25.8). c1, c2 are not given: with "<<" read as a factor 10,
+B. Eq 25. lambda_t << beta1 holds (ratio 25.8). c1, c2 are not given: with "<<" read as a factor 10,
    c1 >= 10 /s and c2 >= 258 /s (see ``check_relaxation_hierarchy``).
 
-6. Choices where the paper is silent. (a) Periodic images: wrapping eq 18 literally to (-pi, pi] leaves a
-   jump of 2 lambda pi exp(-pi^2/(2 sigma^2)) at psi_1 + pi = the target repeller; it is a + to - sign
-   change (a spurious jump attractor between two repellers), which with these parameters gives
-   1+1 (d > 0.965), 2+2 (0.65 < d < 0.964), 3+3 (0.232 < d < 0.65), 1+1 (d < 0.231): not the paper's
-   counts. (b) Sensor layout: overlapping cones (or a wall instead of a pole) let side sensors see the
-   obstacle, which adds to f'(0) and shifts d* (a wall: transitions at 0.62 and 0.41 m).
+C. Documented alternative: four wide cones, both thresholds fitted (the earlier default)
+------------------------------------------------------------------------------------------
+Four sensors at 0, +-90, 180 deg, a thin pole seen by the central one only, virtual obstacle at the
+obstacle's bearing (``virtual_direction: bearing``; with one wide central cone the axis variant has no
+left/right information and the robot drives into a head-on obstacle). Then f'(pi) = lambda_t +
+lambda(d) S'_sigma(pi), S'_sigma(pi) = 2 (1 - pi^2/sigma^2) exp(-pi^2/(2 sigma^2)), and putting its zero
+at 20 cm needs sigma(0.2) = 0.9761 rad, i.e. tan(dtheta/2) = 1.4784 - 0.5: dtheta = 88.7515 deg
+(``derive_dtheta``; 88.75 deg gives 0.19999 m, 90 deg 0.207 m). Both thresholds are then fitted.
 
-Measured with :func:`pfnav.analysis.fixed_points.fixed_points_on_grid` (n_grid 2048-4096, thin pole):
-d grid 0.100 ... 1.500 m step 1 mm: exactly two transitions, (1,1) -> (2,2) between 0.199 and 0.200 m and
-(2,2) -> (1,1) between 0.649 and 0.650 m; refined on 1e-5 m grids: pitchfork in (0.64999, 0.65000],
-back transition in (0.19999, 0.20000] (f'(pi) = 0 at 0.199992 m by brentq). Fixed points (phi rad, f'):
-0.8 m: A 0 (-0.53), R pi (+0.98); 0.64 m: A +-0.325 (-0.098), R 0 (+0.051), R pi; 0.5 m: A +-1.309
-(-1.08), R 0 (+1.12), R pi (+0.89); 0.3 m: A +-2.222 (-1.04), R 0 (+4.75), R pi (+0.55); 0.15 m:
-A pi (-0.53), R 0 (+11.2).
+D. Choices where the paper is silent. (a) Periodic images: wrapping eq 18 literally to (-pi, pi] leaves
+   a jump of 2 lambda pi exp(-pi^2/(2 sigma^2)) at psi_1 + pi, a + to - sign change (a spurious jump
+   attractor between two repellers); with the four-cone parameters the counts become 1+1 (d > 0.965),
+   2+2, 3+3 (0.232 < d < 0.65), 1+1: not the paper's. (b) The obstacle: a disc of 0.1 m (a wall or a
+   larger disc is seen by more sensors and shifts both transitions).
 
 PFM (Figs 3, 4): xi = 1 /s^2, eta = 0.02 m^3/s^2, d0 = 0.5 m, target 0.5 m behind the obstacle surface,
 k = 1. F = F_a + F_r points to the target for d > 0.241 m and away from the obstacle below (where U has
