@@ -182,3 +182,12 @@ def test_velocity_and_hierarchy_checker():
     warnings = F.check_relaxation_hierarchy(lambda_t=1.0, beta1=5.0, c1=2.0, c2=20.0)
     assert len(warnings) == 3 and all("eq 25" in w for w in warnings)
     assert "beta1 << c2" in warnings[1]
+
+
+def test_parameters_md_is_the_module_docstring():
+    from pathlib import Path
+
+    import pfnav.heading.parameters as module
+
+    md = (Path(module.__file__).parent / "PARAMETERS.md").read_text()
+    assert module.__doc__.strip() in md
