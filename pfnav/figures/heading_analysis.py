@@ -6,6 +6,7 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
+from pydantic import Field
 
 from pfnav.figures.base import FigureContext, FigureSpec, new_figure
 from pfnav.registry import register
@@ -128,4 +129,46 @@ class PFMPhasePlotsFigureSpec(FigureSpec):
             ax.grid(alpha=0.3)
             ax.legend(fontsize=8, loc="upper right")
         axes[1].set(xlabel="phi - psi_F [deg]", xticks=range(-180, 181, 45))
+        return fig
+
+
+@register("figure", "threshold_sweep")
+class ThresholdSweepSpec(FigureSpec):
+    """Measured transition distances over a robustness sweep of the Fig-5 analysis (sweep.csv), with the
+    paper's distances and their precision as bands; filled markers where the three regimes appear."""
+
+    type: Literal["threshold_sweep"] = "threshold_sweep"
+    parameter: str = Field(description="sweep.csv column on the x axis")
+    series: str | None = Field(None, description="sweep.csv column that splits the points into lines")
+    upper: float = 0.65  # m, the paper's distances and their precision (multiples of 5 cm)
+    lower: float = 0.20
+    tolerance: float = 0.025
+
+    def draw(self, ctx: FigureContext):
+        rows = [r for r in ctx.table("sweep.csv") if r["status"] == "ok"]
+        fig, ax = new_figure(figsize=(7, 4.2))
+        for value, label in ((self.upper, "paper: 65 cm"), (self.lower, "paper: 20 cm")):
+            ax.axhspan(value - self.tolerance, value + self.tolerance, color="0.85", lw=0)
+            ax.axhline(value, color="0.5", lw=0.8, ls="--")
+            ax.annotate(label, (0.01, value + self.tolerance), xycoords=("axes fraction", "data"), fontsize=8,
+                        va="bottom", color="0.35")
+        groups = sorted({r[self.series] for r in rows}) if self.series else [None]
+        for group, color in zip(groups, ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:red"),
+                                strict=False):
+            sel = [r for r in rows if self.series is None or r[self.series] == group]
+            sel.sort(key=lambda r: float(r[self.parameter]))
+            x = np.array([float(r[self.parameter]) for r in sel])
+            ok = np.array([r.get("regimes.paper_picture") == "True" for r in sel])
+            name = "" if group is None else f"{self.series.split('.')[-1]} = {group}: "
+            for key, marker in (("thresholds.upper", "^"), ("thresholds.lower", "v")):
+                y = np.array([float(r[key]) if r.get(key) not in ("", "None", None) else np.nan for r in sel])
+                ax.plot(x, y, color=color, lw=0.8)
+                ax.scatter(x[ok], y[ok], marker=marker, color=color, s=36,
+                           label=f"{name}{key.split('.')[-1]} transition (three regimes)")
+                ax.scatter(x[~ok], y[~ok], marker=marker, facecolors="none", edgecolors=color, s=36,
+                           label=f"{name}{key.split('.')[-1]} transition (not the paper's regimes)"
+                           if (~ok).any() else None)
+        ax.set(xlabel=self.parameter.split(".")[-1], ylabel="measured transition distance [m]", ylim=(0, None))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.15), ncol=2)
         return fig
