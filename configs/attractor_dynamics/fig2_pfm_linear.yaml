@@ -8,7 +8,8 @@ controller:
     - {type: pfm_heading, name: heading, law: linear, k: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2}
     - {type: heading_noise, name: noise, strength: 1.0e-3, hold: 0.05}
     # Speed, eq 27, kept v >= 0 (eq 26 holds "for v > 0").
-    - {type: pfm_speed, name: speed, kd: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2, min_speed: 0.0}
+    - {type: pfm_speed, name: speed, kd: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2, min_speed: 0.0,
+       brake_time: 0.005}
 expect:
   - {kind: finding, figure: fig2_comparison, metric: final_goal_error, op: ge, value: 1.0, over: rate, max_rate: 0.0,
      quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",

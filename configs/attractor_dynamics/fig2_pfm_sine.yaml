@@ -10,12 +10,13 @@ controller:
     - {type: heading_noise, name: noise, strength: 1.0e-3, hold: 0.05}
     # Speed, eq 27 (the polar form of eq 9): v' = |F| cos(phi - psi_F) - kd v, kd = 1 /s, kept v >= 0
     # (eq 26 holds "for v > 0"; without it the robot backs away from the obstacle when F reverses).
-    - {type: pfm_speed, name: speed, kd: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2, min_speed: 0.0}
+    - {type: pfm_speed, name: speed, kd: 1.0, xi: 1.0, eta: 0.02, d0: 0.5, robot_radius: 0.2, min_speed: 0.0,
+       brake_time: 0.005}
 expect:
   - {kind: finding, figure: fig2_comparison, metric: final_goal_error, op: ge, value: 1.0, over: rate, max_rate: 0.0,
      quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",
      claim: "Fig-2 scene: PFM eq 15 trapped in front of the obstacle (>= 1 m from the target at 60 s) in none of the 20 perturbed runs",
-     note: "The critical point of U in front of the pole is a saddle, not a minimum (khatib_critical_points: 1 sink, 1 saddle): PFM eq 15 stops there only from the exact symmetric start without noise (measured earlier: x = -0.485 m). With the stochastic force and +-2 cm / +-2 deg start perturbations it is trapped in 0/20 runs."}
+     note: "The critical point of U in front of the pole is a saddle, not a minimum (khatib_critical_points: 1 sink, 1 saddle): PFM eq 15 stops there only from the exact symmetric start without noise and with eq 27 as printed, backing away at v < 0 (fig2_pfm_sine_symmetric.yaml: x = -0.485 m). With the stochastic force and +-2 cm / +-2 deg start perturbations it is trapped in 0/20 runs."}
   - {kind: check, figure: fig2_comparison, metric: state_min.v, op: ge, value: -1.0e-6, over: all,
      claim: "The PFM speed stays >= 0 (eq 26 needs v > 0)",
      note: "Guaranteed by the min_speed projection of pfm_speed; shown to document the choice."}

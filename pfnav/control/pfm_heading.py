@@ -94,7 +94,8 @@ class PFMSpeedSpec(KhatibForceSpec):
     min_speed: float | None = Field(None, description="m/s; keep v >= min_speed (eq 26 needs v > 0) by limiting "
                                     "the braking to (v - min_speed)/brake_time. None: eq 27 as printed (v may turn "
                                     "negative)")
-    brake_time: PositiveFloat = Field(0.05, description="s, time constant of the fastest braking with min_speed")
+    brake_time: PositiveFloat = Field(0.005, description="s, time constant of the fastest braking with min_speed "
+                                      "(RK4 keeps v >= min_speed for dt < 2.78 brake_time)")
 
     batch_fields = ("xi", "eta", "d0", "kd")
 
@@ -112,7 +113,8 @@ class PFMSpeed(_KhatibForce):
         v = self.plant.speed(state)
         rate = magnitude * np.cos(self.plant.heading(state) - psi_f) - self.kd * v
         if self.min_speed is not None:
-            # braking at most exponential toward min_speed: the exact solution never crosses it, and RK4
-            # keeps it for dt < ~2.5 brake_time (dt = 0.01 s here)
+            # braking at most exponential toward min_speed: the exact solution never crosses it, and RK4's
+            # map of v' = -v/tau stays positive for dt/tau < 2.78; with tau = 5 ms the limit only acts
+            # within a few mm/s of min_speed (340 m/s^2 at 1.7 m/s), so eq 27 is otherwise unchanged
             rate = np.maximum(rate, -(v - self.min_speed) / self.brake_time)
         return np.stack([np.zeros_like(rate), rate], axis=1)

@@ -101,7 +101,7 @@ def test_pfm_heading_matches_eq14_eq15_on_the_fig2_line(law):
 
 def test_pfm_speed_brakes_but_never_reverses():
     """min_speed = 0: v' >= -v / brake_time, so v(t) >= 0 for the exact flow; above the limit eq 27 as is."""
-    spec = PFMSpeedSpec(kd=1.0, eta=0.02, d0=0.5, robot_radius=0.2, min_speed=0.0, brake_time=0.05)
+    spec = PFMSpeedSpec(kd=1.0, eta=0.02, d0=0.5, robot_radius=0.2, min_speed=0.0, brake_time=0.05)  # 20 /s
     term = spec.build([spec] * 3, world(3))
     # facing away from the goal next to the pole (F points backwards): eq 27 asks for strong braking
     state = np.array([[-0.32, 0.0, 0.0, 1.0], [-0.32, 0.0, 0.0, 0.0], [-3.0, 0.0, 0.0, 0.5]])
