@@ -172,12 +172,13 @@ def fixed_points_on_grid(field: Callable[[np.ndarray, np.ndarray], np.ndarray], 
     """Fixed points of phi' = field(phi, d) for every d in ``params``; structured array (FIXED_POINT_DTYPE).
 
     ``field`` is batched: it is called with phi of shape (B, n_grid) and d of shape (B, 1) (numpy
-    broadcasting; B <= 2^20 / n_grid per call), then with (1, m) and (1, 1) during refinement. kwargs go to
+    broadcasting; B <= 2^17 / n_grid per call), then with (1, m) and (1, 1) during refinement. kwargs go to
     :func:`find_fixed_points`. Rows ordered by d, then phi.
     """
     d = np.asarray(list(params) if not isinstance(params, np.ndarray) else params, dtype=float).ravel()
     x = phi_grid(n_grid)
-    chunk = max(1, 2**20 // n_grid)  # bound the size of one batched evaluation
+    # bound one batched evaluation: fields broadcast over sensors and images (x 50 for 10 sensors)
+    chunk = max(1, 2**17 // n_grid)
     parts = [np.asarray(field(np.tile(x, (dc.size, 1)), dc[:, None]), dtype=float).reshape(dc.size, n_grid)
              for dc in np.array_split(d, -(-d.size // chunk))] if d.size else []
     y = np.concatenate(parts) if parts else np.zeros((0, n_grid))
