@@ -58,7 +58,8 @@ expect:
   # --- the measured thresholds ---
   - {kind: paper, figure: fig5, metric: thresholds.lower, op: approx, value: 0.20, abs: 0.025,
      quote: "Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
-     claim: "The near transition (2+2 -> 1+1) lies at 20 cm within the paper's 2.5 cm precision (not fitted)"}
+     claim: "The near transition (2+2 -> 1+1) lies at 20 cm within the paper's 2.5 cm precision (not fitted)",
+     note: "No parameter is solved for it: the ring (10 sensors, cone 1.5 x spacing) was picked among round layouts, of which n = 6, 8, 10 land within 2.5 cm (0.207, 0.213, 0.191 m) and n = 12 does not (0.138 m). How much it moves with the cone, R, beta2 and the layout: fig5_sweep_*.yaml (a finding for the cone)."}
   - {kind: check, figure: fig5, metric: thresholds.upper, op: approx, value: 0.65, abs: 0.025,
      claim: "The far transition (1+1 -> 2+2) lies at 65 cm",
      note: "beta1 is fitted so that d* = beta2 ln(beta1/lambda_t) = 0.65 m; only the central sensor sees the pole there, so this holds by construction."}
