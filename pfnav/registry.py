@@ -52,6 +52,8 @@ class ComponentSpec(BaseModel):
 
     def stacked(self, batch: Sequence[ComponentSpec] | None, field: str) -> np.ndarray:
         """The values of ``field`` (a dotted path) over the batch as a float array, ``(B,)`` or ``(B, k)``."""
+        if hasattr(batch, "stacked_values"):  # a sweep chunk's FieldBatch (pfnav.sim.batch)
+            return batch.stacked_values(field)
         specs = batch if batch else [self]
         return np.asarray([_get_dotted(spec, field) for spec in specs], dtype=float)
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import copy
 import json
 import os
 import time
@@ -10,10 +9,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pfnav.analysis.claims import ClaimResult, evaluate
-from pfnav.analysis.metrics import flatten
 from pfnav.output import atomic_dir, ensure_writable, manifest, write_csv, write_json, write_yaml
 from pfnav.spec.errors import SpecError
-from pfnav.spec.load import load_raw, set_path
+from pfnav.spec.load import load_raw
 from pfnav.spec.model import spec_to_dict, validate_spec
 
 
@@ -54,11 +52,15 @@ def run_config(
     final = Path(out) / spec.name
     ensure_writable(final, force)
     workers = workers or default_workers()
+    journal = None
     with atomic_dir(final, force) as tmp:
         write_yaml(tmp / "config.yaml", resolved)
         points = None
         if spec.sweep is not None:
-            metrics, points = _run_sweep(spec, data, str(path), tmp, workers, backend, progress)
+            hint = " ".join(["pfnav run", str(path), *(f"--set {o!r}" for o in overrides or []), "--out", str(out),
+                             *(["--force"] if force else []), "--resume"])
+            metrics, points, journal = _run_sweep(spec, data, str(path), tmp, workers, backend, progress, final,
+                                                  hint)
         elif spec.analysis is not None:
             metrics = spec.analysis.execute(spec, tmp)
         else:
@@ -68,6 +70,8 @@ def run_config(
         write_json(tmp / "claims.json", [c.as_dict() for c in claims])
         wall_time = time.perf_counter() - started
         write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers))
+    if journal is not None:
+        journal.remove()
     outcome = RunOutcome(spec.name, final, spec, metrics, points, claims)
     if draw:
         from pfnav.figures.base import draw_figures
@@ -110,70 +114,97 @@ def _run_single(spec, run_dir: Path) -> dict:
     return point_metrics(result, 0)
 
 
-def sweep_point_specs(spec, data: dict, source: str) -> tuple[list[dict], dict[int, object], dict[int, dict]]:
-    """Expand the sweep: every point's parameters, its validated spec, or its validation error."""
-    from pfnav.sweep.expand import expand
+def sweep_point_specs(spec, data: dict, source: str) -> tuple[list[dict], dict[int, object], dict[int, str]]:
+    """Expand and plan the sweep (small sweeps, tests): every point's parameters, the validated spec of
+    each point's group (batch fields not applied), and the failed points' reasons."""
+    from pfnav.sweep.expand import expand, expand_columns
+    from pfnav.sweep.plan import build_plan
 
-    params = expand(spec.sweep)
-    base = copy.deepcopy(data)
-    base.pop("sweep", None)
-    base["expect"], base["figures"] = [], []
-    specs: dict[int, object] = {}
-    failures: dict[int, dict] = {}
-    for index, point in enumerate(params):
-        point_data = copy.deepcopy(base)
-        try:
-            for key, value in point.items():
-                set_path(point_data, key, value)
-        except (ValueError, KeyError, IndexError) as exc:
-            raise SpecError(source, f"field `sweep`: path {key!r} does not resolve: {exc}") from None
-        try:
-            specs[index] = validate_spec(point_data, f"{source} (sweep point {index})")
-        except SpecError as exc:
-            if index == 0 and "unknown field" in exc.message:
-                raise SpecError(source, f"field `sweep`: {exc.message}") from None
-            failures[index] = {"status": "failed", "error": exc.message}
-    return params, specs, failures
+    n, columns = expand_columns(spec.sweep)
+    plan = build_plan(spec, data, source, columns, n)
+    specs = {int(i): group.spec for group in plan.groups for i in group.indices}
+    return expand(spec.sweep), specs, plan.failures
 
 
-def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool):
-    from pfnav.sweep.engine import execute, make_chunks
-
-    params, specs, failures = sweep_point_specs(spec, data, source)
-    chunks = make_chunks(specs, spec.sim.batch_size)
-    keep = spec.sweep.save_timeseries
-    payloads = [(chunk, [spec_to_dict(specs[i]) for i in chunk], keep) for chunk in chunks]
-    outcomes: dict[int, dict] = dict(failures)
-    with _progress(progress, len(params), spec.name) as advance:
-        advance(len(failures))
-        for outcome in execute(payloads, workers, backend, on_done=lambda done: advance(len(done))):
-            outcomes[outcome.index] = outcome.metrics
-            point_dir = run_dir / "runs" / str(outcome.index)
-            point_dir.mkdir(parents=True)
-            write_json(point_dir / "metrics.json", outcome.metrics)
-            if outcome.table is not None:
-                write_csv(point_dir / "timeseries.csv", outcome.columns, outcome.table)
-    points = [outcomes[i] for i in range(len(params))]
-    _write_sweep_csv(run_dir / "sweep.csv", params, points)
-    ok = sum(p.get("status") == "ok" for p in points)
-    summary = {"points": len(points), "ok": ok, "failed": len(points) - ok, "parameters": list(spec.sweep.paths)}
-    return summary, points
+class RunInterrupted(SystemExit):
+    """Ctrl-C (130) or SIGTERM (143) during a sweep: workers stopped, finished chunks kept."""
 
 
-def _write_sweep_csv(path: Path, params: list[dict], points: list[dict]) -> None:
-    import csv
+def _terminate(signum, frame):
+    raise RunInterrupted(143)
 
-    flat = [flatten(p) for p in points]
-    param_names = list(params[0]) if params else []
-    metric_names: list[str] = []
-    for row in flat:
-        metric_names += [k for k in row if k not in metric_names and k not in ("status", "error")]
-    with open(path, "w", newline="") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(["index", *param_names, "status", "error", *metric_names])
-        for index, (point, row) in enumerate(zip(params, flat, strict=True)):
-            values = [repr(v) if isinstance(v, float) else v for v in (row.get(m) for m in metric_names)]
-            writer.writerow([index, *point.values(), row.get("status"), row.get("error", ""), *values])
+
+def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
+               final: Path, resume_hint: str):
+    import signal
+    import sys
+
+    import numpy as np
+
+    from pfnav import __version__
+    from pfnav.output import git_commit, spec_hash
+    from pfnav.sweep.engine import ChunkPayload, execute
+    from pfnav.sweep.expand import expand_columns
+    from pfnav.sweep.plan import build_plan
+    from pfnav.sweep.store import Journal, SweepCsv, chunk_key
+
+    n, columns = expand_columns(spec.sweep)
+    plan = build_plan(spec, data, source, columns, n)
+    kept = spec.sweep.kept_points(n)
+    fingerprint = spec_hash({"spec": spec_to_dict(spec), "pfnav": __version__, "commit": git_commit()})
+    journal = Journal(final, fingerprint)
+    journal.open()
+    for note in journal.notes:
+        print(f"note: {note}", file=sys.stderr)
+    first = [int(g.indices[0]) if len(g.indices) else n + k for k, g in enumerate(plan.groups)]
+    wanted = sorted({c.metric for c in spec.expect})
+    writer = SweepCsv(run_dir / "sweep.csv", columns, n, plan.failures, first, [g for g, _ in plan.chunks], wanted)
+    payloads, keys, cached = [], {}, []
+    for c, (g, indices) in enumerate(plan.chunks):
+        keep_rows = np.flatnonzero(indices < kept)
+        keys[c] = chunk_key(plan.point_hashes(g, indices), keep_rows)
+        found = journal.get(keys[c], c)
+        if found is not None:
+            cached.append(found)
+            continue
+        group = plan.groups[g]
+        payloads.append(ChunkPayload(c, group.key, group.data, plan.array_paths, plan.values(indices), indices,
+                                     keep_rows))
+    previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
+    try:
+        with _progress(progress, n, spec.name) as advance:
+            advance(len(plan.failures))
+            for result in cached:
+                writer.add(result, plan.chunks[result.chunk][0])
+                advance(len(result.indices))
+            for result in execute(payloads, workers, backend):
+                journal.add(keys[result.chunk], result)
+                writer.add(result, plan.chunks[result.chunk][0])
+                advance(len(result.indices))
+    except (KeyboardInterrupt, RunInterrupted) as exc:
+        if _main_thread():
+            signal.signal(signal.SIGINT, signal.SIG_DFL)  # a second Ctrl-C ends the process at once
+        writer.handle.close()
+        code = exc.code if isinstance(exc, RunInterrupted) else 130
+        what = "terminated" if code == 143 else "interrupted"
+        print(f"{what}: finished chunks are kept in {journal.dir}; resume with: {resume_hint}", file=sys.stderr)
+        raise RunInterrupted(code) from None
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+    writer.close()
+    journal.move_runs(run_dir)
+    points = writer.points()
+    ok = sum(s == "ok" for s in writer.status)
+    summary = {"points": n, "ok": ok, "failed": n - ok, "parameters": list(spec.sweep.paths),
+               "batch_size": plan.batch_size, "chunks": len(plan.chunks), "chunks_resumed": len(cached)}
+    return summary, points, journal
+
+
+def _main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
 
 
 class _progress:

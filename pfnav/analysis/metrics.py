@@ -45,46 +45,260 @@ def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
     return _finite_or_none(np.sqrt(np.mean(np.sum(normal**2, axis=1))))
 
 
+class MetricStream:
+    """Per-point metrics of a batch, accumulated sample by sample during the integration.
+
+    Nothing of size (samples x points) is kept: running minima/maxima, sums, the last row where the goal
+    error left the settling band, and a 3-sample window for the path's velocity and acceleration (the
+    same second-order differences as ``np.gradient``, first order at the ends, see :func:`path_jitter`).
+    Point ``b`` counts samples ``0 .. last_row[b]`` only (:meth:`Result.rows`): the integrator sets
+    ``last_row`` when a point stops early.
+    """
+
+    def __init__(self, t: np.ndarray, batch: int, goal: np.ndarray, goal_tolerance: float, names: dict):
+        self.t = t
+        self.goal = goal
+        self.goal_tolerance = goal_tolerance
+        self.value_names = (*names["states"], *names["outputs"])
+        self.term_names = list(names["terms"])
+        self.margin_names = list(names["margins"])
+        self.distance_names = list(names["distances"])
+        self.last_row = np.full(batch, len(t) - 1)
+        self.first_end = len(t) - 1  # the smallest last row (a plain int: no reduction per sample)
+        self.planar = len(names.get("task", (0, 0))) > 1  # the normal acceleration is 0 on a line
+        self.batch = batch
+        inf = np.full(batch, np.inf)
+        self.value_min = self.value_max = self.final_values = None
+        self.path_length = np.zeros(batch)
+        self.peak = -inf.copy()
+        self.term_peak = [-inf.copy() for _ in self.term_names]
+        self.margin_min = [inf.copy() for _ in self.margin_names]
+        self.distance_min = [inf.copy() for _ in self.distance_names]
+        self.final_boundary = [np.full(batch, np.nan) for _ in (*self.margin_names, *self.distance_names)]
+        self.final_error = np.full(batch, np.nan)
+        self.last_outside = np.full(batch, -1)
+        self.band = None
+        self.normal_sq_sum = np.zeros(batch)
+        self.p = []  # the last positions (window of 2)
+        self.v = []  # the last velocities (window of 2)
+        self.i = -1
+
+    def _within(self, i: int) -> np.ndarray | None:
+        """Points whose rows include sample ``i`` (None: every point, the common fast path)."""
+        if self.first_end >= i:
+            return None
+        return self.last_row >= i
+
+    def update(self, i, state, outputs, task, terms, total, margins, distances) -> None:
+        """Sample ``i`` (in order, 0, 1, ...) of the whole batch."""
+        assert i == self.i + 1
+        self.i = i
+        within = self._within(i)
+        values = np.concatenate([state, outputs], axis=1) if outputs.shape[1] else state
+        error = _norm(task - self.goal)
+        if i == 0:
+            self.value_min, self.value_max, self.final_values = values.copy(), values.copy(), values.copy()
+            self.band = SETTLING_BAND * error
+        else:
+            _running(np.minimum, self.value_min, values, within)
+            _running(np.maximum, self.value_max, values, within)
+            _add(self.path_length, _norm(task - self.p[-1]), within)
+        boundaries = [*margins, *distances]
+        self._current = (values, error, boundaries)
+        if i == 0:
+            self._finalise(np.ones(self.batch, dtype=bool))
+        elif i >= self.first_end:
+            self._finalise(self.last_row == i)  # rows that end here give the final values
+        outside = error > self.band
+        if within is not None:
+            outside &= within
+        np.copyto(self.last_outside, i, where=outside)
+        _running(np.maximum, self.peak, _norm(total), within)
+        for peak, u in zip(self.term_peak, terms, strict=True):
+            _running(np.maximum, peak, _norm(u), within)
+        for low, x in zip([*self.margin_min, *self.distance_min], boundaries, strict=True):
+            _running(np.minimum, low, x, within)
+        if self.planar:
+            self._jitter(i, task)
+        else:
+            self.p = [task]
+
+    def _finalise(self, rows: np.ndarray) -> None:
+        values, error, boundaries = self._current
+        _assign(self.final_values, values, rows)
+        _assign(self.final_error, error, rows)
+        for last, x in zip(self.final_boundary, boundaries, strict=True):
+            _assign(last, x, rows)
+
+    def stop(self, points: np.ndarray, final_time: np.ndarray) -> None:
+        """Points (mask) that stopped at ``final_time``: their last row is the first sample at or after it."""
+        rows = np.searchsorted(self.t, final_time[points] - 1e-12, side="left")
+        self.last_row[points] = np.minimum(rows, len(self.t) - 1)
+        self.first_end = int(self.last_row.min())
+        ended = np.zeros_like(points)
+        ended[points] = self.last_row[points] == self.i  # that sample is already in: close its path now
+        if ended.any():
+            self._finalise(ended)
+        if ended.any() and self.i >= 2 and self.planar:
+            self._end_terms(self.i, self.p[-1], self.p[-2], ended)
+
+    def _end_terms(self, j: int, p: np.ndarray, p_before: np.ndarray, ending: np.ndarray) -> None:
+        """v_j and a_j at a point's last row ``j``, first order; a_{j-1} centred."""
+        t, v = self.t, self.v  # v_{j-2}, v_{j-1}
+        v_end = (p - p_before) / (t[j] - t[j - 1])
+        a_mid = _interior(v[0], v[1], v_end, t[j - 2], t[j - 1], t[j])
+        a_end = (v_end - v[1]) / (t[j] - t[j - 1])
+        _add(self.normal_sq_sum, _normal_sq(a_mid, v[1]) + _normal_sq(a_end, v_end), ending)
+
+    def _jitter(self, j: int, p: np.ndarray) -> None:
+        """Normal accelerations a_n of the path, one sample behind (see :func:`path_jitter`)."""
+        t = self.t
+        if j >= 1:
+            if j == 1:
+                v_prev = (p - self.p[-1]) / (t[1] - t[0])  # v_0, first order
+            else:
+                v_prev = _interior(self.p[-2], self.p[-1], p, t[j - 2], t[j - 1], t[j])  # v_{j-1}
+            self.v = [*self.v[-1:], v_prev]
+        if j >= 2:
+            v = self.v  # v_{j-2}, v_{j-1}
+            if j == 2:
+                a = (v[1] - v[0]) / (t[1] - t[0])  # a_0, first order
+            else:
+                a = _interior(self.v_older, v[0], v[1], t[j - 3], t[j - 2], t[j - 1])  # a_{j-2}
+            _add(self.normal_sq_sum, _normal_sq(a, v[0]), self.last_row >= j)
+            ending = self.last_row == j
+            if ending.any():
+                self._end_terms(j, p, self.p[-1], ending)
+            self.v_older = v[0]
+        self.p = [*self.p[-1:], p]
+
+    def finish(self, final_time: np.ndarray, status: list[str], errors: list[str]) -> dict[str, np.ndarray]:
+        """The metrics of every point as columns ``{flat name: (B,) array}`` (NaN: not defined)."""
+        ok = np.array([s == "ok" for s in status])
+        rows = self.last_row + 1
+        t = self.t
+        margin_min = np.min(self.margin_min, axis=0) if self.margin_names else None
+        boundary_min = [*self.margin_min, *self.distance_min]
+        settle = np.where(self.last_outside < 0, t[0], t[np.minimum(self.last_outside + 1, len(t) - 1)])
+        settle = np.where((self.last_outside == self.last_row) | ~ok, np.nan, settle)
+        nan = np.full(self.batch, np.nan)
+        columns: dict[str, np.ndarray] = {
+            "final_time": np.asarray(final_time, dtype=float),
+            "final_goal_error": self.final_error,
+            "reached": ok & (self.final_error <= self.goal_tolerance),
+            "min_clearance": np.min(boundary_min, axis=0) if boundary_min else nan,
+            "final_clearance": np.min(self.final_boundary, axis=0) if self.final_boundary else nan,
+            "collided": np.any(np.array(self.distance_min) < 0, axis=0) if self.distance_names
+            else np.zeros(self.batch, dtype=bool),
+            "max_constraint_violation": np.maximum(0.0, -margin_min) if margin_min is not None
+            else np.zeros(self.batch),
+            "path_length": self.path_length,
+            "path_jitter": np.where(rows >= 3, np.sqrt(self.normal_sq_sum / rows), np.nan),  # 0 on a line
+            "peak_control": self.peak,
+        }
+        columns.update({f"term_peak_control.{n}": v for n, v in zip(self.term_names, self.term_peak, strict=True)})
+        columns["settling_time"] = settle
+        for prefix, table in (("state_min", self.value_min), ("state_max", self.value_max),
+                              ("final_state", self.final_values)):
+            columns.update({f"{prefix}.{n}": table[:, k] for k, n in enumerate(self.value_names)})
+        columns.update({f"constraint_min_margin.{n}": v for n, v in zip(self.margin_names, self.margin_min,
+                                                                          strict=True)})
+        columns.update({f"obstacle_min_distance.{n}": v for n, v in zip(self.distance_names, self.distance_min,
+                                                                          strict=True)})
+        return columns
+
+
+def _norm(x: np.ndarray) -> np.ndarray:
+    return np.abs(x[:, 0]) if x.shape[1] == 1 else np.sqrt(np.sum(x * x, axis=1))
+
+
+def _interior(f0, f1, f2, t0, t1, t2):
+    """np.gradient's second-order difference at the middle of three unevenly spaced samples."""
+    hd, hs = t1 - t0, t2 - t1
+    return -hs / (hd * (hd + hs)) * f0 + (hs - hd) / (hd * hs) * f1 + hd / (hs * (hd + hs)) * f2
+
+
+def _normal_sq(a: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """|a - (a . v^) v^|^2, zero where the path is at rest."""
+    speed = np.sqrt(np.sum(v * v, axis=1, keepdims=True))
+    moving = speed > 1e-12
+    unit = np.divide(v, speed, out=np.zeros_like(v), where=moving)
+    normal = a - np.sum(a * unit, axis=1, keepdims=True) * unit
+    return np.where(moving[:, 0], np.sum(normal * normal, axis=1), 0.0)
+
+
+def _running(op, acc: np.ndarray, x: np.ndarray, within) -> None:
+    if within is None:
+        op(acc, x, out=acc)
+    else:
+        mask = within if x.ndim == 1 else within[:, None]
+        acc[...] = np.where(mask, op(acc, x), acc)
+
+
+def _add(acc: np.ndarray, x: np.ndarray, within) -> None:
+    if within is None:
+        acc += x
+    else:
+        acc += np.where(within, x, 0.0)
+
+
+def _assign(target: np.ndarray, x: np.ndarray, where: np.ndarray) -> None:
+    np.copyto(target, x, where=where if x.ndim == 1 else where[:, None])
+
+
+def columns_to_points(columns: dict[str, np.ndarray], status: list[str], errors: list[str]) -> list[dict]:
+    """Nested metric dicts per point (for metrics.json); NaN and infinities become None."""
+    names = list(columns)
+    lists = [_plain(columns[n]) for n in names]
+    points = []
+    for b, (state, error) in enumerate(zip(status, errors, strict=True)):
+        point: dict = {"status": state, "error": error}
+        for name, values in zip(names, lists, strict=True):
+            node = point
+            *parents, leaf = name.split(".", 1) if name.split(".")[0] in NESTED else [name]
+            for key in parents:
+                node = node.setdefault(key, {})
+            node[leaf] = values[b]
+        points.append(point)
+    return points
+
+
+NESTED = ("term_peak_control", "state_min", "state_max", "final_state", "constraint_min_margin",
+          "obstacle_min_distance")
+
+
+def _plain(values: np.ndarray) -> list:
+    """Python values of a metric column: bools stay bools, non-finite floats become None."""
+    if values.dtype == bool:
+        return values.tolist()
+    return [v if math.isfinite(v) else None for v in values.astype(float).tolist()]
+
+
+def result_columns(result: Result) -> dict[str, np.ndarray]:
+    """:class:`MetricStream` over the stored samples of a :class:`Result` (cached on the result)."""
+    cached = getattr(result, "_metric_columns", None)
+    if cached is not None:
+        return cached
+    names = {"states": result.state_names, "outputs": result.output_names, "terms": list(result.term_controls),
+             "task": range(result.task_position.shape[2]),
+             "margins": list(result.constraint_margins), "distances": list(result.obstacle_distances)}
+    stream = MetricStream(result.t, result.batch_size, result.goal, result.goal_tolerance, names)
+    stream.last_row = np.array([result.rows(b).stop - 1 for b in range(result.batch_size)])
+    for i in range(len(result.t)):
+        stream.update(i, result.states[i], result.outputs[i], result.task_position[i],
+                      [u[i] for u in result.term_controls.values()], result.total_control[i],
+                      [m[i] for m in result.constraint_margins.values()],
+                      [d[i] for d in result.obstacle_distances.values()])
+    columns = stream.finish(result.final_time, result.status, result.errors)
+    result._metric_columns = columns
+    return columns
+
+
 def point_metrics(result: Result, b: int) -> dict:
-    """The metrics of batch row ``b``."""
-    rows = result.rows(b)
-    t = result.t[rows]
-    states = result.states[rows, b]
-    task = result.task_position[rows, b]
-    goal_error = np.linalg.norm(task - result.goal[b], axis=1)
-    margins = [m[rows, b] for m in result.constraint_margins.values()]
-    distances = [d[rows, b] for d in result.obstacle_distances.values()]
-    boundaries = margins + distances
-    min_clearance = min(float(np.min(x)) for x in boundaries) if boundaries else None
-    min_margin = min(float(np.min(m)) for m in margins) if margins else None
-    control = result.total_control[rows, b]
-    names = (*result.state_names, *result.output_names)
-    values = np.concatenate([states, result.outputs[rows, b]], axis=1)
-    final_goal_error = float(goal_error[-1])
-    ok = result.status[b] == "ok"
-    return {
-        "status": result.status[b],
-        "error": result.errors[b],
-        "final_time": float(result.final_time[b]),
-        "final_goal_error": _finite_or_none(final_goal_error),
-        "reached": bool(ok and final_goal_error <= result.goal_tolerance),
-        "min_clearance": _finite_or_none(min_clearance) if min_clearance is not None else None,
-        "final_clearance": _finite_or_none(min(float(x[-1]) for x in boundaries)) if boundaries else None,
-        "collided": bool(any(np.any(d < 0) for d in distances)),
-        "max_constraint_violation": max(0.0, -min_margin) if min_margin is not None else 0.0,
-        "path_length": _finite_or_none(np.sum(np.linalg.norm(np.diff(task, axis=0), axis=1))),
-        "path_jitter": path_jitter(t, task),
-        "peak_control": _finite_or_none(np.max(np.linalg.norm(control, axis=1))),
-        "term_peak_control": {
-            n: _finite_or_none(np.max(np.linalg.norm(u[rows, b], axis=1))) for n, u in result.term_controls.items()
-        },
-        "settling_time": settling_time(t, goal_error, SETTLING_BAND * goal_error[0]) if ok else None,
-        "state_min": {n: _finite_or_none(v) for n, v in zip(names, values.min(axis=0), strict=True)},
-        "state_max": {n: _finite_or_none(v) for n, v in zip(names, values.max(axis=0), strict=True)},
-        "final_state": {n: _finite_or_none(v) for n, v in zip(names, values[-1], strict=True)},
-        "constraint_min_margin": {n: float(np.min(m[rows, b])) for n, m in result.constraint_margins.items()},
-        "obstacle_min_distance": {n: float(np.min(d[rows, b])) for n, d in result.obstacle_distances.items()},
-    }
+    """The metrics of batch row ``b`` (nested, JSON-ready)."""
+    columns = result_columns(result)
+    row = {name: values[b : b + 1] for name, values in columns.items()}
+    return columns_to_points(row, [result.status[b]], [result.errors[b]])[0]
 
 
 def flatten(metrics: dict, prefix: str = "") -> dict:

@@ -101,6 +101,7 @@ class BoundPPC(Term):
         self.constraint = constraint
         self.width = width
         self.gain = gain
+        self.gain_per_width = gain / width  # hoisted out of the hot path (same floating-point result)
 
     def __call__(self, t, state):
         c = self.constraint
@@ -111,7 +112,7 @@ class BoundPPC(Term):
             magnitude = self.gain * shape
         else:
             speed = np.abs(c.plant.task_velocity(state)[:, c.axis])
-            magnitude = (self.gain / self.width) * speed * shape
+            magnitude = self.gain_per_width * speed * shape
         task_force = np.zeros((state.shape[0], len(c.plant.task_names)))
         task_force[:, c.axis] = c.normal * magnitude
         return c.plant.to_generalized(state, task_force)

@@ -34,7 +34,10 @@ class PointMass1D(Plant):
         self.mass = np.asarray(mass, dtype=float)  # (B,)
 
     def derivative(self, t, state, control):
-        return np.stack([state[:, 1], control[:, 0] / self.mass], axis=1)
+        rate = np.empty_like(state)
+        rate[:, 0] = state[:, 1]
+        np.divide(control[:, 0], self.mass, out=rate[:, 1])
+        return rate
 
     def task_position(self, state):
         return state[:, :1]
@@ -44,6 +47,10 @@ class PointMass1D(Plant):
 
     def jacobian(self, state):
         return np.ones((state.shape[0], 1, 1))
+
+    def to_generalized(self, state, task_force):
+        """J = 1: the task force is the generalized force (J^T f computed exactly, without the einsum)."""
+        return task_force
 
     def configuration_from_task(self, position):
         return position

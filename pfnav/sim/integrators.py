@@ -9,9 +9,9 @@ import numpy as np
 Derivative = Callable[[float, np.ndarray], np.ndarray]
 
 
-def rk4_step(f: Derivative, t: float, x: np.ndarray, dt: float) -> np.ndarray:
-    """One classical 4th-order Runge-Kutta step of the whole batch."""
-    k1 = f(t, x)
+def rk4_step(f: Derivative, t: float, x: np.ndarray, dt: float, k1: np.ndarray | None = None) -> np.ndarray:
+    """One classical 4th-order Runge-Kutta step of the whole batch (``k1``: f(t, x) if already known)."""
+    k1 = f(t, x) if k1 is None else k1
     k2 = f(t + dt / 2, x + dt / 2 * k1)
     k3 = f(t + dt / 2, x + dt / 2 * k2)
     k4 = f(t + dt, x + dt * k3)

@@ -2,9 +2,15 @@
 
 A point stops early when it reaches the goal (``sim.stop_at_goal``) or when its state becomes non-finite;
 the latter is recorded as a failed point, never raised, and the other points go on.
+
+Metrics are accumulated during the integration (:class:`~pfnav.analysis.metrics.MetricStream`); samples
+are stored only for the rows asked for (``keep``), so a sweep without time series holds no (T, B) array.
+At a sampled RK4 step the control terms are evaluated once, for the first stage and the metrics alike.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -28,80 +34,140 @@ def _at_goal(system: System, state: np.ndarray, speed_tolerance: float) -> np.nd
     return (error < system.goal_tolerance) & (speed < speed_tolerance)
 
 
-def integrate(system: System, sim) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[str], list[str]]:
-    """Sampled states ``(T, B, n)`` plus per-point final time, status and error."""
+@dataclass
+class BatchRun:
+    """What one integrated batch gives: per-point metric columns, status, and the kept rows' samples."""
+
+    t: np.ndarray
+    final_time: np.ndarray
+    status: list[str]
+    errors: list[str]
+    metrics: dict[str, np.ndarray]  # flat metric name -> (B,)
+    kept: np.ndarray  # batch rows whose samples are in ``result``
+    result: Result | None
+
+
+class _Samples:
+    """Storage of the sampled quantities of the kept rows (a Result's arrays)."""
+
+    def __init__(self, system: System, n_samples: int, keep: np.ndarray, batch: int):
+        plant = system.plant
+        self.rows = None if len(keep) == batch else keep
+        k = len(keep)
+        self.states = np.empty((n_samples, k, plant.n_states))
+        self.outputs = np.empty((n_samples, k, len(plant.output_names)))
+        self.task = np.empty((n_samples, k, len(plant.task_names)))
+        self.terms = {name: np.empty((n_samples, k, plant.n_controls)) for name in system.term_names}
+        self.total = np.empty((n_samples, k, plant.n_controls))
+        self.margins = {c.name: np.empty((n_samples, k)) for c in system.constraints}
+        self.distances = {o.name: np.empty((n_samples, k)) for o in system.obstacles}
+
+    def put(self, i, state, outputs, task, terms, total, margins, distances) -> None:
+        pick = (lambda a: a) if self.rows is None else (lambda a: a[self.rows])
+        self.states[i], self.outputs[i], self.task[i], self.total[i] = pick(state), pick(outputs), pick(task), \
+            pick(total)
+        for store, value in zip(self.terms.values(), terms, strict=True):
+            store[i] = pick(value)
+        for store, value in zip(self.margins.values(), margins, strict=True):
+            store[i] = pick(value)
+        for store, value in zip(self.distances.values(), distances, strict=True):
+            store[i] = pick(value)
+
+
+def run_batch(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
+    """Integrate the batch, streaming its metrics; store the samples of rows ``keep`` (default: all)."""
+    from pfnav.analysis.metrics import MetricStream
+
     t_samples, n_steps, every = record_times(sim)
+    plant = system.plant
     state = system.initial.copy()
     batch = state.shape[0]
-    status = ["ok"] * batch
-    errors = [""] * batch
+    keep = np.arange(batch) if keep is None else np.asarray(keep, dtype=int)
+    status, errors = ["ok"] * batch, [""] * batch
     final_time = np.full(batch, t_samples[-1])
-    if sim.integrator == "solve_ivp":
-        states, ok, message = solve_ivp_batch(system.derivative, state, t_samples, sim.method, sim.rtol, sim.atol)
-        if not ok or not np.all(np.isfinite(states)):
-            status, errors = ["failed"] * batch, [f"solve_ivp: {message}"] * batch
-        return t_samples, states, final_time, status, errors
+    names = {"states": plant.state_names, "outputs": plant.output_names, "terms": system.term_names,
+             "task": plant.task_names,
+             "margins": [c.name for c in system.constraints], "distances": [o.name for o in system.obstacles]}
+    stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, names)
+    store = _Samples(system, len(t_samples), keep, batch) if len(keep) else None
 
-    samples = np.empty((len(t_samples), batch, state.shape[1]))
-    samples[0] = state
-    active = np.ones(batch, dtype=bool)
-    with np.errstate(all="ignore"):  # non-finite states are detected below, per point
-        for step in range(1, n_steps + 1):
-            t = (step - 1) * sim.dt
-            proposed = rk4_step(system.derivative, t, state, sim.dt)
+    def sample(i: int, x: np.ndarray) -> np.ndarray:
+        """Evaluate every logged quantity at sample ``i``; returns the total control (RK4's first stage)."""
+        time = t_samples[i]
+        terms = system.control_terms(time, x)
+        total = system.total(x, terms)
+        outputs, task = plant.outputs(x), plant.task_position(x)
+        margins = [c.margin(x) for c in system.constraints]
+        distances = [o.signed_distance(task, time) for o in system.obstacles]
+        stream.update(i, x, outputs, task, terms, total, margins, distances)
+        if store is not None:
+            store.put(i, x, outputs, task, terms, total, margins, distances)
+        return total
+
+    with np.errstate(all="ignore"):  # non-finite states are detected per point, below
+        if sim.integrator == "solve_ivp":
+            states, ok, message = solve_ivp_batch(system.derivative, state, t_samples, sim.method, sim.rtol,
+                                                  sim.atol)
+            if not ok or not np.all(np.isfinite(states)):
+                status, errors = ["failed"] * batch, [f"solve_ivp: {message}"] * batch
+            for i, x in enumerate(states):
+                sample(i, x)
+        else:
+            _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream, status, errors,
+                           final_time, store is not None)
+    metrics = stream.finish(final_time, status, errors)
+    result = None
+    if store is not None:
+        result = Result(
+            t=t_samples, states=store.states, outputs=store.outputs, task_position=store.task,
+            term_controls=store.terms, total_control=store.total, constraint_margins=store.margins,
+            obstacle_distances=store.distances, goal=system.goal[keep], goal_tolerance=system.goal_tolerance,
+            final_time=final_time[keep], status=[status[b] for b in keep], errors=[errors[b] for b in keep],
+            state_names=plant.state_names, output_names=plant.output_names, control_names=plant.control_names,
+        )
+        result._metric_columns = {name: values[keep] for name, values in metrics.items()}
+    return BatchRun(t_samples, final_time, status, errors, metrics, keep, result)
+
+
+def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream, status, errors, final_time,
+                   storing: bool) -> None:
+    active = np.ones(state.shape[0], dtype=bool)
+    all_active = True  # fast path: no point has stopped, no masking needed
+    total = sample(0, state)
+    last_sample = 0
+    for step in range(1, n_steps + 1):
+        t = (step - 1) * sim.dt
+        k1 = system.plant.derivative(t, state, total) if total is not None else None
+        proposed = rk4_step(system.derivative, t, state, sim.dt, k1)
+        if not np.isfinite(proposed).all():
             finite = np.all(np.isfinite(proposed), axis=1)
-            for b in np.flatnonzero(active & ~finite):
-                status[b], errors[b] = "failed", f"non-finite state at t = {t + sim.dt:.6g}"
-                final_time[b] = t
-            active &= finite
-            state = np.where(active[:, None], proposed, state)
-            if sim.stop_at_goal:
-                arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)
+            stopped = active & ~finite
+            if stopped.any():
+                for b in np.flatnonzero(stopped):
+                    status[b], errors[b] = "failed", f"non-finite state at t = {t + sim.dt:.6g}"
+                final_time[stopped] = t
+                active &= finite
+                all_active = False
+                stream.stop(stopped, final_time)
+        state = proposed if all_active else np.where(active[:, None], proposed, state)
+        if sim.stop_at_goal:
+            arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)
+            if arrived.any():
                 final_time[arrived] = step * sim.dt
                 active &= ~arrived
-            if step % every == 0:
-                samples[step // every] = state
-            if not active.any():
-                samples[step // every + 1 :] = state
-                break
-    return t_samples, samples, final_time, status, errors
+                all_active = False
+                stream.stop(arrived, final_time)
+        total = None
+        if step % every == 0:
+            last_sample = step // every
+            total = sample(last_sample, state)
+        if not all_active and not active.any():  # every point is frozen: remaining samples hold final states
+            end = len(t_samples) - 1 if storing else int(stream.last_row.max())
+            for i in range(last_sample + 1, end + 1):
+                sample(i, state)
+            break
 
 
 def simulate(system: System, sim) -> Result:
-    """Integrate and evaluate every logged quantity at the samples."""
-    t, states, final_time, status, errors = integrate(system, sim)
-    plant = system.plant
-    term_controls = {name: np.empty((len(t), states.shape[1], plant.n_controls)) for name in system.term_names}
-    outputs = np.empty((len(t), states.shape[1], len(plant.output_names)))
-    task = np.empty((len(t), states.shape[1], len(plant.task_names)))
-    margins = {c.name: np.empty((len(t), states.shape[1])) for c in system.constraints}
-    distances = {o.name: np.empty((len(t), states.shape[1])) for o in system.obstacles}
-    with np.errstate(all="ignore"):
-        for i, (time, state) in enumerate(zip(t, states, strict=True)):
-            for name, value in zip(system.term_names, system.control_terms(time, state), strict=True):
-                term_controls[name][i] = value
-            outputs[i] = plant.outputs(state)
-            task[i] = plant.task_position(state)
-            for c in system.constraints:
-                margins[c.name][i] = c.margin(state)
-            for o in system.obstacles:
-                distances[o.name][i] = o.signed_distance(task[i], time)
-    total = sum(term_controls.values()) if term_controls else np.zeros((len(t), states.shape[1], plant.n_controls))
-    return Result(
-        t=t,
-        states=states,
-        outputs=outputs,
-        task_position=task,
-        term_controls=term_controls,
-        total_control=total,
-        constraint_margins=margins,
-        obstacle_distances=distances,
-        goal=system.goal,
-        goal_tolerance=system.goal_tolerance,
-        final_time=final_time,
-        status=status,
-        errors=errors,
-        state_names=plant.state_names,
-        output_names=plant.output_names,
-        control_names=plant.control_names,
-    )
+    """Integrate and keep every sample of every point (single runs, analyses, kept time series)."""
+    return run_batch(system, sim).result

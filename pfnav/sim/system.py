@@ -13,6 +13,7 @@ import numpy as np
 
 from pfnav.control.base import Term, World
 from pfnav.obstacles.obstacle import Obstacle
+from pfnav.sim.batch import SpecBatch
 
 
 @dataclass
@@ -31,39 +32,59 @@ class System:
 
     def control(self, t: float, state: np.ndarray) -> np.ndarray:
         """Total generalized force: the sum of the named terms."""
+        return self.total(state, [term(t, state) for term in self.terms])
+
+    def total(self, state: np.ndarray, controls: list[np.ndarray]) -> np.ndarray:
+        """The sum of the terms' forces, always in the same order (so it is bit-reproducible)."""
         total = np.zeros((state.shape[0], self.plant.n_controls))
-        for term in self.terms:
-            total = total + term(t, state)
+        for control in controls:
+            total = total + control
         return total
 
     def derivative(self, t: float, state: np.ndarray) -> np.ndarray:
         return self.plant.derivative(t, state, self.control(t, state))
 
 
-def build_system(specs: Sequence, point_indices: Sequence[int] | None = None) -> System:
-    """The batched system for ``specs`` (one per batch row, identical structure)."""
-    first = specs[0]
-    plant = first.plant.build([s.plant for s in specs])
+def build_system(specs: Sequence | SpecBatch, point_indices: Sequence[int] | None = None) -> System:
+    """The batched system for ``specs``: a list of specs (one per batch row, identical structure), or a
+    :class:`SpecBatch` (one spec plus arrays of its batch fields, what the sweep engine sends)."""
+    if isinstance(specs, SpecBatch):
+        first, size = specs.spec, specs.size
+
+        def batch_of(prefix: str, getter):
+            return specs.component(prefix, getter(first))
+    else:
+        first, size = specs[0], len(specs)
+
+        def batch_of(prefix: str, getter):
+            return [getter(s) for s in specs]
+
+    plant = first.plant.build(batch_of("plant", lambda s: s.plant))
     n_task = len(plant.task_names)
-    goal = np.array([s.controller.goal or [0.0] * n_task for s in specs], dtype=float)
+    if isinstance(specs, SpecBatch):
+        goal, initial = specs.goal(n_task), specs.initial(plant.state_names)
+    else:
+        goal = np.array([s.controller.goal or [0.0] * n_task for s in specs], dtype=float)
+        initial = np.array([[s.initial.get(n, 0.0) for n in plant.state_names] for s in specs], dtype=float)
     obstacles = [
         Obstacle(o.name or f"obstacle{i}", o.shape.build(), o.motion.build()) for i, o in enumerate(first.obstacles)
     ]
-    indices = np.arange(len(specs)) if point_indices is None else np.asarray(point_indices)
+    indices = np.arange(size) if point_indices is None else np.asarray(point_indices)
     world = World(plant=plant, goal=goal, obstacles=obstacles, seed=first.sim.seed, point_indices=indices,
                   sim=first.sim)
     terms = [
-        spec.build([s.controller.terms[i] for s in specs], world) for i, spec in enumerate(first.controller.terms)
+        spec.build(batch_of(f"controller.terms[{i}]", lambda s, i=i: s.controller.terms[i]), world)
+        for i, spec in enumerate(first.controller.terms)
     ]
     constraints = [
-        spec.build([s.constraints[i] for s in specs], world) for i, spec in enumerate(first.constraints)
+        spec.build(batch_of(f"constraints[{i}]", lambda s, i=i: s.constraints[i]), world)
+        for i, spec in enumerate(first.constraints)
     ]
     terms += [term for c in constraints if (term := c.term()) is not None]
     names = [term.name for term in terms]
     duplicates = sorted({n for n in names if names.count(n) > 1})
     if duplicates:
         raise ValueError(f"control terms need distinct names; repeated: {duplicates} (set `name:` on them)")
-    initial = np.array([[s.initial.get(n, 0.0) for n in plant.state_names] for s in specs], dtype=float)
     return System(
         plant=plant,
         terms=terms,

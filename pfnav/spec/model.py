@@ -31,7 +31,8 @@ class SimSpec(Strict):
     seed: int = 0
     stop_at_goal: bool = False
     goal_speed_tolerance: PositiveFloat = 1e-2
-    batch_size: PositiveInt = Field(128, description="sweep points integrated together as one batch")
+    batch_size: PositiveInt | None = Field(
+        None, description="sweep points integrated together as one batch; default: automatic (state size, memory)")
 
     @_model_validator(mode="after")
     def _steps(self):

@@ -1,112 +1,97 @@
-"""The sweep engine: validate points, group them into batches, integrate chunks on a backend.
+"""The sweep engine: integrate chunks of a :class:`~pfnav.sweep.plan.SweepPlan` on a backend.
 
-Chunks depend only on the spec (point order and ``sim.batch_size``), never on the number of workers, so
-every backend and worker count computes exactly the same floating-point operations.
+Chunks depend only on the spec (point order, structure, batch size), never on the number of workers or
+the backend, so every worker count and backend computes exactly the same floating-point operations.
+A worker receives one validated spec per chunk plus the (B, P) array of its points' batch-field values,
+and returns metric columns (and the samples of the points whose time series are kept).
 """
 
 from __future__ import annotations
 
+import functools
 import json
-from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from pfnav.sim.simulate import simulate
-from pfnav.sim.system import build_system
+
+@dataclass
+class ChunkPayload:
+    chunk: int  # position in the plan's chunk list
+    key: str  # content hash of the group's spec
+    spec_data: dict
+    paths: list[str]
+    values: np.ndarray  # (B, P)
+    indices: np.ndarray  # (B,) global point indices
+    keep: np.ndarray  # batch rows whose time series are kept
 
 
 @dataclass
-class PointOutcome:
-    index: int
-    metrics: dict
-    columns: list[str] | None = None
-    table: np.ndarray | None = None
+class ChunkResult:
+    chunk: int
+    indices: list[int]
+    names: list[str]  # metric columns, in order
+    columns: list[list]  # per metric, the values of the chunk's points (None: not defined)
+    status: list[str]
+    errors: list[str]
+    tables: dict[int, tuple[list[str], np.ndarray]] = field(default_factory=dict)  # index -> time series
+
+    @classmethod
+    def failed(cls, payload: ChunkPayload, message: str) -> ChunkResult:
+        n = len(payload.indices)
+        return cls(payload.chunk, [int(i) for i in payload.indices], [], [], ["failed"] * n, [message] * n)
 
 
-def _strip(data: dict, dotted: str) -> None:
-    *parents, leaf = dotted.split(".")
-    for key in parents:
-        data = data.get(key) if isinstance(data, dict) else None
-        if data is None:
-            return
-    if isinstance(data, dict):
-        data.pop(leaf, None)
-
-
-def structure_key(spec) -> str:
-    """What must be equal for two points to share a batch: the spec without its batch fields."""
-    data = spec.model_dump(mode="json")
-    for key in ("name", "description", "expect", "figures", "sweep", "paper", "extends"):
-        data.pop(key, None)
-    data["initial"] = sorted(data["initial"])
-    data["controller"]["goal"] = len(data["controller"]["goal"])
-    for field in type(spec.plant).batch_fields:
-        _strip(data["plant"], field)
-    for group in ("terms", "constraints"):
-        items = spec.controller.terms if group == "terms" else spec.constraints
-        dumped = data["controller"]["terms"] if group == "terms" else data["constraints"]
-        for item_data, item in zip(dumped, items, strict=True):
-            for field in type(item).batch_fields:
-                _strip(item_data, field)
-    return json.dumps(data, sort_keys=True)
-
-
-def make_chunks(specs: dict[int, object], batch_size: int) -> list[list[int]]:
-    """Point indices grouped by structure, split into chunks of at most ``batch_size``, in index order."""
-    groups: dict[str, list[int]] = {}
-    for index in sorted(specs):
-        groups.setdefault(structure_key(specs[index]), []).append(index)
-    chunks = [members[i : i + batch_size] for members in groups.values() for i in range(0, len(members), batch_size)]
-    return sorted(chunks, key=lambda chunk: chunk[0])
-
-
-def run_chunk(payload: tuple[list[int], list[dict], bool]) -> list[PointOutcome]:
-    """Integrate one chunk as a single batch (runs in a worker process)."""
-    from pfnav.analysis.metrics import point_metrics
+@functools.lru_cache(maxsize=16)
+def _group_spec(key: str, text: str):
     from pfnav.spec.model import validate_spec
 
-    indices, spec_dicts, keep_timeseries = payload
+    return validate_spec(json.loads(text), f"sweep group {key[:12]}")
+
+
+def run_chunk(payload: ChunkPayload) -> ChunkResult:
+    """Integrate one chunk as a single batch (in a worker process); a failing chunk fails its points."""
+    from pfnav.analysis.metrics import _plain
+    from pfnav.sim.batch import SpecBatch
+    from pfnav.sim.simulate import run_batch
+    from pfnav.sim.system import build_system
+
     try:
-        specs = [validate_spec(data, f"sweep point {i}") for i, data in zip(indices, spec_dicts, strict=True)]
-        system = build_system(specs, indices)
-        result = simulate(system, specs[0].sim)
+        spec = _group_spec(payload.key, json.dumps(payload.spec_data, sort_keys=True))
+        values = {p: payload.values[:, k] for k, p in enumerate(payload.paths)}
+        batch = SpecBatch(spec, len(payload.indices), values)
+        system = build_system(batch, payload.indices)
+        run = run_batch(system, spec.sim, payload.keep)
     except Exception as exc:  # a broken chunk fails its points, never the sweep
-        message = f"{type(exc).__name__}: {exc}"
-        return [PointOutcome(i, {"status": "failed", "error": message}) for i in indices]
-    columns = result.columns()
-    outcomes = []
-    for b, index in enumerate(indices):
-        table = result.table(b) if keep_timeseries else None
-        outcomes.append(PointOutcome(index, point_metrics(result, b), columns, table))
-    return outcomes
+        return ChunkResult.failed(payload, f"{type(exc).__name__}: {exc}")
+    tables = {}
+    if run.result is not None:
+        columns = run.result.columns()
+        tables = {int(payload.indices[b]): (columns, run.result.table(k)) for k, b in enumerate(run.kept)}
+    names = list(run.metrics)
+    return ChunkResult(payload.chunk, [int(i) for i in payload.indices], names,
+                       [_plain(run.metrics[n]) for n in names], run.status, run.errors, tables)
 
 
 def execute(
-    payloads: list[tuple[list[int], list[dict], bool]],
+    payloads: list[ChunkPayload],
     workers: int,
     backend: str = "process",
-    on_done: Callable[[list[PointOutcome]], None] | None = None,
-) -> Iterable[PointOutcome]:
-    """Run every chunk on ``backend`` ("process" or "dask"); yields outcomes as chunks finish."""
-    if workers <= 1 and backend == "process":
-        for payload in payloads:
-            outcomes = run_chunk(payload)
-            if on_done:
-                on_done(outcomes)
-            yield from outcomes
-        return
+) -> Iterator[ChunkResult]:
+    """Run every chunk on ``backend`` ("process" or "dask"); yields results as chunks finish."""
     if backend == "dask":
         from pfnav.sweep.dask_backend import execute_dask
 
-        yield from execute_dask(payloads, workers, run_chunk, on_done)
+        yield from execute_dask(payloads, workers, run_chunk)
         return
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    if workers <= 1 or len(payloads) <= 1:
+        for payload in payloads:
+            yield run_chunk(payload)
+        return
+    from pfnav.sweep.pool import run_pool
 
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        futures = [pool.submit(run_chunk, payload) for payload in payloads]
-        for future in as_completed(futures):
-            outcomes = future.result()
-            if on_done:
-                on_done(outcomes)
-            yield from outcomes
+    yield from run_pool(payloads, workers, run_chunk, ChunkResult.failed)
+
+
+RunChunk = Callable[[ChunkPayload], ChunkResult]

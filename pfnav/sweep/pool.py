@@ -1,0 +1,121 @@
+"""A small process pool that knows which chunk each worker holds.
+
+- A worker that dies (``kill -9``, the OOM killer) loses only its chunk: the chunk is retried once in a
+  fresh worker, then its points are recorded failed with the reason; the other chunks go on.
+- Workers die with the parent: on Linux ``prctl(PR_SET_PDEATHSIG, SIGKILL)``; elsewhere a thread in the
+  worker watches the parent's pid. Workers ignore SIGINT (the parent decides), and the parent kills them
+  when it stops for any reason (Ctrl-C, SIGTERM, an error), so no orphan is left.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import os
+import signal
+import sys
+import threading
+import time
+from collections import deque
+from multiprocessing.connection import wait
+
+RETRIES = 1  # a chunk whose worker died is tried once more in a fresh worker
+
+
+def _die_with_parent(parent: int) -> None:
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(Exception):
+            import ctypes
+
+            libc = ctypes.CDLL("libc.so.6", use_errno=True)
+            libc.prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+    if os.getppid() != parent:  # the parent died before prctl took effect
+        os._exit(1)
+
+    def watch():
+        while True:
+            if os.getppid() != parent:
+                os._exit(1)
+            time.sleep(0.5)
+
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def _worker(connection, parent: int, run_chunk) -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    _die_with_parent(parent)
+    while True:
+        try:
+            payload = connection.recv()
+        except EOFError:
+            return
+        if payload is None:
+            return
+        connection.send(run_chunk(payload))
+
+
+class _Worker:
+    def __init__(self, context, run_chunk):
+        self.connection, child = context.Pipe()
+        self.process = context.Process(target=_worker, args=(child, os.getpid(), run_chunk), daemon=True)
+        self.process.start()
+        child.close()
+        self.chunk = None  # position in payloads of the chunk it holds
+
+    def kill(self) -> None:
+        with contextlib.suppress(Exception):
+            self.process.kill()
+        with contextlib.suppress(Exception):
+            self.process.join(timeout=1.0)
+        with contextlib.suppress(Exception):
+            self.connection.close()
+
+
+def run_pool(payloads, workers: int, run_chunk, failed_result):
+    """Yield ``run_chunk(payload)`` for every payload (as they finish) on ``workers`` processes."""
+    context = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    pending = deque(range(len(payloads)))
+    deaths = [0] * len(payloads)
+    pool: list[_Worker] = []
+    try:
+        while pending or any(w.chunk is not None for w in pool):
+            while pending and len(pool) < workers:
+                pool.append(_Worker(context, run_chunk))
+            for worker in pool:
+                if worker.chunk is None and pending:
+                    worker.chunk = pending.popleft()
+                    worker.connection.send(payloads[worker.chunk])
+            busy = [w for w in pool if w.chunk is not None]
+            ready = set(wait([w.connection for w in busy] + [w.process.sentinel for w in busy]))
+            for worker in busy:
+                result = None
+                if worker.connection in ready or worker.process.sentinel in ready:
+                    try:
+                        if worker.connection.poll():
+                            result = worker.connection.recv()
+                    except (EOFError, OSError):
+                        result = None
+                    if result is not None:
+                        worker.chunk = None
+                        yield result
+                        continue
+                    if worker.process.is_alive() and worker.process.sentinel not in ready:
+                        continue
+                    chunk, worker.chunk = worker.chunk, None
+                    code = worker.process.exitcode
+                    worker.kill()
+                    pool.remove(worker)
+                    deaths[chunk] += 1
+                    if deaths[chunk] <= RETRIES:
+                        pending.appendleft(chunk)
+                    else:
+                        reason = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
+                        yield failed_result(payloads[chunk],
+                                            f"worker died twice on this chunk ({reason}; e.g. out of memory)")
+        for worker in pool:
+            with contextlib.suppress(Exception):
+                worker.connection.send(None)
+    finally:
+        for worker in pool:
+            worker.kill()

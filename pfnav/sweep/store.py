@@ -1,0 +1,219 @@
+"""Sweep outputs: sweep.csv streamed in point order as chunks finish, and the chunk journal for resume.
+
+sweep.csv holds one row per point: index, the swept values, status, error, then the metrics (flat
+names). Rows are written as soon as every earlier point is known, so the file grows while the sweep runs
+and holds the same bytes whatever the order in which chunks finish.
+
+The journal (``<out>/.<name>.journal/``, beside the run's final directory) keeps every finished chunk:
+its kept time series are written first (atomic renames), then one line is appended to ``chunks.jsonl``
+(with a checksum, flushed and fsynced) keyed by the content hashes of the chunk's points. A rerun into
+the same incomplete run (or ``--resume``) replays those chunks instead of computing them.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import os
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from pfnav.sweep.engine import ChunkResult
+
+
+def _python(value):
+    return value.item() if isinstance(value, np.generic) else value
+
+
+class SweepCsv:
+    """sweep.csv written in point order while chunks finish in any order."""
+
+    def __init__(self, path: Path, columns: dict[str, np.ndarray], n: int, failures: dict[int, str],
+                 groups_first: list[int], chunk_groups: list[int], wanted: list[str]):
+        self.path, self.columns, self.n, self.failures = path, columns, n, failures
+        self.params = list(columns)
+        self.group_names: dict[int, list[str]] = {}
+        self.group_of_chunk = chunk_groups
+        self.groups_first = groups_first
+        self.chunks_left = {g: chunk_groups.count(g) for g in range(len(groups_first))}
+        self.ready: dict[int, tuple] = {}
+        self.next = 0
+        self.header: list[str] | None = None
+        self.status = ["failed"] * n
+        self.errors = [""] * n
+        for i, message in failures.items():
+            self.errors[i] = message
+        self.wanted = {name: [None] * n for name in wanted}  # metrics the claims read, per point
+        self.handle = open(path, "w", newline="")
+        self.writer = csv.writer(self.handle)
+
+    def add(self, result: ChunkResult, group: int) -> None:
+        if result.names and group not in self.group_names:
+            self.group_names[group] = result.names
+        self.chunks_left[group] -= 1
+        lookup = dict(zip(result.names, result.columns, strict=True))
+        for k, index in enumerate(result.indices):
+            self.status[index], self.errors[index] = result.status[k], result.errors[k]
+            self.ready[index] = (result.status[k], result.errors[k], {n: v[k] for n, v in lookup.items()})
+            for name, values in self.wanted.items():
+                column = lookup.get(name)
+                values[index] = column[k] if column is not None else None
+        self._flush()
+
+    def _metric_names(self) -> list[str] | None:
+        """Union of the groups' metric names (in group order), once every group's is known."""
+        if any(g not in self.group_names and self.chunks_left[g] > 0 for g in range(len(self.groups_first))):
+            return None
+        names: list[str] = []
+        for g in sorted(self.group_names, key=lambda g: self.groups_first[g]):
+            names += [n for n in self.group_names[g] if n not in names]
+        return names
+
+    def _flush(self) -> None:
+        if self.header is None:
+            names = self._metric_names()
+            if names is None:
+                return
+            self.header = names
+            self.writer.writerow(["index", *self.params, "status", "error", *names])
+        rows = []
+        while self.next < self.n:
+            i = self.next
+            if i in self.failures:
+                status, error, metrics = "failed", self.failures[i], {}
+            elif i in self.ready:
+                status, error, metrics = self.ready.pop(i)
+            else:
+                break
+            params = [_python(self.columns[p][i]) for p in self.params]
+            rows.append([i, *params, status, error, *(metrics.get(m) for m in self.header)])
+            self.next += 1
+        if rows:
+            self.writer.writerows(rows)
+            self.handle.flush()
+
+    def close(self) -> None:
+        self._flush()
+        self.handle.close()
+
+    def points(self) -> list[dict]:
+        """Per point: status, error and the metrics the claims read (nested), for claim evaluation."""
+        points = []
+        for i in range(self.n):
+            point: dict = {"status": self.status[i], "error": self.errors[i]}
+            for name, values in self.wanted.items():
+                node = point
+                *parents, leaf = name.split(".")
+                for key in parents:
+                    node = node.setdefault(key, {})
+                node[leaf] = values[i]
+            points.append(point)
+        return points
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+class Journal:
+    """Finished chunks of one sweep, kept across a kill of the run (see the module docstring)."""
+
+    def __init__(self, final: Path, fingerprint: str):
+        self.dir = final.parent / f".{final.name}.journal"
+        self.fingerprint = fingerprint
+        self.records: dict[str, dict] = {}
+        self.notes: list[str] = []
+
+    def open(self) -> None:
+        from pfnav.spec.errors import SpecError
+
+        header_path = self.dir / "header.json"
+        if self.dir.exists():
+            try:
+                header = json.loads(header_path.read_text())
+            except (OSError, ValueError):
+                header = {}
+            owner = int(header.get("pid", 0) or 0)
+            if owner and owner != os.getpid() and _pid_alive(owner):
+                raise SpecError(str(self.dir), f"another pfnav run (pid {owner}) is writing this sweep; wait for it "
+                                               "or stop it")
+            if header.get("fingerprint") != self.fingerprint:
+                self.notes.append(f"discarded the journal of an earlier run with a different spec or pfnav "
+                                  f"version ({self.dir})")
+                shutil.rmtree(self.dir)
+            else:
+                self._load()
+                if self.records:
+                    self.notes.append(f"resuming: {len(self.records)} finished chunks found in {self.dir}")
+        self.dir.mkdir(parents=True, exist_ok=True)
+        tmp = header_path.with_suffix(".tmp")
+        tmp.write_text(json.dumps({"fingerprint": self.fingerprint, "pid": os.getpid(),
+                                   "started": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}))
+        os.replace(tmp, header_path)
+
+    def _load(self) -> None:
+        path = self.dir / "chunks.jsonl"
+        if not path.exists():
+            return
+        for line in path.read_text().splitlines():
+            try:
+                record = json.loads(line)
+                body = record["body"]
+                if hashlib.sha256(body.encode()).hexdigest() != record["sha"]:
+                    continue
+                data = json.loads(body)
+            except (ValueError, KeyError, TypeError):
+                continue  # a line torn by a kill mid-write: that chunk is recomputed
+            self.records[data["key"]] = data
+
+    def get(self, key: str, chunk: int) -> ChunkResult | None:
+        data = self.records.get(key)
+        if data is None:
+            return None
+        for index in data["kept"]:
+            if not (self.dir / "runs" / str(index) / "timeseries.csv").exists():
+                return None
+        return ChunkResult(chunk, data["indices"], data["names"], data["columns"], data["status"], data["errors"])
+
+    def add(self, key: str, result: ChunkResult) -> None:
+        """Write the chunk's time series, then append its record durably."""
+        from pfnav.output import write_csv
+
+        for index, (columns, table) in result.tables.items():
+            folder = self.dir / "runs" / str(index)
+            folder.mkdir(parents=True, exist_ok=True)
+            tmp = folder / ".timeseries.csv.tmp"
+            write_csv(tmp, columns, table)
+            os.replace(tmp, folder / "timeseries.csv")
+        body = json.dumps({"key": key, "indices": result.indices, "names": result.names, "columns": result.columns,
+                           "status": result.status, "errors": result.errors, "kept": sorted(result.tables)},
+                          allow_nan=False)
+        line = json.dumps({"sha": hashlib.sha256(body.encode()).hexdigest(), "body": body}) + "\n"
+        with open(self.dir / "chunks.jsonl", "a") as handle:
+            handle.write(line)
+            handle.flush()
+            os.fsync(handle.fileno())
+
+    def move_runs(self, run_dir: Path) -> None:
+        """The kept time series into the finished run directory."""
+        runs = self.dir / "runs"
+        if runs.exists():
+            os.replace(runs, run_dir / "runs")
+
+    def remove(self) -> None:
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def chunk_key(point_hashes: list[str], keep_rows: np.ndarray) -> str:
+    text = ",".join(point_hashes) + "|" + ",".join(map(str, keep_rows.tolist()))
+    return hashlib.sha256(text.encode()).hexdigest()
