@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -38,6 +39,23 @@ class _input_errors:
         return False
 
 
+class _interrupts:
+    """An interrupted sweep (Ctrl-C 130, SIGTERM 143) exits at once: the runner has stopped the workers and
+    kept the journal, so the interpreter's slow teardown of scipy/pydantic is skipped (os._exit)."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        from pfnav.runner import RunInterrupted
+
+        if isinstance(exc, RunInterrupted) and "PYTEST_CURRENT_TEST" not in os.environ:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(exc.code)
+        return False
+
+
 def _configs_for(target: str, configs: Path) -> list[Path]:
     """The runnable configs of a paper (or of every paper, or one file); files starting with _ are bases."""
     from pfnav.spec.errors import SpecError
@@ -64,14 +82,16 @@ def run(
     workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
     backend: Annotated[str, typer.Option(help="Sweep backend: process or dask.")] = "process",
     force: Annotated[bool, typer.Option("--force", help="Replace an existing run directory.")] = False,
+    resume: Annotated[bool, typer.Option("--resume", help="Reuse a finished run of the same spec; an "
+                                         "interrupted sweep always resumes from its journal.")] = False,
 ):
     """Run one experiment (or sweep) and write its run directory."""
     from pfnav.runner import run_config
 
     if backend not in ("process", "dask"):
         _fail(f"--backend: expected 'process' or 'dask', got {backend!r}")
-    with _input_errors():
-        outcome = run_config(config, set_, out, force, workers or None, backend)
+    with _interrupts(), _input_errors():
+        outcome = run_config(config, set_, out, force, workers or None, backend, resume=resume)
     _print_claims([outcome])
     typer.echo(f"wrote {outcome.run_dir}")
     raise typer.Exit(1 if outcome.failed_claims else 0)
@@ -125,7 +145,7 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
     from pfnav.figures.base import draw_figures
     from pfnav.runner import reevaluate_claims, run_config
 
-    with _input_errors():
+    with _interrupts(), _input_errors():
         outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
                     for f in _configs_for(target, configs)]
         for outcome in outcomes:

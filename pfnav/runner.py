@@ -43,13 +43,21 @@ def run_config(
     backend: str = "process",
     progress: bool = True,
     draw: bool = True,
+    resume: bool = False,
 ) -> RunOutcome:
-    """Run the experiment at ``path`` into ``out/<name>/`` and evaluate its claims."""
+    """Run the experiment at ``path`` into ``out/<name>/`` and evaluate its claims.
+
+    A sweep interrupted earlier (killed, Ctrl-C) resumes from its journal: only unfinished chunks are
+    computed. With ``resume``, a finished run of the same spec is reused as it is (no work)."""
     started = time.perf_counter()
     data, files = load_raw(path, overrides)
     spec = validate_spec(data, str(path))
     resolved = spec_to_dict(spec)
     final = Path(out) / spec.name
+    if resume:
+        finished = _finished_run(spec, resolved, final)
+        if finished is not None:
+            return finished
     ensure_writable(final, force)
     workers = workers or default_workers()
     journal = None
@@ -78,6 +86,24 @@ def run_config(
 
         outcome.figures = draw_figures(spec, final, Path(out))
     return outcome
+
+
+def _finished_run(spec, resolved: dict, final: Path) -> RunOutcome | None:
+    """The finished run at ``final`` if it ran this very spec (same hash), loaded from its files."""
+    from pfnav.output import spec_hash
+
+    try:
+        recorded = json.loads((final / "manifest.json").read_text())
+        metrics = json.loads((final / "metrics.json").read_text())
+        claims = [ClaimResult(**c) for c in json.loads((final / "claims.json").read_text())]
+    except (OSError, ValueError, TypeError):
+        return None
+    if recorded.get("spec_hash") != spec_hash(resolved):
+        return None
+    import sys
+
+    print(f"note: {final} is finished and its spec unchanged: nothing to do", file=sys.stderr)
+    return RunOutcome(spec.name, final, spec, metrics, None, claims)
 
 
 def recheck_cross_run_claims(spec, metrics: dict, points, run_dir: Path, out: str | Path) -> list | None:

@@ -80,6 +80,7 @@ class SweepCsv:
                 return
             self.header = names
             self.writer.writerow(["index", *self.params, "status", "error", *names])
+            self.handle.flush()
         rows = []
         while self.next < self.n:
             i = self.next

@@ -1,0 +1,96 @@
+"""The engine end to end: determinism over workers and backends, streaming, files written, NaN inputs."""
+
+import random
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.cli import app
+from pfnav.sweep.engine import ChunkResult
+from pfnav.sweep.store import SweepCsv
+
+runner = CliRunner()
+
+SWEEP = """
+plant: {type: point_mass_1d}
+controller:
+  goal: [0.0]
+  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
+constraints:
+  - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
+initial: {x: 1.0, v: 0.0}
+sim: {t_final: 4.0, dt: 0.01, batch_size: 7}
+sweep:
+  random:
+    n: 40
+    seed: 1
+    parameters:
+      constraints[0].ppc.width: {low: 0.1, high: 0.8}
+      controller.terms[0].kd: {low: 0.2, high: 1.0}
+  save_timeseries: {first: 5}
+"""
+
+
+def run(*args):
+    return runner.invoke(app, ["run", *map(str, args)])
+
+
+def test_identical_bytes_for_1_and_2_workers_and_dask(tmp_path, write_yaml):
+    config = write_yaml("s.yaml", SWEEP)
+    outs = {}
+    for label, extra in [("w1", ["--workers", 1]), ("w2", ["--workers", 2]),
+                         ("dask", ["--workers", 2, "--backend", "dask"])]:
+        if label == "dask":
+            pytest.importorskip("distributed")
+        result = run(config, "--out", tmp_path / label, *extra)
+        assert result.exit_code == 0, result.output
+        outs[label] = tmp_path / label / "s"
+    files = sorted(p.relative_to(outs["w1"]).as_posix() for p in outs["w1"].rglob("*.csv"))
+    assert files == ["runs/0/timeseries.csv", "runs/1/timeseries.csv", "runs/2/timeseries.csv",
+                     "runs/3/timeseries.csv", "runs/4/timeseries.csv", "sweep.csv"]  # first: 5
+    for label in ("w2", "dask"):
+        for name in files:
+            assert (outs[label] / name).read_bytes() == (outs["w1"] / name).read_bytes(), (label, name)
+
+
+def test_a_sweep_without_time_series_writes_a_fixed_set_of_files(tmp_path, write_yaml):
+    config = write_yaml("s.yaml", SWEEP.replace("{first: 5}", "none").replace("n: 40", "n: 300"))
+    assert run(config, "--out", tmp_path, "--workers", 1).exit_code == 0
+    written = sorted(p.relative_to(tmp_path / "s").as_posix() for p in (tmp_path / "s").rglob("*"))
+    assert written == ["claims.json", "config.yaml", "manifest.json", "metrics.json", "sweep.csv"]
+    assert len((tmp_path / "s" / "sweep.csv").read_text().splitlines()) == 301
+    assert not list(tmp_path.glob(".*"))  # no journal or temp dir left behind
+
+
+def test_sweep_csv_rows_stream_in_point_order_whatever_the_chunk_order(tmp_path):
+    n = 12
+    columns = {"p": np.arange(n) * 0.5}
+    chunks = [[0, 1, 2], [3, 4, 5], [6, 7], [9, 10, 11]]  # point 8 failed its checks
+    results = [ChunkResult(c, idx, ["m"], [[i * 1.25 for i in idx]], ["ok"] * len(idx), [""] * len(idx))
+               for c, idx in enumerate(chunks)]
+    texts = []
+    for seed in range(4):
+        order = results[:]
+        random.Random(seed).shuffle(order)
+        path = tmp_path / f"sweep{seed}.csv"
+        writer = SweepCsv(path, columns, n, {8: "bad value"}, [0], [0] * len(chunks), ["m"])
+        for k, result in enumerate(order):
+            writer.add(result, 0)
+            lines = path.read_text().splitlines()
+            done = {i for r in order[: k + 1] for i in r.indices} | {8}
+            prefix = next(i for i in range(n + 1) if i not in done)  # rows before the first missing point
+            assert len(lines) == 1 + prefix  # header + every row already decided, nothing else
+        writer.close()
+        texts.append(path.read_bytes())
+    assert len(set(texts)) == 1
+    assert texts[0].decode().splitlines()[9] == "8,4.0,failed,bad value,"
+
+
+def test_a_nan_in_a_grid_fails_that_point_only(tmp_path, write_yaml):
+    config = write_yaml("s.yaml", SWEEP.split("sweep:")[0] + "sweep:\n  grid:\n    initial.x: [1.0, .nan, 0.5]\n")
+    result = run(config, "--out", tmp_path, "--workers", 1)
+    assert result.exit_code == 0, result.output
+    rows = (tmp_path / "s" / "sweep.csv").read_text().splitlines()[1:]
+    assert [r.split(",")[2] for r in rows] == ["ok", "failed", "ok"]
+    assert "finite" in rows[1]
