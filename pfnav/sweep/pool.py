@@ -82,10 +82,16 @@ def run_pool(payloads, workers: int, run_chunk, failed_result):
         while pending or any(w.chunk is not None for w in pool):
             while pending and len(pool) < workers:
                 pool.append(_Worker(context, run_chunk))
-            for worker in pool:
+            for worker in list(pool):
                 if worker.chunk is None and pending:
-                    worker.chunk = pending.popleft()
-                    worker.connection.send(payloads[worker.chunk])
+                    chunk = pending.popleft()
+                    try:
+                        worker.connection.send(payloads[chunk])
+                        worker.chunk = chunk
+                    except OSError:  # died while idle: not the chunk's fault
+                        pending.appendleft(chunk)
+                        worker.kill()
+                        pool.remove(worker)
             busy = [w for w in pool if w.chunk is not None]
             ready = set(wait([w.connection for w in busy] + [w.process.sentinel for w in busy]))
             for worker in busy:
@@ -103,6 +109,7 @@ def run_pool(payloads, workers: int, run_chunk, failed_result):
                     if worker.process.is_alive() and worker.process.sentinel not in ready:
                         continue
                     chunk, worker.chunk = worker.chunk, None
+                    worker.process.join(timeout=2.0)  # reap it, for its exit code
                     code = worker.process.exitcode
                     worker.kill()
                     pool.remove(worker)
