@@ -38,10 +38,13 @@ def read_yaml(path: Path) -> dict:
 
 
 def deep_merge(base: dict, override: dict) -> dict:
-    """``override`` on top of ``base``: mappings merge recursively, anything else is replaced."""
+    """``override`` on top of ``base``: mappings merge recursively, anything else is replaced, and a
+    ``null`` deletes the inherited key (like Hydra's ``~key``: ``sweep: {grid: null}`` drops the base's grid)."""
     merged = copy.deepcopy(base)
     for key, value in override.items():
-        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+        if value is None:
+            merged.pop(key, None)
+        elif isinstance(value, dict) and isinstance(merged.get(key), dict):
             merged[key] = deep_merge(merged[key], value)
         else:
             merged[key] = copy.deepcopy(value)

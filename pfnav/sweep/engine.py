@@ -9,6 +9,7 @@ and returns metric columns (and the samples of the points whose time series are 
 from __future__ import annotations
 
 import functools
+import io
 import json
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -35,7 +36,7 @@ class ChunkResult:
     columns: list[list]  # per metric, the values of the chunk's points (None: not defined)
     status: list[str]
     errors: list[str]
-    tables: dict[int, tuple[list[str], np.ndarray]] = field(default_factory=dict)  # index -> time series
+    files: dict[int, dict[str, bytes]] = field(default_factory=dict)  # index -> {runs/<i>/ file: content}
 
     @classmethod
     def failed(cls, payload: ChunkPayload, message: str) -> ChunkResult:
@@ -59,19 +60,73 @@ def run_chunk(payload: ChunkPayload) -> ChunkResult:
 
     try:
         spec = _group_spec(payload.key, json.dumps(payload.spec_data, sort_keys=True))
+        if spec.analysis is not None:
+            return _run_analysis_chunk(payload)
         values = {p: payload.values[:, k] for k, p in enumerate(payload.paths)}
         batch = SpecBatch(spec, len(payload.indices), values)
         system = build_system(batch, payload.indices)
         run = run_batch(system, spec.sim, payload.keep)
     except Exception as exc:  # a broken chunk fails its points, never the sweep
         return ChunkResult.failed(payload, f"{type(exc).__name__}: {exc}")
-    tables = {}
+    files = {}
     if run.result is not None:
         columns = run.result.columns()
-        tables = {int(payload.indices[b]): (columns, run.result.table(k)) for k, b in enumerate(run.kept)}
+        files = {int(payload.indices[b]): {"timeseries.csv": csv_bytes(columns, run.result.table(k))}
+                 for k, b in enumerate(run.kept)}
     names = list(run.metrics)
     return ChunkResult(payload.chunk, [int(i) for i in payload.indices], names,
-                       [_plain(run.metrics[n]) for n in names], run.status, run.errors, tables)
+                       [_plain(run.metrics[n]) for n in names], run.status, run.errors, files)
+
+
+def csv_bytes(columns: list[str], table: np.ndarray) -> bytes:
+    """The bytes :func:`pfnav.output.write_csv` writes (17 significant digits: round-trip exact)."""
+    buffer = io.BytesIO()
+    np.savetxt(buffer, table, delimiter=",", header=",".join(columns), comments="", fmt="%.17g")
+    return buffer.getvalue()
+
+
+def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
+    """Analysis kinds sweep point by point: each point's full spec is validated and executed; its tables
+    are kept (runs/<i>/) when its time series would be."""
+    import copy
+    import math
+    import tempfile
+    from pathlib import Path
+
+    from pfnav.analysis.metrics import flatten
+    from pfnav.spec.load import set_path
+    from pfnav.spec.model import validate_spec
+
+    names: list[str] = []
+    rows, status, errors, files = [], [], [], {}
+    keep = {int(payload.indices[k]) for k in payload.keep}
+    for k, index in enumerate(payload.indices.tolist()):
+        data = copy.deepcopy(payload.spec_data)
+        for j, path in enumerate(payload.paths):
+            set_path(data, path, float(payload.values[k, j]))
+        try:
+            spec = validate_spec(data, f"sweep point {index}")
+            with tempfile.TemporaryDirectory(prefix="pfnav-analysis-") as folder:
+                metrics = flatten(spec.analysis.execute(spec, Path(folder)))
+                if index in keep:
+                    files[index] = {p.relative_to(folder).as_posix(): p.read_bytes()
+                                    for p in sorted(Path(folder).rglob("*")) if p.is_file()}
+        except Exception as exc:  # one failing point fails alone
+            rows.append({})
+            status.append("failed")
+            errors.append(f"{type(exc).__name__}: {exc}")
+            continue
+        names += [n for n in metrics if n not in names]
+        rows.append({n: None if isinstance(v, float) and not math.isfinite(v) else _scalar(v)
+                     for n, v in metrics.items()})
+        status.append("ok")
+        errors.append("")
+    columns = [[row.get(n) for row in rows] for n in names]
+    return ChunkResult(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files)
+
+
+def _scalar(value):
+    return value.item() if isinstance(value, np.generic) else value
 
 
 def execute(

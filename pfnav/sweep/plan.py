@@ -144,7 +144,10 @@ def build_plan(spec, data: dict, source: str, columns: dict[str, np.ndarray], n:
         plan.failures.update(failures)
         valid = remaining[~np.isin(remaining, list(failures))]
         plan.groups.append(Group(group_spec, resolved, key, valid))
-    plan.batch_size = spec.sim.batch_size or auto_batch_size(spec, n)
+    if spec.analysis is not None:
+        plan.batch_size = 1  # analyses run point by point (each a chunk: parallel, resumable)
+    else:
+        plan.batch_size = spec.sim.batch_size or auto_batch_size(spec, n)
     for g, group in enumerate(plan.groups):
         for start in range(0, len(group.indices), plan.batch_size):
             plan.chunks.append((g, group.indices[start : start + plan.batch_size]))

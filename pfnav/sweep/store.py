@@ -181,23 +181,23 @@ class Journal:
         data = self.records.get(key)
         if data is None:
             return None
-        for index in data["kept"]:
-            if not (self.dir / "runs" / str(index) / "timeseries.csv").exists():
+        for index, names in data["kept"].items():
+            if not all((self.dir / "runs" / index / name).exists() for name in names):
                 return None
         return ChunkResult(chunk, data["indices"], data["names"], data["columns"], data["status"], data["errors"])
 
     def add(self, key: str, result: ChunkResult) -> None:
-        """Write the chunk's time series, then append its record durably."""
-        from pfnav.output import write_csv
-
-        for index, (columns, table) in result.tables.items():
-            folder = self.dir / "runs" / str(index)
-            folder.mkdir(parents=True, exist_ok=True)
-            tmp = folder / ".timeseries.csv.tmp"
-            write_csv(tmp, columns, table)
-            os.replace(tmp, folder / "timeseries.csv")
+        """Write the chunk's kept files (time series), then append its record durably."""
+        for index, files in result.files.items():
+            for name, content in files.items():
+                target = self.dir / "runs" / str(index) / name
+                target.parent.mkdir(parents=True, exist_ok=True)
+                tmp = target.with_name(f".{target.name}.tmp")
+                tmp.write_bytes(content)
+                os.replace(tmp, target)
         body = json.dumps({"key": key, "indices": result.indices, "names": result.names, "columns": result.columns,
-                           "status": result.status, "errors": result.errors, "kept": sorted(result.tables)},
+                           "status": result.status, "errors": result.errors,
+                           "kept": {str(i): sorted(files) for i, files in result.files.items()}},
                           allow_nan=False)
         line = json.dumps({"sha": hashlib.sha256(body.encode()).hexdigest(), "body": body}) + "\n"
         with open(self.dir / "chunks.jsonl", "a") as handle:

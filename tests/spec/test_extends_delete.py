@@ -1,0 +1,40 @@
+"""`extends:` with `null`: a child deletes an inherited key (Hydra's ~key), e.g. its base's sweep grid."""
+
+from pfnav.spec.load import load_raw
+from pfnav.spec.model import validate_spec
+
+BASE = """
+plant: {type: point_mass_1d, mass: 2.0}
+controller: {goal: [0.0], terms: [{type: pd_goal, kp: 1.0, kd: 0.6}]}
+initial: {x: 1.0}
+sim: {t_final: 1.0, dt: 0.01, record_dt: 0.1}
+sweep:
+  grid:
+    controller.terms[0].kd: [0.2, 0.4]
+"""
+
+
+def test_null_deletes_an_inherited_key(write_yaml):
+    write_yaml("base.yaml", BASE)
+    child = write_yaml("child.yaml", """
+extends: base.yaml
+plant: {mass: null}
+sim: {record_dt: null}
+sweep:
+  grid: null
+  zip: {initial.x: [0.5, 1.5, 2.0]}
+""")
+    data, _ = load_raw(child)
+    assert "grid" not in data["sweep"] and data["sweep"]["zip"] == {"initial.x": [0.5, 1.5, 2.0]}
+    spec = validate_spec(data, str(child))
+    assert spec.plant.mass == 1.0  # back to the default
+    assert spec.sim.record_dt is None and spec.sim.dt == 0.01  # siblings are kept
+    assert spec.sweep.paths == ["initial.x"]
+
+
+def test_null_deletes_a_whole_section(write_yaml):
+    write_yaml("base.yaml", BASE)
+    child = write_yaml("child.yaml", "extends: base.yaml\nsweep: null\n")
+    data, _ = load_raw(child)
+    assert "sweep" not in data
+    assert validate_spec(data, str(child)).sweep is None
