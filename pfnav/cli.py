@@ -2,14 +2,21 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+EXIT_CODES = (
+    "Exit codes: 0 ok; 1 a claim failed; 2 bad input (spec, option or path: one paragraph on stderr naming the "
+    "file and the field); 3 a run failed (its integration, every point of a sweep, a write error such as a full "
+    "disk, or an internal error: one line on stderr naming the log file that holds the details)."
+)
+
 app = typer.Typer(
-    help="Reproduce, compare and sweep potential-field navigation experiments from YAML specs.",
+    help="Reproduce, compare and sweep potential-field navigation experiments from YAML specs.\n\n" + EXIT_CODES,
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -17,25 +24,61 @@ app = typer.Typer(
 
 OUT = typer.Option("--out", "-o", help="Output root; a run goes to OUT/<name>/.")
 CONFIGS = typer.Option("--configs", help="Folder of per-paper config folders.")
+WORKERS = typer.Option(help="Sweep worker processes (0: one per core).")
+MAX_WORKERS = 256
 
 
 def _fail(message: str, code: int = 2):
-    typer.echo(f"error: {message}", err=True)
+    typer.echo(f"error: {' '.join(str(message).split())}", err=True)  # one paragraph, whatever the message
     raise typer.Exit(code)
 
 
-class _input_errors:
-    """Turn bad input into one paragraph on stderr and exit code 2, never a traceback."""
+def _check_workers(workers: int) -> None:
+    if not 0 <= workers <= MAX_WORKERS:
+        _fail(f"--workers: expected 0 (one per core) or a number of worker processes up to {MAX_WORKERS}, "
+              f"got {workers}")
+
+
+class _errors:
+    """Bad input -> one paragraph on stderr, exit 2. Any other error -> its traceback in a log file under
+    ``log_root/logs/`` and one line naming it, exit 3; never a traceback on the terminal."""
+
+    def __init__(self, log_root: Path = Path("results")):
+        self.log_root = Path(log_root)
 
     def __enter__(self):
         return self
 
     def __exit__(self, kind, exc, tb):
+        import click
+
         from pfnav.spec.errors import SpecError
 
         if isinstance(exc, SpecError):
             _fail(str(exc))
-        return False
+        if exc is None or not isinstance(exc, Exception) or isinstance(exc, (click.exceptions.Exit,
+                                                                              click.ClickException)):
+            return False
+        summary = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
+        what = "could not write the results" if isinstance(exc, OSError) else "internal error"
+        _fail(f"{what} ({summary}); {self._write_log(kind, exc, tb)}", 3)
+
+    def _write_log(self, kind, exc, tb) -> str:
+        import tempfile
+        import time
+        import traceback
+
+        text = "".join(traceback.format_exception(kind, exc, tb))
+        name = f"pfnav-{time.strftime('%Y%m%dT%H%M%SZ', time.gmtime())}-{os.getpid()}.log"
+        problems = []
+        for folder in (self.log_root / "logs", Path(tempfile.gettempdir()) / "pfnav-logs"):
+            try:
+                folder.mkdir(parents=True, exist_ok=True)
+                (folder / name).write_text(" ".join(sys.argv) + "\n\n" + text)
+                return f"the traceback is in {folder / name}"
+            except OSError as problem:
+                problems.append(f"{folder}: {problem.strerror}")
+        return f"the traceback could not be saved ({'; '.join(problems)})"
 
 
 def _configs_for(target: str, configs: Path) -> list[Path]:
@@ -61,20 +104,26 @@ def run(
     config: Annotated[Path, typer.Argument(help="Experiment spec (YAML).")],
     set_: Annotated[list[str], typer.Option("--set", help="Override a field: a.b[1].c=VALUE (YAML).")] = [],  # noqa: B006
     out: Annotated[Path, OUT] = Path("results"),
-    workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
+    workers: Annotated[int, WORKERS] = 0,
     backend: Annotated[str, typer.Option(help="Sweep backend: process or dask.")] = "process",
-    force: Annotated[bool, typer.Option("--force", help="Replace an existing run directory.")] = False,
+    force: Annotated[bool, typer.Option("--force", help="Replace a run directory pfnav created before.")] = False,
 ):
-    """Run one experiment (or sweep) and write its run directory."""
+    """Run one experiment (or sweep) and write its run directory.
+
+    Exit 0 ok, 1 a claim failed, 2 bad input, 3 the run failed.
+    """
     from pfnav.runner import run_config
 
     if backend not in ("process", "dask"):
         _fail(f"--backend: expected 'process' or 'dask', got {backend!r}")
-    with _input_errors():
+    _check_workers(workers)
+    with _errors(out):
         outcome = run_config(config, set_, out, force, workers or None, backend)
-    _print_claims([outcome])
+    failed = _print_claims([outcome])
+    if outcome.failure:
+        _fail(f"run {outcome.name} failed: {outcome.failure}; its results are in {outcome.run_dir}", 3)
     typer.echo(f"wrote {outcome.run_dir}")
-    raise typer.Exit(1 if outcome.failed_claims else 0)
+    raise typer.Exit(1 if failed else 0)
 
 
 @app.command()
@@ -85,7 +134,7 @@ def validate(
     """Validate a spec: exit 0, or exit 2 with the reason."""
     from pfnav.spec.load import load_spec
 
-    with _input_errors():
+    with _errors():
         spec = load_spec(config, set_)
     typer.echo(f"{config}: ok ({spec.name})")
 
@@ -95,11 +144,16 @@ def check(
     target: Annotated[str, typer.Argument(help="A paper's short name, `all`, or a config file.")] = "all",
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
-    workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
+    workers: Annotated[int, WORKERS] = 0,
 ):
-    """Run the configs of a paper and evaluate their claims; exit 1 if one fails."""
+    """Run the configs of a paper and evaluate their claims.
+
+    Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
+    """
+    _check_workers(workers)
     outcomes = _run_all(target, out, configs, workers, draw=False)
-    raise typer.Exit(1 if _print_claims(outcomes) else 0)
+    failed = _print_claims(outcomes)
+    _exit_for(outcomes, failed)
 
 
 @app.command()
@@ -107,16 +161,30 @@ def reproduce(
     target: Annotated[str, typer.Argument(help="A paper's short name, or `all`.")] = "all",
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
-    workers: Annotated[int, typer.Option(help="Sweep worker processes (default: cores).")] = 0,
+    workers: Annotated[int, WORKERS] = 0,
 ):
-    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md."""
+    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md.
+
+    Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
+    """
     from pfnav.report import write_report
 
+    _check_workers(workers)
     outcomes = _run_all(target, out, configs, workers, draw=True)
     failed = _print_claims(outcomes)
-    report = write_report(outcomes, out)
+    with _errors(out):
+        report = write_report(outcomes, out)
     typer.echo(f"wrote {report}")
-    raise typer.Exit(1 if failed else 0)
+    _exit_for(outcomes, failed)
+
+
+def _exit_for(outcomes, failed_claims: int):
+    """Exit 3 if a run failed (naming each), else 1 if a claim failed, else 0."""
+    broken = [o for o in outcomes if o.failure]
+    for outcome in broken:
+        typer.echo(f"error: run {outcome.name} failed: {' '.join(outcome.failure.split())}; its results are in "
+                   f"{outcome.run_dir}", err=True)
+    raise typer.Exit(3 if broken else 1 if failed_claims else 0)
 
 
 def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) -> list:
@@ -125,7 +193,7 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
     from pfnav.figures.base import draw_figures
     from pfnav.runner import reevaluate_claims, run_config
 
-    with _input_errors():
+    with _errors(out):
         outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
                     for f in _configs_for(target, configs)]
         for outcome in outcomes:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import hashlib
 import json
 import os
@@ -17,17 +18,106 @@ import yaml
 
 from pfnav import __version__
 from pfnav.spec.errors import SpecError
+from pfnav.spec.names import run_name_problem
 
 PACKAGES = ("numpy", "scipy", "pydantic", "PyYAML", "typer", "matplotlib")
 
 
+def prepare_out(out: Path) -> Path:
+    """The output root, created if missing; a file or an uncreatable path there is bad input."""
+    out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise SpecError(str(out), "--out: expected a directory for the run directories, found a file")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise SpecError(str(out), f"--out: cannot create the output directory ({exc.strerror})") from None
+    return out
+
+
 def run_dir_for(out: Path, name: str) -> Path:
-    return Path(out) / name
+    """``out/name``, refused unless ``name`` is a safe relative path that stays inside ``out``, also after
+    following any symbolic link already on the way."""
+    problem = run_name_problem(name)
+    if problem:
+        raise SpecError(str(out), f"field `name`: {problem}")
+    final = Path(out) / name
+    if not final.resolve().is_relative_to(Path(out).resolve()):
+        raise SpecError(str(final), f"field `name`: {name!r} leads outside --out {out} through a symbolic link")
+    return final
+
+
+def is_pfnav_run_dir(path: Path) -> bool:
+    """Whether ``path`` is a run directory pfnav wrote: it holds the manifest.json that :func:`manifest` makes."""
+    manifest_path = path / "manifest.json"
+    try:
+        if not manifest_path.is_file() or manifest_path.stat().st_size > 1_000_000:
+            return False
+        data = json.loads(manifest_path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(data, dict) and {"pfnav_version", "spec_hash", "created"} <= set(data)
+
+
+def _nested_run(path: Path) -> Path | None:
+    """A run directory of another run inside ``path`` (its subfolders hold a manifest.json), if any."""
+    for folder, subfolders, files in os.walk(path):
+        subfolders[:] = [d for d in subfolders if not (Path(folder) / d).is_symlink()]
+        if "manifest.json" in files and Path(folder) != path:
+            return Path(folder)
+    return None
 
 
 def ensure_writable(final: Path, force: bool) -> None:
-    if final.exists() and not force:
+    """Refuse to touch ``final`` unless it is new, or ``force`` is set and pfnav itself created it."""
+    if final.is_symlink():
+        raise SpecError(str(final), "the run directory is a symbolic link; pfnav replaces only run directories it "
+                                    "created itself (remove the link or choose another name or --out)")
+    if not final.exists():
+        return
+    if not force:
         raise SpecError(str(final), "the run directory already exists; pass --force to replace it")
+    if not final.is_dir() or not is_pfnav_run_dir(final):
+        raise SpecError(str(final), "--force replaces only a run directory pfnav created (one with its "
+                                    "manifest.json), and this path is not one; move or delete it yourself, or "
+                                    "choose another name or --out")
+    nested = _nested_run(final)
+    if nested is not None:
+        raise SpecError(str(final), f"--force would also delete the run directory {nested} inside it; move it "
+                                    "or choose another name")
+
+
+@contextlib.contextmanager
+def run_lock(final: Path):
+    """Hold the lock of run directory ``final`` (a POSIX lock on ``.<name>.lock`` beside it, holding the owner's
+    pid) while a run writes it; a second run is refused while the first lives. The OS drops the lock when
+    its owner dies, so the lock of a killed run is taken over; forked workers do not inherit it."""
+    final.parent.mkdir(parents=True, exist_ok=True)
+    lock_path = final.parent / f".{final.name}.lock"
+    while True:
+        fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.lockf(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            owner = os.pread(fd, 32, 0).decode(errors="replace").strip() or "unknown"
+            os.close(fd)
+            raise SpecError(str(final), f"another pfnav run (pid {owner}) is writing this run directory now; "
+                                        f"wait for it to finish or choose another name or --out") from None
+        try:
+            current = os.stat(lock_path).st_ino
+        except FileNotFoundError:
+            current = None
+        if current == os.fstat(fd).st_ino:
+            break
+        os.close(fd)  # the previous owner removed this lock file between our open and lock: take the new one
+    try:
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        yield lock_path
+    finally:
+        with contextlib.suppress(OSError):
+            os.unlink(lock_path)
+        os.close(fd)
 
 
 @contextlib.contextmanager

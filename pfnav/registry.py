@@ -41,7 +41,8 @@ class ComponentSpec(BaseModel):
     across a batch (the sweep engine groups points accordingly).
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # Numbers are finite unless a field opts in with ``Field(..., allow_inf_nan=True)`` (e.g. a sensor's range).
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     kind: ClassVar[str] = ""
     batch_fields: ClassVar[tuple[str, ...]] = ()

@@ -11,7 +11,16 @@ from pathlib import Path
 
 from pfnav.analysis.claims import ClaimResult, evaluate
 from pfnav.analysis.metrics import flatten
-from pfnav.output import atomic_dir, ensure_writable, manifest, write_csv, write_json, write_yaml
+from pfnav.output import (
+    atomic_dir,
+    manifest,
+    prepare_out,
+    run_dir_for,
+    run_lock,
+    write_csv,
+    write_json,
+    write_yaml,
+)
 from pfnav.spec.errors import SpecError
 from pfnav.spec.load import load_raw, set_path
 from pfnav.spec.model import spec_to_dict, validate_spec
@@ -30,6 +39,18 @@ class RunOutcome:
     @property
     def failed_claims(self) -> list[ClaimResult]:
         return [c for c in self.claims if not c.passed]
+
+    @property
+    def failure(self) -> str | None:
+        """Why the run failed (exit code 3): its integration, or every point of its sweep; None if it ran."""
+        if self.points is not None:
+            if self.points and all(p.get("status") != "ok" for p in self.points):
+                first = self.points[0].get("error")
+                return f"every one of its {len(self.points)} sweep points failed (point 0: {first})"
+            return None
+        if self.metrics.get("status") == "failed":
+            return f"the integration failed: {self.metrics.get('error') or 'no reason recorded'}"
+        return None
 
 
 def default_workers() -> int:
@@ -50,30 +71,36 @@ def run_config(
     started = time.perf_counter()
     data, files = load_raw(path, overrides)
     spec = validate_spec(data, str(path))
-    resolved = spec_to_dict(spec)
-    final = Path(out) / spec.name
-    ensure_writable(final, force)
+    final = run_dir_for(prepare_out(Path(out)), spec.name)
     workers = workers or default_workers()
+    with run_lock(final):
+        outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
+                             started)
+        if draw:
+            from pfnav.figures.base import draw_figures
+
+            outcome.figures = draw_figures(spec, final, Path(out))
+    return outcome
+
+
+def _write_run(spec, data, files, source, out, final, force, workers, backend, progress, started) -> RunOutcome:
+    """Write the run directory ``final`` (the caller holds its lock): config, results, metrics, claims."""
+    resolved = spec_to_dict(spec)
     with atomic_dir(final, force) as tmp:
         write_yaml(tmp / "config.yaml", resolved)
         points = None
         if spec.sweep is not None:
-            metrics, points = _run_sweep(spec, data, str(path), tmp, workers, backend, progress)
+            metrics, points = _run_sweep(spec, data, source, tmp, workers, backend, progress)
         elif spec.analysis is not None:
             metrics = spec.analysis.execute(spec, tmp)
         else:
             metrics = _run_single(spec, tmp)
-        claims = [evaluate(claim, metrics, points, Path(out)) for claim in spec.expect]
+        claims = [evaluate(claim, metrics, points, out) for claim in spec.expect]
         write_json(tmp / "metrics.json", metrics)
         write_json(tmp / "claims.json", [c.as_dict() for c in claims])
         wall_time = time.perf_counter() - started
         write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers))
-    outcome = RunOutcome(spec.name, final, spec, metrics, points, claims)
-    if draw:
-        from pfnav.figures.base import draw_figures
-
-        outcome.figures = draw_figures(spec, final, Path(out))
-    return outcome
+    return RunOutcome(spec.name, final, spec, metrics, points, claims)
 
 
 def recheck_cross_run_claims(spec, metrics: dict, points, run_dir: Path, out: str | Path) -> list | None:

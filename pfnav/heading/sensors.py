@@ -37,7 +37,7 @@ class SensorRingSpec(BaseModel):
     robot_radius: NonNegativeFloat = 0.2  # m, R of eq 20
     angles_deg: tuple[float, ...] = (0.0, 90.0, 180.0, -90.0)  # sensor directions relative to the heading
     dtheta_deg: PositiveFloat = 88.75  # full sensitivity angle of each sensor (eq 20)
-    max_range: PositiveFloat = float("inf")  # m, beyond this a sensor reads nothing
+    max_range: PositiveFloat = Field(float("inf"), allow_inf_nan=True)  # m, beyond this a sensor reads nothing
     virtual_direction: Literal["bearing", "axis"] = "bearing"
     n_rays: PositiveInt = Field(15, description="rays per cone for non-circular shapes")
     trace_steps: PositiveInt = Field(48, description="sphere-tracing iterations per ray")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import reprlib
 from collections.abc import Sequence
 from typing import Any
 
@@ -50,15 +51,25 @@ def clean_loc(loc: Sequence[Any], data: Any) -> list[Any]:
     return cleaned
 
 
-def _describe(value: Any) -> str:
-    text = repr(value)
+MAX_REPORTED_ERRORS = 8  # one paragraph: the first few field errors, then a count
+
+_SHORT = reprlib.Repr()
+_SHORT.maxlevel, _SHORT.maxstring, _SHORT.maxother = 3, 60, 60
+_SHORT.maxlist = _SHORT.maxtuple = _SHORT.maxdict = _SHORT.maxset = 4
+
+
+def describe(value: Any) -> str:
+    """A short repr of ``value`` that never walks a huge (aliased, recursive) structure: reprlib looks at a
+    few items of a few levels only, so an error message costs the same whatever the input holds."""
+    text = _SHORT.repr(value)
     return text if len(text) <= 80 else text[:77] + "..."
 
 
 def describe_validation_error(error: Any, data: Any) -> str:
     """The errors of a pydantic ``ValidationError`` as '; '-joined sentences naming each field path."""
     sentences = []
-    for item in error.errors(include_url=False):
+    items = error.errors(include_url=False)
+    for item in items[:MAX_REPORTED_ERRORS]:
         path = format_path(clean_loc(item["loc"], data))
         kind = item["type"]
         ctx = item.get("ctx") or {}
@@ -68,7 +79,7 @@ def describe_validation_error(error: Any, data: Any) -> str:
             close = difflib.get_close_matches(str(ctx.get("tag")), tags, n=1)
             hint = f" Did you mean {close[0]!r}?" if close else ""
             sentences.append(
-                f"field `{path}`: unknown type {ctx.get('tag')!r}; expected one of {', '.join(tags)}.{hint}"
+                f"field `{path}`: unknown type {describe(ctx.get('tag'))}; expected one of {', '.join(tags)}.{hint}"
             )
         elif kind == "union_tag_not_found":
             sentences.append(f"field `{path}`: missing `type:`, which selects the component")
@@ -80,5 +91,7 @@ def describe_validation_error(error: Any, data: Any) -> str:
             message = str(item["msg"]).removeprefix("Value error, ")
             sentences.append(f"field `{path}`: {message}")
         else:
-            sentences.append(f"field `{path}`: {item['msg']} (got {_describe(item.get('input'))})")
+            sentences.append(f"field `{path}`: {item['msg']} (got {describe(item.get('input'))})")
+    if len(items) > MAX_REPORTED_ERRORS:
+        sentences.append(f"and {len(items) - MAX_REPORTED_ERRORS} more errors")
     return "; ".join(sentences)

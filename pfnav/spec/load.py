@@ -4,37 +4,132 @@ from __future__ import annotations
 
 import copy
 import re
+import stat
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from pfnav.spec.errors import SpecError, format_path
+from pfnav.spec.errors import SpecError, describe, format_path
 
 _TOKEN = re.compile(r"([^.\[\]]+)|\[(-?\d+)\]")
 
 
-def read_yaml(path: Path) -> dict:
-    """A YAML mapping from ``path``; syntax errors report line and column."""
+# Input limits (documented in the README, "Input limits"): a spec is small text, so anything far larger is
+# hostile or a mistake, and must fail fast instead of exhausting memory or time.
+MAX_CONFIG_BYTES = 2 * 1024 * 1024  # a spec file and all its `extends:` bases together
+MAX_YAML_NODES = 500_000  # YAML nodes after expanding aliases (an alias bomb expands exponentially)
+MAX_YAML_DEPTH = 100  # nesting of mappings/lists
+MAX_EXTENDS_DEPTH = 32  # files in one `extends:` chain
+
+
+def read_text_capped(path: Path, budget: int = MAX_CONFIG_BYTES) -> str:
+    """The UTF-8 text of the regular file ``path``, refusing files over ``budget`` bytes (never reads more)."""
     try:
-        text = path.read_text()
+        info = path.stat()
     except FileNotFoundError:
         raise SpecError(str(path), "no such file") from None
     except OSError as exc:
         raise SpecError(str(path), f"cannot read the file ({exc.strerror})") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise SpecError(str(path), "expected a regular YAML file, found a directory, device, pipe or socket")
+    if info.st_size > budget:
+        raise SpecError(str(path), f"the file has {info.st_size:,} bytes; a spec (with its `extends:` bases) may "
+                                   f"have at most {MAX_CONFIG_BYTES:,} bytes")
     try:
-        data = yaml.safe_load(text)
+        with open(path, "rb") as handle:
+            raw = handle.read(budget + 1)  # the size can change after stat: never read past the budget
+    except OSError as exc:
+        raise SpecError(str(path), f"cannot read the file ({exc.strerror})") from None
+    if len(raw) > budget:
+        raise SpecError(str(path), f"the file is larger than the limit of {MAX_CONFIG_BYTES:,} bytes")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise SpecError(str(path), f"not UTF-8 text: undecodable byte 0x{raw[exc.start]:02x} at byte {exc.start} "
+                                   f"(line {line}); a spec must be a UTF-8 YAML file") from None
+
+
+def _check_node_graph(root: yaml.Node) -> None:
+    """Refuse recursive aliases, deep nesting and documents whose alias expansion exceeds MAX_YAML_NODES.
+
+    The composed graph shares aliased nodes, so its expanded size is counted with memoisation in time linear
+    in the distinct nodes, before anything expands it (construction, validation, error messages)."""
+    size: dict[int, int] = {}
+    on_path: set[int] = set()
+    stack: list[tuple[yaml.Node, int, bool]] = [(root, 1, False)]
+    while stack:
+        node, depth, children_done = stack.pop()
+        key = id(node)
+        if children_done:
+            on_path.discard(key)
+            children = _children(node)
+            size[key] = 1 + sum(size[id(c)] for c in children)
+            if size[key] > MAX_YAML_NODES:
+                raise ValueError(f"the document expands to more than {MAX_YAML_NODES:,} YAML nodes (an alias "
+                                 "bomb, or a spec far larger than any experiment needs)")
+            continue
+        if key in size:
+            continue
+        if key in on_path:
+            raise ValueError("a YAML alias refers to a node that contains it (a recursive structure)")
+        if depth > MAX_YAML_DEPTH:
+            raise ValueError(f"mappings/lists nested more than {MAX_YAML_DEPTH} levels deep")
+        on_path.add(key)
+        stack.append((node, depth, True))
+        stack.extend((child, depth + 1, False) for child in _children(node) if id(child) not in size)
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.MappingNode):
+        return [part for pair in node.value for part in pair]
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    return []
+
+
+_Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def parse_yaml(text: str) -> Any:
+    """``yaml.safe_load`` with the node limits of :func:`_check_node_graph` checked before construction."""
+    loader = _Loader(text)
+    try:
+        try:
+            node = loader.get_single_node()
+        except RecursionError:
+            raise ValueError(f"mappings/lists nested more than {MAX_YAML_DEPTH} levels deep") from None
+        if node is None:
+            return None
+        _check_node_graph(node)
+        return loader.construct_document(node)
+    finally:
+        loader.dispose()
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def read_yaml(path: Path, budget: int = MAX_CONFIG_BYTES) -> tuple[dict, int]:
+    """A YAML mapping from ``path`` and its size in bytes; syntax errors report line and column."""
+    text = read_text_capped(path, budget)
+    try:
+        data = parse_yaml(text)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
-        raise SpecError(str(path), f"YAML syntax error at {where}: {exc.problem}") from None
+        raise SpecError(str(path), f"YAML syntax error at {where}: {_one_line(exc.problem)}") from None
     except yaml.YAMLError as exc:
-        raise SpecError(str(path), f"YAML error: {exc}") from None
+        raise SpecError(str(path), f"YAML error: {_one_line(exc)}") from None
+    except ValueError as exc:
+        raise SpecError(str(path), str(exc)) from None
     if data is None:
         data = {}
     if not isinstance(data, dict):
         raise SpecError(str(path), f"expected a mapping of spec fields at the top level, got {type(data).__name__}")
-    return data
+    return data, len(text.encode("utf-8"))
 
 
 def deep_merge(base: dict, override: dict) -> dict:
@@ -48,23 +143,37 @@ def deep_merge(base: dict, override: dict) -> dict:
     return merged
 
 
-def resolve_extends(path: Path, chain: tuple[Path, ...] = ()) -> tuple[dict, list[str]]:
-    """The spec at ``path`` merged over its ``extends:`` base (relative to the file), recursively."""
-    path = path.resolve()
-    if path in chain:
-        cycle = " -> ".join(str(p) for p in (*chain, path))
-        raise SpecError(str(chain[0]), f"`extends` cycle: {cycle}")
-    data = read_yaml(path)
-    base_name = data.pop("extends", None)
-    if base_name is None:
-        return data, [str(path)]
-    if not isinstance(base_name, str):
-        raise SpecError(str(path), f"field `extends`: expected a file path, got {base_name!r}")
-    base_path = path.parent / base_name
-    if not base_path.exists():
-        raise SpecError(str(path), f"field `extends`: base file {base_name!r} not found (looked at {base_path})")
-    base, files = resolve_extends(base_path, (*chain, path))
-    return deep_merge(base, data), [*files, str(path)]
+def resolve_extends(path: Path) -> tuple[dict, list[str]]:
+    """The spec at ``path`` merged over its ``extends:`` bases (each relative to its file), at most
+    MAX_EXTENDS_DEPTH files and MAX_CONFIG_BYTES bytes in all."""
+    chain: list[Path] = []
+    layers: list[dict] = []
+    budget = MAX_CONFIG_BYTES
+    current = Path(path)
+    while True:
+        resolved = current.resolve()
+        if resolved in chain:
+            cycle = " -> ".join(str(p) for p in (*chain, resolved))
+            raise SpecError(str(chain[0]), f"`extends` cycle: {cycle}")
+        if len(chain) >= MAX_EXTENDS_DEPTH:
+            raise SpecError(str(chain[0]), f"field `extends`: the chain of bases is more than {MAX_EXTENDS_DEPTH} "
+                                           f"files long (stopped at {chain[-1]})")
+        data, size = read_yaml(resolved, budget)
+        budget -= size
+        chain.append(resolved)
+        base_name = data.pop("extends", None)
+        layers.append(data)
+        if base_name is None:
+            break
+        if not isinstance(base_name, str) or not base_name.strip():
+            raise SpecError(str(resolved), f"field `extends`: expected a file path, got {describe(base_name)}")
+        current = resolved.parent / base_name
+        if not current.exists():
+            raise SpecError(str(resolved), f"field `extends`: base file {base_name!r} not found (looked at {current})")
+    merged: dict = {}
+    for data in reversed(layers):
+        merged = deep_merge(merged, data)
+    return merged, [str(p) for p in reversed(chain)]
 
 
 def parse_path(path: str) -> list[str | int]:
@@ -118,10 +227,14 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
         if "=" not in item:
             raise SpecError(source, f"override {item!r}: expected PATH=VALUE, e.g. sim.t_final=30")
         path, text = item.split("=", 1)
+        if len(text) > MAX_CONFIG_BYTES:
+            raise SpecError(source, f"override of `{path.strip()}`: the value has more than {MAX_CONFIG_BYTES:,} bytes")
         try:
-            value = yaml.safe_load(text) if text.strip() else None
+            value = parse_yaml(text) if text.strip() else None
         except yaml.YAMLError:
             value = text
+        except ValueError as exc:
+            raise SpecError(source, f"override of `{path.strip()}`: {exc}") from None
         try:
             set_path(data, path.strip(), value)
         except ValueError as exc:

@@ -4,18 +4,35 @@ built from the registry, so adding a component never touches this file."""
 from __future__ import annotations
 
 import functools
+import math
 from typing import Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, PositiveInt, ValidationError, create_model
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PositiveFloat,
+    PositiveInt,
+    ValidationError,
+    create_model,
+    field_validator,
+)
 from pydantic import model_validator as _model_validator
 
 from pfnav.registry import load_components, spec_union
-from pfnav.spec.errors import SpecError, describe_validation_error
+from pfnav.spec.errors import SpecError, describe_validation_error, format_path
+from pfnav.spec.names import check_run_name
 
 
 class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
+# Bounds on the work one run may ask for (README, "Input limits"), so a typo cannot make a run take forever
+# or exhaust memory. The largest paper config needs 2e4 steps.
+MAX_STEPS = 10_000_000  # fixed steps t_final / dt of one integration
+MAX_SAMPLES = 1_000_000  # recorded samples t_final / record_dt + 1 of one point (rows of its timeseries.csv)
 
 
 class SimSpec(Strict):
@@ -39,6 +56,14 @@ class SimSpec(Strict):
             raise ValueError(f"dt ({self.dt}) must not exceed t_final ({self.t_final})")
         if self.record_dt is not None and self.record_dt < self.dt:
             raise ValueError(f"record_dt ({self.record_dt}) must be >= dt ({self.dt})")
+        steps = self.t_final / self.dt
+        if steps > MAX_STEPS:
+            raise ValueError(f"t_final / dt = {self.t_final:g} / {self.dt:g} would take {steps:.3g} steps; at most "
+                             f"{MAX_STEPS:,} are allowed (raise dt or lower t_final)")
+        samples = self.t_final / (self.record_dt or self.dt) + 1
+        if samples > MAX_SAMPLES:
+            raise ValueError(f"t_final / record_dt would record {samples:.3g} samples per point; at most "
+                             f"{MAX_SAMPLES:,} are allowed (raise record_dt)")
         return self
 
 
@@ -78,14 +103,14 @@ def experiment_model() -> type[BaseModel]:
 
     obstacle_model = create_model(
         "ObstacleSpec",
-        __config__=ConfigDict(extra="forbid", frozen=True),
+        __config__=ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False),
         name=(str | None, None),
         shape=(spec_union("shape"), ...),
         motion=(spec_union("motion"), Field({"type": "static"}, validate_default=True)),  # default -> StaticSpec
     )
     controller_model = create_model(
         "ControllerSpec",
-        __config__=ConfigDict(extra="forbid", frozen=True),
+        __config__=ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False),
         goal=(list[float], Field(default_factory=list, description="task-space goal")),
         goal_tolerance=(PositiveFloat, 1e-2),
         terms=(list[spec_union("term")], Field(default_factory=list)),
@@ -106,13 +131,18 @@ def experiment_model() -> type[BaseModel]:
 class ExperimentBase(Strict):
     """Fields and cross-field checks common to every experiment spec."""
 
-    name: str
+    name: str = Field(description="the run directory under --out: a relative path of safe segments")
     paper: str | None = None
     description: str = ""
     extends: str | None = None
     initial: dict[str, float] = Field(default_factory=dict)
     sim: SimSpec = Field(default_factory=SimSpec)
     expect: list[ClaimSpec] = Field(default_factory=list)
+
+    @field_validator("name")
+    @classmethod
+    def _safe_name(cls, name: str) -> str:
+        return check_run_name(name)
 
     @_model_validator(mode="after")
     def _consistent(self):
@@ -162,9 +192,30 @@ class ExperimentBase(Strict):
                 raise ValueError(f"the goal {list(goal)} lies inside obstacle {label!r}")
 
 
+def non_finite_problem(data: Any, loc: tuple = ()) -> str | None:
+    """The first NaN in the spec data (a NaN is never a valid value) or the first infinity among sweep values
+    (a swept field is a parameter, and parameters are finite), as a sentence naming its field path."""
+    stack = [(data, loc)]
+    while stack:
+        node, where = stack.pop()
+        if isinstance(node, float) and not math.isfinite(node):
+            if math.isnan(node):
+                return f"field `{format_path(where)}`: expected a number, got .nan (NaN is never a valid value)"
+            if where[:1] == ("sweep",):
+                return f"field `{format_path(where)}`: expected a finite number, got {node} (sweep values are finite)"
+        elif isinstance(node, dict):
+            stack.extend((value, (*where, key)) for key, value in reversed(node.items()))
+        elif isinstance(node, list):
+            stack.extend((value, (*where, i)) for i, value in reversed(list(enumerate(node))))
+    return None
+
+
 def validate_spec(data: dict, source: str) -> Any:
     """Validate a resolved spec mapping; bad input becomes one :class:`SpecError` paragraph."""
     model = experiment_model()
+    problem = non_finite_problem(data)
+    if problem:
+        raise SpecError(source, "invalid experiment spec: " + problem)
     try:
         return model.model_validate(data)
     except ValidationError as exc:

@@ -72,7 +72,7 @@ def test_bad_overrides_name_the_path(write_yaml, override, expected):
         ("plant: {type: point_mass_1d}\ninitial: {y: 1}", "unknown states ['y']"),
         ("plant: {type: point_mass_1d}\ncontroller: {terms: [{type: pd_goal, kp: x}]}",
          "`controller.terms[0].kp`"),
-        ("plant: [1, 2", "YAML syntax error at line 1, column"),
+        ("plant: [1, 2", "YAML syntax error at line "),  # libyaml marks the end of the stream
         ("- 1\n- 2", "expected a mapping"),
     ],
 )
