@@ -32,6 +32,11 @@ class FigureSpec(ComponentSpec):
     def draw(self, ctx: FigureContext):  # pragma: no cover - abstract
         raise NotImplementedError
 
+    def columns_read(self) -> set[str]:
+        """Columns of the run's own timeseries.csv this figure draws (checked against the plant's at
+        validation); empty for figures that read other files."""
+        return set()
+
 
 class FigureContext:
     """Read access to a run directory and to other runs under the same output root."""

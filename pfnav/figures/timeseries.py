@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import difflib
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from pfnav.figures.base import FigureContext, FigureSpec, new_figure
 from pfnav.registry import register
@@ -23,6 +24,21 @@ class ResponsePhaseSpec(FigureSpec):
     phase: tuple[str, str] = ("x", "v")
     guides: dict[str, float] = Field(default_factory=dict, description="constraint lines, by column name")
     labels: dict[str, str] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _guides_are_drawn(self):
+        drawn = [*self.states, *self.phase]
+        for name in self.guides:
+            if name not in drawn:
+                close = difflib.get_close_matches(name, drawn, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise ValueError(f"guide {name!r} names a column this figure does not draw (it draws "
+                                 f"{sorted(set(drawn))}), so it would draw nothing{hint}")
+        return self
+
+    def columns_read(self) -> set[str]:
+        """The columns of the run's own timeseries.csv this figure draws."""
+        return {*self.states, *self.phase, *self.guides}
 
     def draw(self, ctx: FigureContext):
         series = ctx.timeseries()
@@ -61,6 +77,9 @@ class SweepOverlaySpec(FigureSpec):
     references: dict[str, str] = Field(default_factory=dict, description="legend label -> run name")
     ylabel: str | None = None
     zero_line: bool = True
+
+    def columns_read(self) -> set[str]:
+        return {self.column}
 
     def draw(self, ctx: FigureContext):
         fig, ax = new_figure(figsize=(7.5, 4.5))

@@ -89,7 +89,7 @@ def describe_validation_error(error: Any, data: Any) -> str:
             sentences.append(f"field `{path}`: required but missing")
         elif kind in ("value_error", "assertion_error"):
             message = str(item["msg"]).removeprefix("Value error, ")
-            sentences.append(f"field `{path}`: {message}")
+            sentences.append(message if not item["loc"] else f"field `{path}`: {message}")  # cross-field
         else:
             sentences.append(f"field `{path}`: {item['msg']} (got {describe(item.get('input'))})")
     if len(items) > MAX_REPORTED_ERRORS:

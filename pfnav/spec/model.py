@@ -164,7 +164,17 @@ class ExperimentBase(Strict):
             )
         self._check_velocity_conflicts()
         self._check_obstacle_placement(built, goal)
+        self._check_figure_columns(built)
         return self
+
+    def _check_figure_columns(self, plant) -> None:
+        """A figure may only draw columns the run writes: t, the plant's states and outputs, u and u_<term>."""
+        written = ["t", *plant.state_names, *plant.output_names]
+        for index, figure in enumerate(getattr(self, "figures", [])):
+            unknown = sorted(c for c in figure.columns_read() if c not in written and not c.startswith("u"))
+            if unknown:
+                raise ValueError(f"figures[{index}] ({figure.id}) draws columns {unknown} that the run never "
+                                 f"writes; its timeseries.csv has t, {', '.join(written[1:])}, u and u_<term>")
 
     def _check_velocity_conflicts(self) -> None:
         has_position_ppc = any(c.type == "position_bound" and c.ppc is not None for c in self.constraints)
