@@ -134,10 +134,7 @@ def _run_single(spec, run_dir: Path) -> dict:
         raise SpecError(spec.name, str(exc)) from None
     result = simulate(system, spec.sim)
     write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
-    import numpy as np
-
-    with np.errstate(all="ignore"):  # a diverged run's overflow is reported as its status, not as warnings
-        return point_metrics(result, 0)
+    return point_metrics(result, 0)
 
 
 def sweep_point_specs(spec, data: dict, source: str) -> tuple[list[dict], dict[int, object], dict[int, dict]]:

@@ -45,6 +45,7 @@ def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
     return _finite_or_none(np.sqrt(np.mean(np.sum(normal**2, axis=1))))
 
 
+@np.errstate(all="ignore")  # a diverged point's overflow is reported by its status and None values, not warnings
 def point_metrics(result: Result, b: int) -> dict:
     """The metrics of batch row ``b``."""
     rows = result.rows(b)
