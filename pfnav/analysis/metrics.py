@@ -45,7 +45,6 @@ def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
     return _finite_or_none(np.sqrt(np.mean(np.sum(normal**2, axis=1))))
 
 
-<<<<<<< HEAD
 class MetricStream:
     """Per-point metrics of a batch, accumulated sample by sample during the integration.
 
@@ -295,9 +294,7 @@ def result_columns(result: Result) -> dict[str, np.ndarray]:
     return columns
 
 
-=======
 @np.errstate(all="ignore")  # a diverged point's overflow is reported by its status and None values, not warnings
->>>>>>> robust
 def point_metrics(result: Result, b: int) -> dict:
     """The metrics of batch row ``b`` (nested, JSON-ready)."""
     columns = result_columns(result)
