@@ -87,10 +87,9 @@ def test_sweep_csv_rows_stream_in_point_order_whatever_the_chunk_order(tmp_path)
     assert texts[0].decode().splitlines()[9] == "8,4.0,failed,bad value,"
 
 
-def test_a_nan_in_a_grid_fails_that_point_only(tmp_path, write_yaml):
+def test_a_nan_in_a_grid_is_bad_input_naming_the_point(tmp_path, write_yaml):
+    """A literal NaN in a grid is rejected before any work (exit 2), not a lost sweep (issue 9, item 3)."""
     config = write_yaml("s.yaml", SWEEP.split("sweep:")[0] + "sweep:\n  grid:\n    initial.x: [1.0, .nan, 0.5]\n")
     result = run(config, "--out", tmp_path, "--workers", 1)
-    assert result.exit_code == 0, result.output
-    rows = (tmp_path / "s" / "sweep.csv").read_text().splitlines()[1:]
-    assert [r.split(",")[2] for r in rows] == ["ok", "failed", "ok"]
-    assert "finite" in rows[1]
+    assert result.exit_code == 2, result.output
+    assert "sweep.grid.initial.x[1]" in result.output and not (tmp_path / "s").exists()
