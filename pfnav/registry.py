@@ -41,7 +41,8 @@ class ComponentSpec(BaseModel):
     across a batch (the sweep engine groups points accordingly).
     """
 
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # Numbers are finite unless a field opts in with ``Field(..., allow_inf_nan=True)`` (e.g. a sensor's range).
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
     kind: ClassVar[str] = ""
     batch_fields: ClassVar[tuple[str, ...]] = ()
@@ -52,6 +53,8 @@ class ComponentSpec(BaseModel):
 
     def stacked(self, batch: Sequence[ComponentSpec] | None, field: str) -> np.ndarray:
         """The values of ``field`` (a dotted path) over the batch as a float array, ``(B,)`` or ``(B, k)``."""
+        if hasattr(batch, "stacked_values"):  # a sweep chunk's FieldBatch (pfnav.sim.batch)
+            return batch.stacked_values(field)
         specs = batch if batch else [self]
         return np.asarray([_get_dotted(spec, field) for spec in specs], dtype=float)
 

@@ -48,7 +48,7 @@ class SensorRingSpec(BaseModel):
     dtheta_deg: PositiveFloat = Field(54.0, lt=180.0, description="full sensitivity angle of a sensor (eq 20)")
     cone_to_spacing: PositiveFloat | None = Field(None, description="if set, dtheta = this x the spacing of the "
                                                   "layout (replaces dtheta_deg; for sweeps over count)")
-    max_range: PositiveFloat = float("inf")  # m, beyond this a sensor reads nothing
+    max_range: PositiveFloat = Field(float("inf"), allow_inf_nan=True)  # m, beyond this a sensor reads nothing
     virtual_direction: Literal["bearing", "axis"] = "axis"
     n_rays: PositiveInt = Field(15, description="rays per cone for non-circular shapes")
     trace_steps: PositiveInt = Field(48, description="sphere-tracing iterations per ray")
