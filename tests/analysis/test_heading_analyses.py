@@ -117,18 +117,3 @@ def test_khatib_critical_points_sink_and_saddle(tmp_path):
     header = (tmp_path / "critical_points.csv").read_text().splitlines()[0]
     assert header.startswith("x,y,kind,potential_kind")
 
-
-def test_bifurcation_sweep_rows_rates_and_a_bad_point(tmp_path):
-    from pfnav.analysis.heading_bifurcation import HeadingBifurcationSweepSpec
-
-    spec = HeadingBifurcationSweepSpec(
-        heading=HeadingLawSpec(law="nlad"), n_grid=256, distances=DistanceGridSpec(d_min=0.1, d_max=1.0, step=0.01),
-        points={"grid": {"heading.nlad.sensors.dtheta_deg": [36.0, 54.0, -5.0]}})
-    m = spec.execute(Named, tmp_path)
-    assert (m["points"], m["ok"], m["failed"]) == (3, 2, 1)
-    assert m["rates"]["paper_picture"]["k"] == 1 and m["rates"]["paper_picture"]["n"] == 2
-    assert m["rates"]["lower_near_paper"]["k"] == 1  # 54 deg: 0.19 m; 36 deg: no near regime
-    with open(tmp_path / "sweep.csv") as handle:
-        rows = list(csv.DictReader(handle))
-    assert [r["status"] for r in rows] == ["ok", "ok", "failed"]
-    assert rows[0]["regimes.sequence"] == "1+1 > 2+2" and rows[1]["regimes.paper_picture"] == "True"

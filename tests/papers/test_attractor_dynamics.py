@@ -1,7 +1,8 @@
 """attractor_dynamics: every config's claims hold on freshly computed data, and every figure is drawn.
 
-The Fig-5 robustness sweeps (fig5_sweep_*) run in `pfnav check attractor_dynamics`; here one of them runs
-on a reduced point set to check the per-point sweep.csv rows."""
+The Fig-5 robustness sweeps (fig5_sweep_*, engine sweeps of the bifurcation analysis) run in
+`pfnav check attractor_dynamics`; here one of them runs on a reduced point set to check the per-point
+sweep.csv rows."""
 
 import csv
 
@@ -76,14 +77,14 @@ def test_fig2_runs_share_noise_and_start_perturbations(outcomes):
 
 
 def test_a_robustness_sweep_gives_one_row_per_point(tmp_path):
-    points = "analysis.points={grid: {heading.nlad.sensors.robot_radius: [0.15, 0.3]}}"
-    outcome = run_config(PAPER / "fig5_sweep_radius.yaml", [points, "analysis.distances.step=0.01"], out=tmp_path,
+    grid = "sweep.grid={analysis.heading.nlad.sensors.robot_radius: [0.15, 0.3]}"
+    outcome = run_config(PAPER / "fig5_sweep_radius.yaml", [grid, "analysis.distances.step=0.01"], out=tmp_path,
                          workers=1, progress=False, draw=False)
     with open(outcome.run_dir / "sweep.csv") as handle:
         rows = list(csv.DictReader(handle))
-    assert [r["heading.nlad.sensors.robot_radius"] for r in rows] == ["0.15", "0.3"]
+    assert [float(r["analysis.heading.nlad.sensors.robot_radius"]) for r in rows] == [0.15, 0.3]
     assert all(r["status"] == "ok" and r["regimes.paper_picture"] == "True" for r in rows)
     lower = [float(r["thresholds.lower"]) for r in rows]
     assert lower[0] < lower[1]  # a larger robot widens sigma (eq 20): the back turns attracting farther out
-    assert outcome.metrics["rates"]["paper_picture"]["k"] == 2
     assert (outcome.run_dir / "runs" / "1" / "bifurcation.csv").exists()
+    assert not outcome.failed_claims
