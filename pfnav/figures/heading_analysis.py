@@ -8,11 +8,49 @@ from typing import Literal
 import numpy as np
 from pydantic import Field
 
-from pfnav.figures.base import FigureContext, FigureSpec, new_figure
+from pfnav.figures.base import FigureContext, FigureSpec, MissingInput, new_figure
 from pfnav.registry import register
 
 ATTRACTOR = {"marker": "o", "color": "tab:green", "label": "attractor"}
 REPELLER = {"marker": "x", "color": "tab:red", "label": "repeller"}
+
+
+class _Source:
+    """Where an analysis figure reads its tables: the run itself, or, for a sweep over the analysis, its
+    first successful point (runs/<i>/, with that point's sweep.csv row as metrics)."""
+
+    def __init__(self, ctx: FigureContext, needs: str):
+        self.ctx, self.label, self.row = ctx, "", None
+        self.folder = ctx.run_dir
+        if (ctx.run_dir / needs).exists() or not (ctx.run_dir / "sweep.csv").exists():
+            return
+        rows = ctx.table("sweep.csv")
+        for row in rows:
+            folder = ctx.run_dir / "runs" / row["index"]
+            if row.get("status") == "ok" and (folder / needs).exists():
+                self.folder, self.row = folder, row
+                self.label = f" (sweep point {row['index']} of {len(rows)})"
+                return
+        raise MissingInput(f"no sweep point of {ctx.run_dir} kept its {needs} (save_timeseries)")
+
+    def table(self, filename: str) -> list[dict]:
+        import csv
+
+        path = self.folder / filename
+        if not path.exists():
+            raise MissingInput(f"{path} is missing")
+        with open(path, newline="") as handle:
+            return list(csv.DictReader(handle))
+
+    def value(self, key: str):
+        """A metric (dotted path) of this run or this sweep point; None if absent."""
+        if self.row is not None:
+            text = self.row.get(key, "")
+            return float(text) if text not in ("", "None") else None
+        node = self.ctx.metrics()
+        for part in key.split("."):
+            node = node.get(part) if isinstance(node, dict) else None
+        return node
 
 
 def _column(rows: list[dict], name: str) -> np.ndarray:
@@ -47,7 +85,8 @@ class BifurcationDiagramSpec(FigureSpec):
     type: Literal["bifurcation_diagram"] = "bifurcation_diagram"
 
     def draw(self, ctx: FigureContext):
-        rows = ctx.table("bifurcation.csv")
+        source = _Source(ctx, "bifurcation.csv")
+        rows = source.table("bifurcation.csv")
         fig, ax = new_figure(figsize=(7.5, 4.5))
         jumps = [r for r in rows if not np.isfinite(float(r["slope"]))]
         if jumps:
@@ -61,14 +100,14 @@ class BifurcationDiagramSpec(FigureSpec):
             if sel:
                 ax.scatter(_column(sel, "d"), np.rad2deg(_column(sel, "phi")), s=3, color=style["color"],
                            label=style["label"])
-        thresholds = ctx.metrics().get("thresholds", {})
-        marks = sorted({v for k, v in thresholds.items() if k in ("upper", "lower") and v is not None})
+        marks = sorted({v for v in (source.value("thresholds.upper"), source.value("thresholds.lower"))
+                        if v is not None})
         for k, d in enumerate(marks):
             ax.axvline(d, color="0.4", ls=":", lw=1, label="measured transitions" if k == 0 else None)
             ax.annotate(f"{d * 100:.1f} cm", (d, 170), xytext=(3, 0), textcoords="offset points", fontsize=8)
         law = ctx.config["analysis"]["heading"]["law"]
         ax.set(xlabel="distance to the obstacle d [m]", ylabel="fixed point phi* [deg]", ylim=(-185, 185),
-               yticks=range(-180, 181, 45), title=f"{law}: fixed points of phi' = f(phi)")
+               yticks=range(-180, 181, 45), title=f"{law}: fixed points of phi' = f(phi){source.label}")
         ax.grid(alpha=0.3)
         ax.legend(markerscale=4, loc="lower right", fontsize=8)
         return fig
@@ -81,8 +120,9 @@ class PhaseSpacesSpec(FigureSpec):
     type: Literal["phase_spaces"] = "phase_spaces"
 
     def draw(self, ctx: FigureContext):
-        curves = ctx.table("phase_portraits.csv")
-        points = ctx.table("fixed_points.csv")
+        source = _Source(ctx, "phase_portraits.csv")
+        curves = source.table("phase_portraits.csv")
+        points = source.table("fixed_points.csv")
         d = _column(curves, "d")
         distances = list(dict.fromkeys(d))
         fig, axes = new_figure(len(distances), 1, figsize=(7, 2.2 * len(distances)), sharex=True)
@@ -113,15 +153,17 @@ class PFMPhasePlotsFigureSpec(FigureSpec):
     type: Literal["pfm_phase_plots"] = "pfm_phase_plots"
 
     def draw(self, ctx: FigureContext):
-        table = ctx.table("phase_plots.csv")
-        psi_f = float(ctx.config["analysis"]["psi_f"])
+        source = _Source(ctx, "phase_plots.csv")
+        table = source.table("phase_plots.csv")
+        psi_f = source.value("analysis.psi_f") if source.row and "analysis.psi_f" in source.row else None
+        psi_f = float(ctx.config["analysis"]["psi_f"]) if psi_f is None else psi_f
         phi = np.rad2deg(_column(table, "phi") - psi_f)
         fig, axes = new_figure(2, 1, figsize=(6.5, 6), sharex=True)
         for ax, name, title in ((axes[0], "eq30", "Eq 30: h = -k (phi - psi_F)"),
                                 (axes[1], "eq31", "Eq 31: h = -k sin(phi - psi_F)")):
             ax.plot(phi, _column(table, name), color="black")
             ax.axhline(0.0, color="0.6", lw=0.6)
-            rows = ctx.table(f"fixed_points_{name}.csv")
+            rows = source.table(f"fixed_points_{name}.csv")
             for r in rows:  # shown relative to psi_F, on the plotted turn (-180, 180]
                 r["phi"] = str(np.pi - np.mod(np.pi - (float(r["phi"]) - psi_f), 2 * np.pi))
             _fixed_point_marks(ax, rows, size=60)

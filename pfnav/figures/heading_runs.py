@@ -19,8 +19,12 @@ class HeadingAttractorsFigureSpec(FigureSpec):
     type: Literal["heading_attractors"] = "heading_attractors"
 
     def draw(self, ctx: FigureContext):
-        series = ctx.timeseries()
-        rows = [r for r in ctx.table("attractors.csv") if r["kind"] == "attractor"]
+        from pfnav.figures.heading_analysis import _Source
+        from pfnav.output import read_csv
+
+        source = _Source(ctx, "attractors.csv")
+        series = read_csv(source.folder / "timeseries.csv")
+        rows = [r for r in source.table("attractors.csv") if r["kind"] == "attractor"]
         t, phi = series["t"], series["phi"]
         ta = np.array([float(r["d"]) for r in rows])
         pa = np.array([float(r["phi"]) for r in rows])
@@ -31,7 +35,7 @@ class HeadingAttractorsFigureSpec(FigureSpec):
         points = ax.scatter(ta, np.rad2deg(pa), c=strength, cmap="Greens", vmin=0, vmax=np.percentile(strength, 98),
                             marker="D", s=14, edgecolors="none", label="attractors", zorder=2)
         ax.plot(t, np.rad2deg(phi), color="black", lw=1.4, label="heading phi(t)", zorder=3)
-        metrics = ctx.metrics()
+        metrics = ctx.metrics() if source.row is None else {}
         tracking = metrics.get("tracking", {})
         if tracking.get("settle_time"):
             ax.axvline(tracking["settle_time"], color="0.5", ls=":", lw=1, label="settling time")
