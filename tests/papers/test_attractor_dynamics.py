@@ -88,3 +88,15 @@ def test_a_robustness_sweep_gives_one_row_per_point(tmp_path):
     assert lower[0] < lower[1]  # a larger robot widens sigma (eq 20): the back turns attracting farther out
     assert (outcome.run_dir / "runs" / "1" / "bifurcation.csv").exists()
     assert not outcome.failed_claims
+
+
+def test_a_sweep_over_the_fig5_config_draws_its_first_point(tmp_path):
+    """A user's own sweep of fig5_nlad.yaml: one sweep.csv row per point, and Fig 5 drawn from runs/0."""
+    overrides = ["sweep={grid: {analysis.heading.nlad.beta2: [0.15, 0.25]}}", "analysis.distances.step=0.01",
+                 "expect=[]"]
+    outcome = run_config(PAPER / "fig5_nlad.yaml", overrides, out=tmp_path, workers=1, progress=False)
+    with open(outcome.run_dir / "sweep.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    upper = [float(r["thresholds.upper"]) for r in rows]
+    assert upper == pytest.approx([0.15 * 3.25, 0.25 * 3.25], abs=1e-5)  # d* = beta2 ln(beta1/lambda_t)
+    assert [p.name for p in outcome.figures] == ["fig5.png"]
