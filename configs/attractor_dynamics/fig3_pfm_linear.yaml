@@ -25,3 +25,9 @@ expect:
   - {kind: check, figure: fig3, metric: jumps, op: eq, value: 1401,
      claim: "On the circle eq 30 jumps once per distance, at psi_F + pi (not a fixed point)",
      note: "The wrap of phi - psi_F to (-pi, pi] puts a sign change there by construction; the paper, on the line, has none."}
+  - {kind: paper, figure: fig3, metric: attractor_deg_at_nearest, op: approx, value: 180.0, abs: 1.0e-6,
+     quote: "U_r(x) should tend to infinity as the robot approaches the obstacles' surface.",
+     claim: "Fig 3: at 10 cm the repulsion dominates, the attractor psi_F points away from the obstacle (pi)"}
+  - {kind: paper, figure: fig3, metric: attractor_deg_at_farthest, op: approx, value: 0.0, abs: 1.0e-6,
+     quote: "F_a is the attractive force that guides the robot to the target.",
+     claim: "Fig 3: at 1.5 m (beyond d0) the attractor psi_F points to the target (0)"}

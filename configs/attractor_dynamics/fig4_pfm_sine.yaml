@@ -23,3 +23,9 @@ expect:
   - {kind: paper, figure: fig4, metric: n_transitions, op: eq, value: 0,
      quote: "We can observe that the number of fixed points doesn't change if we change the distance to the obstacle.",
      claim: "Fig 4: the counts never change between 0.1 and 1.5 m"}
+  - {kind: paper, figure: fig4, metric: attractor_deg_at_nearest, op: approx, value: 180.0, abs: 1.0e-6,
+     quote: "U_r(x) should tend to infinity as the robot approaches the obstacles' surface.",
+     claim: "Fig 4: at 10 cm the repulsion dominates, the attractor psi_F points away from the obstacle (pi)"}
+  - {kind: paper, figure: fig4, metric: attractor_deg_at_farthest, op: approx, value: 0.0, abs: 1.0e-6,
+     quote: "F_a is the attractive force that guides the robot to the target.",
+     claim: "Fig 4: at 1.5 m (beyond d0) the attractor psi_F points to the target (0)"}

@@ -50,9 +50,13 @@ expect:
   - {kind: check, figure: fig7, metric: tracking.samples_without_attractor, op: eq, value: 0,
      claim: "The heading dynamics has an attractor at every logged time",
      note: "A continuous 2 pi-periodic f that is not identically zero and has a zero always has an attractor; shown as a sanity check of the finder on the logged states."}
-  - {kind: check, figure: fig7, metric: realisations_reached, op: eq, value: 8,
-     claim: "The Fig-7 robot reaches the target in all 8 noise realisations",
-     note: "The perturbed Fig-2 sweep (fig2_nlad.yaml) carries the paper claim; here it only confirms the runs that Fig 7 shows are complete approaches."}
+  - {kind: paper, figure: fig7, metric: realisations_reached, op: eq, value: 8,
+     quote: "The obvious advantage of this method is the asymptotical stability of the entire control scheme, making the system concomitantly robust against perturbations.",
+     claim: "The Fig-7 robot reaches the target in all 8 noise realisations"}
+  - {kind: paper, figure: fig7, metric: tracking.first_two_attractors_time, op: le, value: 20.0,
+     quote: "This bifurcation of the dynamical system is exploited to switch to more appropriate behaviours if necessary.",
+     claim: "On the approach the heading dynamics bifurcates (two attractors: turn left or right) in every realisation, before t = 20 s",
+     note: "Measured at t = 8.9-9.1 s (8 realisations), 1.5 m from the start at <= 0.1 m/s."}
   - {kind: finding, figure: fig7, metric: tracking.min_max_offset_deg_whole_run, op: ge, value: 30.0,
      quote: "As we can see the heading direction is in, or very close to, an attractor at all times.",
      claim: "Fig 7 over the whole run: in every realisation the heading leaves the attractors by more than 30 deg",

@@ -74,7 +74,7 @@ def _worst(per_realisation: list[dict]) -> dict:
     """The tracking metrics of the worst realisation, field by field (largest offset, latest time)."""
     worst = dict(per_realisation[0])
     for key in ("max_offset_deg", "samples_without_attractor", "max_offset_deg_whole_run", "excursions",
-                "time_outside", "longest_excursion"):
+                "time_outside", "longest_excursion", "first_two_attractors_time"):
         values = [m[key] for m in per_realisation]
         worst[key] = None if any(v is None for v in values) else max(values)
     worst["min_max_offset_deg_whole_run"] = min(m["max_offset_deg_whole_run"] for m in per_realisation)

@@ -227,6 +227,9 @@ class HeadingBifurcationSpec(AnalysisSpec):
             offset = wrap_angle(att["phi"] - self.heading.force_direction(att["d"]))
             metrics["max_attractor_offset_from_psi_f"] = float(np.max(np.abs(offset))) if len(att) else None
             metrics["jumps"] = int(np.sum(~np.isfinite(rows["slope"])))
+            for name, d in (("nearest", ds[0]), ("farthest", ds[-1])):  # |phi*| of the attractor, degrees
+                here = att[att["d"] == d]
+                metrics[f"attractor_deg_at_{name}"] = float(np.rad2deg(np.abs(here["phi"]).max())) if len(here) else None
             metrics["zeros"] = int(np.sum(np.isfinite(rows["slope"])))
         for warning in metrics["warnings"]:
             print(f"warning: {spec.name}: {warning}", file=sys.stderr)

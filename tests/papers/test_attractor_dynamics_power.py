@@ -68,3 +68,11 @@ def test_pfm_sine_without_repulsion_collides(tmp_path):
     overrides = ["controller.terms[0].eta=0", "controller.terms[2].eta=0", "sweep.random.n=2", "sim.t_final=10"]
     claims = failing("fig2_pfm_sine.yaml", overrides, tmp_path)
     assert any("never touches the obstacle" in c for c in claims)
+
+
+def test_pfm_bifurcation_without_repulsion(tmp_path):
+    """Ingredient: Khatib's repulsion in the PFM heading field (eta -> 0): the count of Fig 3 is unchanged
+    (eq 30 always has one attractor), but psi_F no longer turns away from the obstacle; caught by
+    'Fig 3: at 10 cm the repulsion dominates, the attractor psi_F points away from the obstacle (pi)'."""
+    claims = failing("fig3_pfm_linear.yaml", [*COARSE, "analysis.heading.pfm.eta=0"], tmp_path)
+    assert any(c.startswith("Fig 3: at 10 cm the repulsion dominates") for c in claims)
