@@ -229,7 +229,8 @@ class HeadingBifurcationSpec(AnalysisSpec):
             metrics["jumps"] = int(np.sum(~np.isfinite(rows["slope"])))
             for name, d in (("nearest", ds[0]), ("farthest", ds[-1])):  # |phi*| of the attractor, degrees
                 here = att[att["d"] == d]
-                metrics[f"attractor_deg_at_{name}"] = float(np.rad2deg(np.abs(here["phi"]).max())) if len(here) else None
+                deg = float(np.rad2deg(np.abs(here["phi"]).max())) if len(here) else None
+                metrics[f"attractor_deg_at_{name}"] = deg
             metrics["zeros"] = int(np.sum(np.isfinite(rows["slope"])))
         for warning in metrics["warnings"]:
             print(f"warning: {spec.name}: {warning}", file=sys.stderr)
