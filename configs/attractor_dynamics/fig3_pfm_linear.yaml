@@ -16,13 +16,16 @@ expect:
   - {kind: paper, figure: fig3, metric: bands.everywhere.max_attractors, op: eq, value: 1,
      quote: "we can see that it has only one fixed point, psi_F, which is asymptotically stable - an attractor",
      claim: "Fig 3: the linear law has exactly one attractor at every distance 0.1-1.5 m (maximum count)"}
-  - {kind: paper, figure: fig3, metric: zeros, op: eq, value: 1401,
+  - {kind: paper, figure: fig3, metric: zeros_per_distance.min, op: eq, value: 1,
      quote: "we can see that it has only one fixed point",
-     claim: "Fig 3: exactly one zero of f per distance (1401 distances)"}
+     claim: "Fig 3: exactly one zero of f at every distance (fewest)"}
+  - {kind: paper, figure: fig3, metric: zeros_per_distance.max, op: eq, value: 1,
+     quote: "we can see that it has only one fixed point",
+     claim: "Fig 3: exactly one zero of f at every distance (most)"}
   - {kind: check, figure: fig3, metric: max_attractor_offset_from_psi_f, op: le, value: 1.0e-9,
      claim: "Eq 30: the attractor is psi_F, the direction of the total force",
      note: "Eq 30 vanishes only at psi_F by construction; checks the finder and the force direction."}
-  - {kind: check, figure: fig3, metric: jumps, op: eq, value: 1401,
+  - {kind: check, figure: fig3, metric: jumps_per_distance.min, op: eq, value: 1,
      claim: "On the circle eq 30 jumps once per distance, at psi_F + pi (not a fixed point)",
      note: "The wrap of phi - psi_F to (-pi, pi] puts a sign change there by construction; the paper, on the line, has none."}
   - {kind: paper, figure: fig3, metric: attractor_deg_at_nearest, op: approx, value: 180.0, abs: 1.0e-6,

@@ -232,6 +232,10 @@ class HeadingBifurcationSpec(AnalysisSpec):
                 deg = float(np.rad2deg(np.abs(here["phi"]).max())) if len(here) else None
                 metrics[f"attractor_deg_at_{name}"] = deg
             metrics["zeros"] = int(np.sum(np.isfinite(rows["slope"])))
+            per_d_zeros = [int(np.sum(np.isfinite(rows["slope"][rows["d"] == d]))) for d in ds]
+            per_d_jumps = [int(np.sum(~np.isfinite(rows["slope"][rows["d"] == d]))) for d in ds]
+            metrics["zeros_per_distance"] = {"min": min(per_d_zeros), "max": max(per_d_zeros)}
+            metrics["jumps_per_distance"] = {"min": min(per_d_jumps), "max": max(per_d_jumps)}
         for warning in metrics["warnings"]:
             print(f"warning: {spec.name}: {warning}", file=sys.stderr)
         return metrics

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, PositiveFloat, PositiveInt
+from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt
 
 from pfnav.analysis.base import AnalysisSpec
 from pfnav.analysis.fixed_points import as_array, find_fixed_points, fixed_points_on_grid, write_csv
@@ -64,7 +64,7 @@ class PFMPhasePlotsSpec(AnalysisSpec):
 
     type: Literal["pfm_phase_plots"] = "pfm_phase_plots"
     psi_f: float = Field(0.0, description="rad, direction of the total force")
-    k: PositiveFloat = 1.0
+    k: NonNegativeFloat = 1.0  # 0 is accepted (and fails the claims: no fixed point is isolated)
     n_phi: PositiveInt = 721
     n_grid: PositiveInt = 2048
 

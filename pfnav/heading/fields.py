@@ -224,10 +224,11 @@ def pfm_linear_terms(phi, f_att, f_rep, k: float) -> HeadingTerms:
     Eq 14 is not additive; ``target`` is the same law with F_a alone and ``obstacle = total - target``.
     """
     phi = np.asarray(phi, dtype=float)
-    _, psi_f = _polar(np.asarray(f_att, dtype=float) + np.asarray(f_rep, dtype=float), phi.ndim)
-    _, psi_a = _polar(f_att, phi.ndim)
-    total = -k * wrap_angle(phi - psi_f)
-    target = -k * wrap_angle(phi - psi_a)
+    mag, psi_f = _polar(np.asarray(f_att, dtype=float) + np.asarray(f_rep, dtype=float), phi.ndim)
+    mag_a, psi_a = _polar(f_att, phi.ndim)
+    # psi_F is undefined where F = 0: no direction to follow, no heading rate
+    total = np.where(mag > 0, -k * wrap_angle(phi - psi_f), 0.0)
+    target = np.where(mag_a > 0, -k * wrap_angle(phi - psi_a), 0.0)
     return HeadingTerms(target, total - target, total)
 
 

@@ -60,11 +60,11 @@ class NLADLawSpec(_Strict):
 class PFMLawSpec(_Strict):
     """Khatib gains on the Fig-2 line (eqs 4-7) and the heading gain k (eqs 14, 15)."""
 
-    xi: PositiveFloat = 1.0
+    xi: NonNegativeFloat = 1.0  # gains may be zero: a broken configuration runs and fails its claims
     eta: NonNegativeFloat = 0.02
     d0: PositiveFloat = 0.5
     target_gap: PositiveFloat = 0.5
-    k: PositiveFloat = 1.0
+    k: NonNegativeFloat = 1.0
 
     def params(self) -> PFMFig2Params:
         return PFMFig2Params(xi=self.xi, eta=self.eta, d0=self.d0, target_gap=self.target_gap, k=self.k)
