@@ -13,6 +13,7 @@ from pfnav.analysis.claims import ClaimResult, evaluate
 from pfnav.analysis.metrics import flatten
 from pfnav.output import (
     atomic_dir,
+    ensure_writable,
     manifest,
     prepare_out,
     run_dir_for,
@@ -67,40 +68,38 @@ def run_config(
     progress: bool = True,
     draw: bool = True,
 ) -> RunOutcome:
-    """Run the experiment at ``path`` into ``out/<name>/`` and evaluate its claims."""
+    """Run the experiment at ``path`` into ``out/<name>/`` and evaluate its claims.
+
+    The run directory stays inside ``out`` (:func:`run_dir_for`) and is locked while this run writes it
+    and draws its figures, so a second run into it is refused (:func:`run_lock`)."""
     started = time.perf_counter()
     data, files = load_raw(path, overrides)
     spec = validate_spec(data, str(path))
+    resolved = spec_to_dict(spec)
     final = run_dir_for(prepare_out(Path(out)), spec.name)
-    workers = workers or default_workers()
     with run_lock(final):
-        outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
-                             started)
+        ensure_writable(final, force)
+        workers = workers or default_workers()
+        with atomic_dir(final, force) as tmp:
+            write_yaml(tmp / "config.yaml", resolved)
+            points = None
+            if spec.sweep is not None:
+                metrics, points = _run_sweep(spec, data, str(path), tmp, workers, backend, progress)
+            elif spec.analysis is not None:
+                metrics = spec.analysis.execute(spec, tmp)
+            else:
+                metrics = _run_single(spec, tmp)
+            claims = [evaluate(claim, metrics, points, Path(out)) for claim in spec.expect]
+            write_json(tmp / "metrics.json", metrics)
+            write_json(tmp / "claims.json", [c.as_dict() for c in claims])
+            wall_time = time.perf_counter() - started
+            write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers))
+        outcome = RunOutcome(spec.name, final, spec, metrics, points, claims)
         if draw:
             from pfnav.figures.base import draw_figures
 
             outcome.figures = draw_figures(spec, final, Path(out))
     return outcome
-
-
-def _write_run(spec, data, files, source, out, final, force, workers, backend, progress, started) -> RunOutcome:
-    """Write the run directory ``final`` (the caller holds its lock): config, results, metrics, claims."""
-    resolved = spec_to_dict(spec)
-    with atomic_dir(final, force) as tmp:
-        write_yaml(tmp / "config.yaml", resolved)
-        points = None
-        if spec.sweep is not None:
-            metrics, points = _run_sweep(spec, data, source, tmp, workers, backend, progress)
-        elif spec.analysis is not None:
-            metrics = spec.analysis.execute(spec, tmp)
-        else:
-            metrics = _run_single(spec, tmp)
-        claims = [evaluate(claim, metrics, points, out) for claim in spec.expect]
-        write_json(tmp / "metrics.json", metrics)
-        write_json(tmp / "claims.json", [c.as_dict() for c in claims])
-        wall_time = time.perf_counter() - started
-        write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers))
-    return RunOutcome(spec.name, final, spec, metrics, points, claims)
 
 
 def recheck_cross_run_claims(spec, metrics: dict, points, run_dir: Path, out: str | Path) -> list | None:

@@ -168,8 +168,14 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
         if not isinstance(base_name, str) or not base_name.strip():
             raise SpecError(str(resolved), f"field `extends`: expected a file path, got {describe(base_name)}")
         current = resolved.parent / base_name
-        if not current.exists():
-            raise SpecError(str(resolved), f"field `extends`: base file {base_name!r} not found (looked at {current})")
+        try:
+            found = current.exists()
+        except OSError as exc:  # e.g. a name too long for the file system
+            raise SpecError(str(resolved), f"field `extends`: cannot use the base file {describe(base_name)} "
+                                           f"({exc.strerror})") from None
+        if not found:
+            raise SpecError(str(resolved), f"field `extends`: base file {describe(base_name)} not found (looked at "
+                                           f"{describe(str(current))})")
     merged: dict = {}
     for data in reversed(layers):
         merged = deep_merge(merged, data)
@@ -187,7 +193,7 @@ def parse_path(path: str) -> list[str | int]:
         tokens.append(int(index) if index is not None else key)
         position = match.end()
     if not tokens or position != len(path):
-        raise ValueError(f"malformed field path {path!r} (expected e.g. sim.t_final or constraints[0].bound)")
+        raise ValueError(f"malformed field path {describe(path)} (expected e.g. sim.t_final or constraints[0].bound)")
     return tokens
 
 
@@ -225,7 +231,7 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
     data = copy.deepcopy(data)
     for item in overrides:
         if "=" not in item:
-            raise SpecError(source, f"override {item!r}: expected PATH=VALUE, e.g. sim.t_final=30")
+            raise SpecError(source, f"override {describe(item)}: expected PATH=VALUE, e.g. sim.t_final=30")
         path, text = item.split("=", 1)
         if len(text) > MAX_CONFIG_BYTES:
             raise SpecError(source, f"override of `{path.strip()}`: the value has more than {MAX_CONFIG_BYTES:,} bytes")
@@ -238,7 +244,7 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
         try:
             set_path(data, path.strip(), value)
         except ValueError as exc:
-            raise SpecError(source, f"override {item!r}: {exc}") from None
+            raise SpecError(source, f"override {describe(item)}: {exc}") from None
     return data
 
 

@@ -33,6 +33,8 @@ class Strict(BaseModel):
 # or exhaust memory. The largest paper config needs 2e4 steps.
 MAX_STEPS = 10_000_000  # fixed steps t_final / dt of one integration
 MAX_SAMPLES = 1_000_000  # recorded samples t_final / record_dt + 1 of one point (rows of its timeseries.csv)
+MAX_SWEEP_POINTS = 1_000_000  # points of one sweep (the largest paper sweep has 200)
+MAX_SWEEP_STEPS = 10_000_000_000  # points times steps of one sweep (a 4,000-point Ex1 sweep: 8e7)
 
 
 class SimSpec(Strict):
@@ -146,6 +148,7 @@ class ExperimentBase(Strict):
 
     @_model_validator(mode="after")
     def _consistent(self):
+        self._check_sweep_size()
         plant = getattr(self, "plant", None)
         analysis = getattr(self, "analysis", None)
         if plant is None and analysis is None:
@@ -166,6 +169,21 @@ class ExperimentBase(Strict):
         self._check_obstacle_placement(built, goal)
         self._check_figure_columns(built)
         return self
+
+    def _check_sweep_size(self) -> None:
+        """A sweep's points and total steps are bounded, so a short file cannot ask for endless work."""
+        sweep = getattr(self, "sweep", None)
+        if sweep is None:
+            return
+        points = math.prod(len(v) for v in sweep.grid.values())
+        points *= len(next(iter(sweep.zip.values()))) if sweep.zip else 1
+        points *= sweep.random.n if sweep.random else 1
+        if points > MAX_SWEEP_POINTS:
+            raise ValueError(f"`sweep` has {points:,} points; at most {MAX_SWEEP_POINTS:,} are allowed")
+        steps = points * self.sim.t_final / self.sim.dt
+        if steps > MAX_SWEEP_STEPS:
+            raise ValueError(f"`sweep` of {points:,} points of {self.sim.t_final / self.sim.dt:.3g} steps each "
+                             f"would take {steps:.3g} steps; at most {MAX_SWEEP_STEPS:.0e} are allowed")
 
     def _check_figure_columns(self, plant) -> None:
         """A figure may only draw columns the run writes: t, the plant's states and outputs, u and u_<term>."""

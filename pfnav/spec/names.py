@@ -14,12 +14,12 @@ def run_name_problem(name: str) -> str | None:
     no hidden names that could collide with pfnav's temp dirs, no absolute path, no empty segment)."""
     segments = name.split("/")
     if name.startswith("/"):
-        return f"expected a relative path inside --out, got the absolute path {name!r}"
+        return f"expected a relative path inside --out, got the absolute path {name[:120]!r}"
     if len(segments) > MAX_NAME_SEGMENTS:
         return f"expected at most {MAX_NAME_SEGMENTS} path segments, got {len(segments)}"
     for segment in segments:
         if segment in ("", ".", ".."):
-            return f"expected a relative path of named segments inside --out, got {name!r} (segment {segment!r})"
+            return f"expected a relative path of named segments inside --out, got {name[:120]!r} (segment {segment!r})"
         if len(segment) > MAX_SEGMENT_CHARS or not _SEGMENT.fullmatch(segment):
             return (f"expected path segments of letters, digits and _ . + = , @ - (not starting with . or -, at "
                     f"most {MAX_SEGMENT_CHARS} characters), got {name[:120]!r}")

@@ -223,3 +223,19 @@ def test_a_figure_column_the_run_never_writes_is_rejected(write_yaml):
     assert_bad_input(invoke("validate", write_yaml("exp.yaml", SPEC + figure)), "figA", "['vv']")
     good = "figures:\n  - {type: response_phase, id: figA, guides: {v: -0.2, x: 0.0}}\n"
     assert invoke("validate", write_yaml("good.yaml", SPEC + good)).exit_code == 0
+
+
+def test_a_sweep_cannot_ask_for_endless_work(write_yaml):
+    """A two-line sweep of 10^9 random points (or 10^5 points of 10^6 steps) is refused before expanding."""
+    config = write_yaml("exp.yaml", SPEC)
+    huge = "sweep={random: {n: 1000000000, parameters: {initial.x: {low: 0.0, high: 1.0}}}}"
+    assert_bad_input(invoke("validate", config, "--set", huge), "`sweep` has 1,000,000,000 points")
+    long = "sweep={random: {n: 100000, parameters: {initial.x: {low: 0.0, high: 1.0}}}}"
+    assert_bad_input(invoke("validate", config, "--set", long, "--set", "sim.t_final=1000.0",
+                            "--set", "sim.dt=0.001", "--set", "sim.record_dt=0.1"), "`sweep` of 100,000 points",
+                     "would take 1e+11 steps")
+
+
+def test_a_long_file_name_in_extends_is_bad_input(write_yaml):
+    config = write_yaml("exp.yaml", "extends: " + "y" * 5000 + ".yaml\n" + SPEC)
+    assert_bad_input(invoke("validate", config), "`extends`", "too long")
