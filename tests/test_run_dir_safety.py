@@ -180,3 +180,14 @@ def test_sequential_runs_release_the_lock(tmp_path, write_yaml):
     assert invoke("run", config, "--out", tmp_path).exit_code == 0
     assert invoke("run", config, "--out", tmp_path, "--force").exit_code == 0
     assert not list(tmp_path.glob(".exp*"))
+
+
+@pytest.mark.parametrize("reference", [
+    "expect:\n  - {metric: peak_control, op: ge, value_from: {run: /etc}, claim: c}\n",
+    "figures:\n  - {type: sweep_overlay, id: f, parameter: x, references: {a: ../../etc}}\n",
+])
+def test_other_runs_are_read_from_inside_out_only(write_yaml, reference):
+    """A claim's `value_from.run` and a figure's reference runs name runs under --out, nothing else."""
+    result = invoke("validate", write_yaml("exp.yaml", SPEC + reference))
+    assert_bad_input(result, "inside --out")
+    assert "value_from.run" in result.stderr or "references" in result.stderr

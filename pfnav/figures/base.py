@@ -16,6 +16,7 @@ import yaml
 
 from pfnav.output import read_csv
 from pfnav.registry import ComponentSpec
+from pfnav.spec.names import run_name_problem
 
 
 class MissingInput(Exception):
@@ -47,6 +48,8 @@ class FigureContext:
         self.config = yaml.safe_load((self.run_dir / "config.yaml").read_text())
 
     def run_path(self, name: str | None) -> Path:
+        if name is not None and run_name_problem(name):
+            raise MissingInput(f"run {name!r}: {run_name_problem(name)}")  # figures read inside --out only
         path = self.run_dir if name is None else self.out / name
         if not path.exists():
             raise MissingInput(f"run {name!r} has no results under {self.out} (run its config first)")

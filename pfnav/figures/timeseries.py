@@ -5,10 +5,11 @@ from __future__ import annotations
 import difflib
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from pfnav.figures.base import FigureContext, FigureSpec, new_figure
 from pfnav.registry import register
+from pfnav.spec.names import check_run_name
 
 
 def _label(name: str, labels: dict[str, str]) -> str:
@@ -75,6 +76,13 @@ class SweepOverlaySpec(FigureSpec):
     parameter: str = Field(description="the sweep path whose value labels each curve")
     parameter_label: str | None = None
     references: dict[str, str] = Field(default_factory=dict, description="legend label -> run name")
+
+    @field_validator("references")
+    @classmethod
+    def _runs_inside_out(cls, references: dict[str, str]) -> dict[str, str]:
+        for run in references.values():
+            check_run_name(run)
+        return references
     ylabel: str | None = None
     zero_line: bool = True
 

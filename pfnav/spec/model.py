@@ -22,7 +22,7 @@ from pydantic import model_validator as _model_validator
 
 from pfnav.registry import load_components, spec_union
 from pfnav.spec.errors import SpecError, describe_validation_error, format_path
-from pfnav.spec.names import check_run_name
+from pfnav.spec.names import check_run_name, run_name_problem
 
 
 class Strict(BaseModel):
@@ -75,6 +75,8 @@ class ClaimReference(Strict):
     run: str = Field(description="the other run's name, e.g. vector_potential/ex2_full (run it first)")
     metric: str | None = Field(None, description="dotted path in its metrics.json; default: the claim's metric")
     factor: float = Field(1.0, description="compare with factor * the other run's value")
+
+    _safe_run = field_validator("run")(check_run_name)  # read from inside --out only
 
 
 class ClaimSpec(Strict):
@@ -144,7 +146,10 @@ class ExperimentBase(Strict):
     @field_validator("name")
     @classmethod
     def _safe_name(cls, name: str) -> str:
-        return check_run_name(name)
+        problem = run_name_problem(name)
+        if problem:  # the default name comes from the file name, so say how to choose another
+            raise ValueError(f"{problem}; set `name:` in the spec or pass --set name=...")
+        return name
 
     @_model_validator(mode="after")
     def _consistent(self):

@@ -27,8 +27,8 @@ def run_name_problem(name: str) -> str | None:
 
 
 def check_run_name(name: str) -> str:
-    """``name`` if it is a safe run name, else ValueError with the reason and how to set it."""
+    """``name`` if it is a safe run name, else ValueError with the reason."""
     problem = run_name_problem(name)
     if problem:
-        raise ValueError(f"{problem}; set `name:` in the spec or pass --set name=...")
+        raise ValueError(problem)
     return name
