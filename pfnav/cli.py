@@ -56,6 +56,8 @@ class _errors:
 
         if isinstance(exc, SpecError):
             _fail(str(exc))
+        if isinstance(exc, KeyboardInterrupt):
+            _fail("interrupted; the run directory being written was discarded, earlier ones are unchanged", 130)
         if exc is None or not isinstance(exc, Exception) or isinstance(exc, (click.exceptions.Exit,
                                                                               click.ClickException)):
             return False

@@ -5,6 +5,7 @@ import resource
 import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 from typer.testing import CliRunner
@@ -142,3 +143,20 @@ def test_exit_codes_are_documented():
     section = readme.split("### Exit codes", 1)[1].split("\n#", 1)[0]
     for code in ("`0`", "`1`", "`2`", "`3`"):
         assert code in section
+
+
+def test_ctrl_c_in_a_single_run_exits_130_and_leaves_nothing_half_written(tmp_path, write_yaml):
+    slow = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 400.0, dt: 0.001, record_dt: 0.1}")
+    config = write_yaml("exp.yaml", slow)
+    out = tmp_path / "out"
+    process = subprocess.Popen([sys.executable, "-m", "pfnav.cli", "run", str(config), "--out", str(out)],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not list(out.glob(".exp.tmp-*")):
+        assert process.poll() is None and time.monotonic() < deadline, process.communicate()
+        time.sleep(0.05)
+    process.send_signal(signal.SIGINT)
+    stdout, stderr = process.communicate(timeout=60)
+    assert process.returncode == 130, stderr
+    assert stderr.startswith("error: interrupted") and stderr.count("\n") == 1 and "Traceback" not in stderr
+    assert not (out / "exp").exists() and not list(out.glob(".exp*"))
