@@ -19,6 +19,7 @@ _TOKEN = re.compile(r"([^.\[\]]+)|\[(-?\d+)\]")
 # hostile or a mistake, and must fail fast instead of exhausting memory or time.
 MAX_CONFIG_BYTES = 2 * 1024 * 1024  # a spec file and all its `extends:` bases together
 MAX_YAML_NODES = 500_000  # YAML nodes after expanding aliases (an alias bomb expands exponentially)
+MAX_YAML_CHARS = 4 * MAX_CONFIG_BYTES  # characters of scalar values after expanding aliases
 MAX_YAML_DEPTH = 100  # nesting of mappings/lists
 MAX_EXTENDS_DEPTH = 32  # files in one `extends:` chain
 
@@ -52,11 +53,13 @@ def read_text_capped(path: Path, budget: int = MAX_CONFIG_BYTES) -> str:
 
 
 def _check_node_graph(root: yaml.Node) -> None:
-    """Refuse recursive aliases, deep nesting and documents whose alias expansion exceeds MAX_YAML_NODES.
+    """Refuse recursive aliases, deep nesting and documents whose alias expansion exceeds MAX_YAML_NODES
+    nodes or MAX_YAML_CHARS characters.
 
     The composed graph shares aliased nodes, so its expanded size is counted with memoisation in time linear
     in the distinct nodes, before anything expands it (construction, validation, error messages)."""
     size: dict[int, int] = {}
+    chars: dict[int, int] = {}  # characters of the scalars once expanded (one long string aliased many times)
     on_path: set[int] = set()
     stack: list[tuple[yaml.Node, int, bool]] = [(root, 1, False)]
     while stack:
@@ -66,9 +69,13 @@ def _check_node_graph(root: yaml.Node) -> None:
             on_path.discard(key)
             children = _children(node)
             size[key] = 1 + sum(size[id(c)] for c in children)
+            chars[key] = len(node.value) if isinstance(node, yaml.ScalarNode) else sum(chars[id(c)] for c in children)
             if size[key] > MAX_YAML_NODES:
                 raise ValueError(f"the document expands to more than {MAX_YAML_NODES:,} YAML nodes (an alias "
                                  "bomb, or a spec far larger than any experiment needs)")
+            if chars[key] > MAX_YAML_CHARS:
+                raise ValueError(f"the document's aliases expand to more than {MAX_YAML_CHARS:,} characters of "
+                                 "values (an alias bomb)")
             continue
         if key in size:
             continue

@@ -239,3 +239,10 @@ def test_a_sweep_cannot_ask_for_endless_work(write_yaml):
 def test_a_long_file_name_in_extends_is_bad_input(write_yaml):
     config = write_yaml("exp.yaml", "extends: " + "y" * 5000 + ".yaml\n" + SPEC)
     assert_bad_input(invoke("validate", config), "`extends`", "too long")
+
+
+def test_one_long_string_aliased_many_times_is_refused(write_yaml):
+    """Few nodes, but 400 copies of a 100 kB string would be 40 MB in config.yaml and the spec hash."""
+    copies = ", ".join(["*s"] * 400)
+    text = SPEC + 'long: &s "' + "x" * 100_000 + f'"\nsweep:\n  grid:\n    description: [{copies}]\n'
+    assert_bad_input_process(run_cli("validate", write_yaml("exp.yaml", text)), "alias", "characters")
