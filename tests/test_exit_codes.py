@@ -111,10 +111,10 @@ def test_a_write_error_exits_3_and_keeps_the_previous_run(tmp_path, write_yaml):
     out = tmp_path / "out"
     assert invoke("run", config, "--out", out).exit_code == 0
     before = {p.name: p.read_bytes() for p in (out / "exp").iterdir() if p.is_file()}
-    longer = ["--set", "sim.t_final=50.0", "--set", "sim.dt=0.001"]  # a timeseries of ~4 MB
+    longer = ["--set", "sim.t_final=30.0"]  # a timeseries of 3,001 rows, ~0.4 MB
     result = subprocess.run([sys.executable, "-m", "pfnav.cli", "run", str(config), "--out", str(out), "--force",
                              *longer], capture_output=True, text=True, timeout=300, cwd=ROOT,
-                            preexec_fn=_file_size_limit(256 * 1024), check=False)
+                            preexec_fn=_file_size_limit(128 * 1024), check=False)
     assert result.returncode == 3, result.stderr
     assert result.stderr.startswith("error: could not write the results") and result.stderr.count("\n") == 1
     assert "File too large" in result.stderr and "Traceback" not in result.stderr + result.stdout

@@ -2,7 +2,6 @@
 write one run directory at once (issue 9, failures 1 and 6)."""
 
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -145,8 +144,9 @@ def _wait_until_writing(out: Path, name: str, process: subprocess.Popen, timeout
 SLOW = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 400.0, dt: 0.001, record_dt: 0.1}")
 
 
-def test_a_second_run_into_the_same_run_dir_is_refused(tmp_path, write_yaml):
-    """Issue 9 failure 6: two runs into one run dir at once both reported success."""
+def test_a_second_run_into_the_same_run_dir_is_refused_while_the_first_lives(tmp_path, write_yaml):
+    """Issue 9 failure 6: two runs into one run dir at once both reported success. Once the first is
+    killed (kill -9 leaves its lock file behind), its lock is taken over."""
     config = write_yaml("exp.yaml", SLOW)
     out = tmp_path / "out"
     first = _start_run(config, out)
@@ -159,15 +159,6 @@ def test_a_second_run_into_the_same_run_dir_is_refused(tmp_path, write_yaml):
     finally:
         first.send_signal(signal.SIGKILL)
         first.wait()
-
-
-def test_the_lock_of_a_killed_run_is_taken_over(tmp_path, write_yaml):
-    config = write_yaml("exp.yaml", SLOW)
-    out = tmp_path / "out"
-    first = _start_run(config, out)
-    _wait_until_writing(out, "exp", first)
-    os.kill(first.pid, signal.SIGKILL)
-    first.wait()
     lock = out / ".exp.lock"
     assert lock.read_text().strip() == str(first.pid)  # left behind by the dead run
     result = invoke("run", config, "--out", out, "--set", "sim.t_final=1.0")

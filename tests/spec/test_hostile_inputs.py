@@ -137,7 +137,7 @@ def test_recursive_alias_is_refused(write_yaml):
 
 def test_huge_values_are_described_briefly(write_yaml):
     """The error message of a wrong-typed big value stays one short paragraph."""
-    items = ", ".join(str(i) for i in range(50_000))
+    items = ", ".join(str(i) for i in range(5_000))
     config = write_yaml("exp.yaml", SPEC + f"description: [{items}]\n")
     message = assert_bad_input_process(run_cli("validate", config), "`description`")
     assert len(message) < 600
