@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import sys
 from pathlib import Path
@@ -62,7 +63,9 @@ class _errors:
                                                                               click.ClickException)):
             return False
         summary = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
-        what = "could not write the results" if isinstance(exc, OSError) else "internal error"
+        writing = (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO, errno.EROFS)
+        what = ("could not write the results" if isinstance(exc, OSError) and exc.errno in writing
+                else "file error" if isinstance(exc, OSError) else "internal error")
         _fail(f"{what} ({summary}); {self._write_log(kind, exc, tb)}", 3)
 
     def _write_log(self, kind, exc, tb) -> str:

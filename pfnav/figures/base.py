@@ -16,6 +16,7 @@ import yaml
 
 from pfnav.output import read_csv
 from pfnav.registry import ComponentSpec
+from pfnav.spec.errors import SpecError
 from pfnav.spec.names import run_name_problem
 
 
@@ -110,6 +111,9 @@ def draw_figures(spec, run_dir: Path, out: Path) -> list[Path]:
         except MissingInput as exc:
             print(f"warning: figure {figure.id} of {spec.name} skipped: {exc}", file=sys.stderr)
             continue
+        except FileNotFoundError as exc:  # the spec asks a figure of files its run does not write
+            raise SpecError(spec.name, f"figure `{figure.id}` ({figure.type}) reads {exc.filename}, which the run "
+                                       "does not write (e.g. a sweep figure on a run without `sweep:`)") from None
         if figure.title:
             fig.suptitle(figure.title)
         target = run_dir / "figures" / f"{figure.id}.png"

@@ -246,3 +246,9 @@ def test_one_long_string_aliased_many_times_is_refused(write_yaml):
     copies = ", ".join(["*s"] * 400)
     text = SPEC + 'long: &s "' + "x" * 100_000 + f'"\nsweep:\n  grid:\n    description: [{copies}]\n'
     assert_bad_input_process(run_cli("validate", write_yaml("exp.yaml", text)), "alias", "characters")
+
+
+def test_a_sweep_figure_on_a_single_run_is_bad_input(tmp_path, write_yaml):
+    figure = "figures:\n  - {type: sweep_overlay, id: f, parameter: initial.x}\n"
+    result = invoke("run", write_yaml("exp.yaml", SPEC + figure), "--out", tmp_path)
+    assert_bad_input(result, "figure `f`", "sweep.csv", "does not write")
