@@ -33,7 +33,10 @@ def read_text_capped(path: Path, budget: int = MAX_CONFIG_BYTES) -> str:
     except OSError as exc:
         raise SpecError(str(path), f"cannot read the file ({exc.strerror})") from None
     if not stat.S_ISREG(info.st_mode):
-        raise SpecError(str(path), "expected a regular YAML file, found a directory, device, pipe or socket")
+        kinds = {stat.S_ISDIR: "a directory", stat.S_ISCHR: "a character device", stat.S_ISBLK: "a block device",
+                 stat.S_ISFIFO: "a pipe", stat.S_ISSOCK: "a socket"}
+        kind = next((name for test, name in kinds.items() if test(info.st_mode)), "not a regular file")
+        raise SpecError(str(path), f"expected a regular YAML file, found {kind}")
     if info.st_size > budget:
         raise SpecError(str(path), f"the file has {info.st_size:,} bytes; a spec (with its `extends:` bases) may "
                                    f"have at most {MAX_CONFIG_BYTES:,} bytes")
@@ -165,7 +168,7 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
         if len(chain) >= MAX_EXTENDS_DEPTH:
             raise SpecError(str(chain[0]), f"field `extends`: the chain of bases is more than {MAX_EXTENDS_DEPTH} "
                                            f"files long (stopped at {chain[-1]})")
-        data, size = read_yaml(resolved, budget)
+        data, size = read_yaml(current if not chain else resolved, budget)  # the top file as named
         budget -= size
         chain.append(resolved)
         base_name = data.pop("extends", None)
