@@ -182,3 +182,11 @@ def test_other_runs_are_read_from_inside_out_only(write_yaml, reference):
     result = invoke("validate", write_yaml("exp.yaml", SPEC + reference))
     assert_bad_input(result, "inside --out")
     assert "value_from.run" in result.stderr or "references" in result.stderr
+
+
+def test_figures_are_copied_inside_out_only(tmp_path, write_yaml, victim):
+    """A run's figures are copied to OUT/<paper>/figures, so `paper` is a name inside --out too."""
+    figure = "figures:\n  - {type: response_phase, id: figA}\n"
+    config = write_yaml("exp.yaml", SPEC + figure + f"paper: ../{victim.name}\n")
+    assert_bad_input(invoke("run", config, "--out", tmp_path / "out"), "`paper`", "..")
+    assert_untouched(victim)

@@ -173,6 +173,11 @@ class ExperimentBase(Strict):
             raise ValueError(f"{problem}; set `name:` in the spec or pass --set name=...")
         return name
 
+    @field_validator("paper")
+    @classmethod
+    def _safe_paper(cls, paper: str | None) -> str | None:
+        return None if paper is None else check_run_name(paper)  # figures are copied to OUT/<paper>/figures
+
     @_model_validator(mode="after")
     def _consistent(self):
         self._check_sweep_size()
