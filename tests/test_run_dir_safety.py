@@ -190,3 +190,11 @@ def test_figures_are_copied_inside_out_only(tmp_path, write_yaml, victim):
     config = write_yaml("exp.yaml", SPEC + figure + f"paper: ../{victim.name}\n")
     assert_bad_input(invoke("run", config, "--out", tmp_path / "out"), "`paper`", "..")
     assert_untouched(victim)
+
+
+@pytest.mark.parametrize("figure_id", ["../../escape", "/tmp/escape", "a/b"])
+def test_a_figure_id_is_one_safe_file_name(tmp_path, write_yaml, figure_id):
+    figure = f"figures:\n  - {{type: response_phase, id: '{figure_id}'}}\n"
+    assert_bad_input(invoke("run", write_yaml("exp.yaml", SPEC + figure), "--out", tmp_path / "out"),
+                     "`figures[0].id`")
+    assert not list(tmp_path.rglob("*.png"))

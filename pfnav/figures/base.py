@@ -13,6 +13,7 @@ import sys
 from pathlib import Path
 
 import yaml
+from pydantic import field_validator
 
 from pfnav.output import read_csv
 from pfnav.registry import ComponentSpec
@@ -30,6 +31,15 @@ class FigureSpec(ComponentSpec):
     id: str
     caption: str = ""
     title: str | None = None
+
+    @field_validator("id")
+    @classmethod
+    def _file_name(cls, id: str) -> str:
+        """The id names the PNG file, so it is one safe path segment."""
+        problem = run_name_problem(id) or ("expected one segment, without /" if "/" in id else None)
+        if problem:
+            raise ValueError(f"a figure id names its PNG file: {problem}")
+        return id
 
     def draw(self, ctx: FigureContext):  # pragma: no cover - abstract
         raise NotImplementedError
