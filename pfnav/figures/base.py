@@ -59,8 +59,8 @@ class FigureContext:
         self.config = yaml.safe_load((self.run_dir / "config.yaml").read_text())
 
     def run_path(self, name: str | None) -> Path:
-        if name is not None and run_name_problem(name):
-            raise MissingInput(f"run {name!r}: {run_name_problem(name)}")  # figures read inside --out only
+        if name is not None and run_name_problem(name):  # figures read inside --out only
+            raise SpecError(str(self.run_dir), f"a figure reads run {name!r}: {run_name_problem(name)}")
         path = self.run_dir if name is None else self.out / name
         if not path.exists():
             raise MissingInput(f"run {name!r} has no results under {self.out} (run its config first)")
@@ -73,6 +73,8 @@ class FigureContext:
         return json.loads((self.run_path(run) / "metrics.json").read_text())
 
     def table(self, filename: str, run: str | None = None) -> list[dict]:
+        if run_name_problem(filename) or "/" in filename:  # a file of the run directory itself
+            raise SpecError(str(self.run_dir), f"a figure reads file {filename!r}: expected a file name of the run")
         with open(self.run_path(run) / filename, newline="") as handle:
             return list(csv.DictReader(handle))
 
