@@ -95,7 +95,10 @@ def run_lock(final: Path):
     """Hold the lock of run directory ``final`` (a POSIX lock on ``.<name>.lock`` beside it, holding the owner's
     pid) while a run writes it; a second run is refused while the first lives. The OS drops the lock when
     its owner dies, so the lock of a killed run is taken over; forked workers do not inherit it."""
-    final.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        final.parent.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise SpecError(str(final), "field `name`: a folder on the way to the run directory is a file") from None
     lock_path = final.parent / f".{final.name}.lock"
     while True:
         fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)

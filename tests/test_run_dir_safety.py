@@ -198,3 +198,9 @@ def test_a_figure_id_is_one_safe_file_name(tmp_path, write_yaml, figure_id):
     assert_bad_input(invoke("run", write_yaml("exp.yaml", SPEC + figure), "--out", tmp_path / "out"),
                      "`figures[0].id`")
     assert not list(tmp_path.rglob("*.png"))
+
+
+def test_a_file_on_the_way_to_the_run_dir_is_bad_input(tmp_path, write_yaml):
+    (tmp_path / "paper").write_text("a file, not a folder")
+    result = invoke("run", write_yaml("exp.yaml", SPEC), "--out", tmp_path, "--set", "name=paper/exp")
+    assert_bad_input(result, "`name`", "is a file")
