@@ -86,6 +86,23 @@ class _errors:
         return f"the traceback could not be saved ({'; '.join(problems)})"
 
 
+class _interrupts:
+    """An interrupted sweep (Ctrl-C 130, SIGTERM 143) exits at once: the runner has stopped the workers and
+    kept the journal, so the interpreter's slow teardown of scipy/pydantic is skipped (os._exit)."""
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        from pfnav.runner import RunInterrupted
+
+        if isinstance(exc, RunInterrupted) and "PYTEST_CURRENT_TEST" not in os.environ:
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(exc.code)
+        return False
+
+
 def _configs_for(target: str, configs: Path) -> list[Path]:
     """The runnable configs of a paper (or of every paper, or one file); files starting with _ are bases."""
     from pfnav.spec.errors import SpecError
@@ -112,6 +129,8 @@ def run(
     workers: Annotated[int, WORKERS] = 0,
     backend: Annotated[str, typer.Option(help="Sweep backend: process or dask.")] = "process",
     force: Annotated[bool, typer.Option("--force", help="Replace a run directory pfnav created before.")] = False,
+    resume: Annotated[bool, typer.Option("--resume", help="Reuse a finished run of the same spec; an "
+                                         "interrupted sweep always resumes from its journal.")] = False,
 ):
     """Run one experiment (or sweep) and write its run directory.
 
@@ -122,8 +141,8 @@ def run(
     if backend not in ("process", "dask"):
         _fail(f"--backend: expected 'process' or 'dask', got {backend!r}")
     _check_workers(workers)
-    with _errors(out):
-        outcome = run_config(config, set_, out, force, workers or None, backend)
+    with _interrupts(), _errors(out):
+        outcome = run_config(config, set_, out, force, workers or None, backend, resume=resume)
     failed = _print_claims([outcome])
     if outcome.failure:
         _fail(f"run {outcome.name} failed: {outcome.failure}; its results are in {outcome.run_dir}", 3)
@@ -198,7 +217,7 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
     from pfnav.figures.base import draw_figures
     from pfnav.runner import reevaluate_claims, run_config
 
-    with _errors(out):
+    with _interrupts(), _errors(out):
         outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
                     for f in _configs_for(target, configs)]
         for outcome in outcomes:
