@@ -30,7 +30,7 @@ _INITIAL = re.compile(r"^initial\.(\w+)$")
 _GOAL = re.compile(r"^controller\.goal\[(-?\d+)\]$")
 
 MEMORY_BUDGET = 64 * 2**20  # bytes per chunk (stored samples + working arrays)
-MIN_BATCH, MAX_BATCH, TARGET_CHUNKS = 256, 8192, 8
+MIN_BATCH, EFFICIENT_BATCH, MAX_BATCH, TARGET_CHUNKS = 32, 4096, 8192, 8
 
 
 @dataclass
@@ -291,8 +291,12 @@ def _check_placement(spec, plan, indices, fail) -> None:
 
 
 def auto_batch_size(spec, n: int, budget: int = MEMORY_BUDGET) -> int:
-    """Points per chunk: enough for numpy's per-call overhead to vanish, few enough for ~8 chunks (load
-    balance, streaming, resume granularity), within a memory budget for the stored samples."""
+    """Points per chunk, from the number of points, the state size and a memory budget.
+
+    Large sweeps: chunks of about EFFICIENT_BATCH points (numpy's ~1 us per call is then negligible against
+    the work of a call), of equal size. Small sweeps (< 2 x EFFICIENT_BATCH points, where a point is often
+    costly): about TARGET_CHUNKS chunks, so that workers share them. Either way no chunk's stored samples
+    (when time series are kept) and working arrays exceed ``budget``."""
     from pfnav.sim.simulate import record_times
 
     plant = spec.plant.build()
@@ -303,6 +307,8 @@ def auto_batch_size(spec, n: int, budget: int = MEMORY_BUDGET) -> int:
                + len(spec.constraints) + len(spec.obstacles))
     per_point = 8 * 256 * plant.n_states + (8 * columns * n_samples if keep else 0)
     by_memory = max(1, budget // per_point)
-    wanted = max(MIN_BATCH, math.ceil(n / TARGET_CHUNKS))
+    if n >= 2 * EFFICIENT_BATCH:
+        wanted = math.ceil(n / round(n / EFFICIENT_BATCH))
+    else:
+        wanted = max(MIN_BATCH, math.ceil(n / TARGET_CHUNKS))
     return int(max(1, min(by_memory, wanted, MAX_BATCH)))
-

@@ -99,9 +99,11 @@ def test_auto_batch_size_follows_points_state_and_memory(write_yaml):
     path = write_yaml("plan.yaml", SPEC + sweep)
     data, _ = load_raw(path)
     spec = validate_spec(data, str(path))
-    assert auto_batch_size(spec, 10) == 256  # few points: one chunk
-    assert auto_batch_size(spec, 40_000) == 5000  # ~8 chunks: load balance, streaming, resume
-    assert auto_batch_size(spec, 10**6) == MAX_BATCH  # capped: numpy's per-call overhead is long gone
+    assert auto_batch_size(spec, 10) == 32  # few points: one chunk
+    assert auto_batch_size(spec, 1000) == 125  # a small sweep: 8 chunks for the workers to share
+    assert auto_batch_size(spec, 10_000) == 5000  # large: equal chunks of about 4096 points
+    assert auto_batch_size(spec, 50_000) == 4167
+    assert auto_batch_size(spec, 10**6) == 4099  # 10**6 / round(10**6 / 4096) = 10**6 / 244
     kept = spec.model_copy(update={"sweep": spec.sweep.model_copy(update={"save_timeseries": "all"}),
                                    "sim": spec.sim.model_copy(update={"t_final": 20.0, "dt": 0.001})})
     size = auto_batch_size(kept, 10**6, budget=64 * 2**20)
