@@ -1,118 +1,240 @@
-"""``make bench``: measured speed, written to results/bench.md (never asserted in unit tests).
+"""``make bench``: the sweep engine's speed and memory, measured as ratios in one run -> results/bench.md.
 
-1. vector_potential Example 1 sweep of 1,000 points (random dx, damping, start), integrated as batched RK4
-   chunks vs the same points integrated one by one with ``scipy.integrate.solve_ivp``; one run, as a ratio.
-2. ``pfnav --help`` start-up time (median of 5 runs).
+Never asserted in unit tests. What is measured (issue 8):
+
+1. vector_potential Example 1 (the mass with the position PPC, eqs 15-18: x'' = u_g + u_x,
+   u_g = -k x - b x', u_x = (a/dx) |x'| (1 - x/dx) inside the band 0 <= x <= dx), dt = 0.01, 20 s, random
+   band width dx in [0.1, 0.8], without time series, through the real ``pfnav run`` CLI (a subprocess:
+   start-up, planning, workers, sweep.csv included), default settings, 10,000 and 50,000 points;
+2. the same points with a hand-fused numpy RK4 of the same equations, one process (the baseline: it lives
+   here, never in the engine), which also tracks min x (checked against sweep.csv's state_min.x);
+3. the same points one at a time with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, atol 1e-9, samples
+   every 0.01 s): a subset is timed and the time extrapolated to the sweep;
+4. 1 vs 2 workers; dask LocalCluster vs the process pool (50,000 points);
+5. a compute-bound sweep (vector_potential Ex2, 200 random targets, harmonic-field terms) 1 vs 2 workers;
+6. peak RSS of a 100,000-point sweep without time series, and the files it writes;
+7. ``pfnav --help`` start-up.
 """
 
 from __future__ import annotations
 
+import os
+import platform
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
-POINTS = 1000
-BASE = {
-    "name": "bench/ex1",
-    "plant": {"type": "point_mass_1d"},
-    "controller": {"goal": [0.0], "terms": [{"type": "pd_goal", "name": "goal", "kp": 1.0, "kd": 0.6}]},
-    "constraints": [
-        {"type": "position_bound", "name": "ppc_x", "bound": 0.0, "ppc": {"width": 0.2, "gain": 2.0}},
-        {"type": "velocity_bound", "name": "ppc_v", "bound": -0.2, "ppc": {"width": 0.05, "gain": 1.12}},
-    ],
-    "initial": {"x": 1.0, "v": 0.0},
-    "sim": {"t_final": 20.0, "dt": 0.01, "batch_size": 250},
-}
+EX1 = """
+name: bench/ex1
+plant: {{type: point_mass_1d}}
+controller:
+  goal: [0.0]
+  terms: [{{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}}]
+constraints:
+  - {{type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {{width: 0.2, gain: 2.0}}}}
+initial: {{x: 1.0, v: 0.0}}
+sim: {{t_final: 20.0, dt: 0.01}}
+sweep:
+  random:
+    n: {n}
+    seed: 0
+    parameters:
+      constraints[0].ppc.width: {{low: 0.1, high: 0.8}}
+  save_timeseries: none
+"""
+KP, KD, GAIN, DT, T_FINAL, X0 = 1.0, 0.6, 2.0, 0.01, 20.0, 1.0
+SOLVE_IVP_SUBSET = 200
 
 
-def point_specs():
-    from pfnav.spec.load import set_path
-    from pfnav.spec.model import validate_spec
-
-    rng = np.random.default_rng(0)
-    widths, dampings, starts = rng.uniform(0.1, 0.8, POINTS), rng.uniform(0.2, 1.0, POINTS), rng.uniform(0.5, 1, POINTS)
-    specs = []
-    for width, kd, x0 in zip(widths, dampings, starts, strict=True):
-        data = {**BASE, "constraints": [dict(c, ppc=dict(c["ppc"])) for c in BASE["constraints"]]}
-        data["controller"] = {**BASE["controller"], "terms": [dict(BASE["controller"]["terms"][0])]}
-        set_path(data, "constraints[0].ppc.width", float(width))
-        set_path(data, "controller.terms[0].kd", float(kd))
-        data["initial"] = {"x": float(x0), "v": 0.0}
-        specs.append(validate_spec(data, "bench"))
-    return specs
+def pfnav_command() -> list[str]:
+    script = Path(sys.executable).with_name("pfnav")
+    return [str(script)] if script.exists() else [sys.executable, "-m", "pfnav.cli"]
 
 
-def bench_batched(specs) -> tuple[float, np.ndarray]:
-    from pfnav.sim.simulate import simulate
-    from pfnav.sim.system import build_system
+def widths(n: int) -> np.ndarray:
+    """The band widths of the sweep's points (the engine draws them the same way)."""
+    return np.random.default_rng(0).uniform(0.1, 0.8, n)
 
+
+def fused_rk4(width: np.ndarray) -> tuple[float, np.ndarray]:
+    """Hand-fused RK4 over all points at once; returns (seconds, min x per point)."""
     started = time.perf_counter()
-    minima = []
-    size = specs[0].sim.batch_size
-    for start in range(0, len(specs), size):
-        chunk = specs[start : start + size]
-        result = simulate(build_system(chunk), chunk[0].sim)
-        minima.append(result.states[:, :, 0].min(axis=0))
-    return time.perf_counter() - started, np.concatenate(minima)
+    gain_per_width = GAIN / width
+
+    def rate(x, v):
+        in_band = (x >= 0.0) & (x <= width)
+        return v, -KP * x - KD * v + np.where(in_band, gain_per_width * np.abs(v) * (1.0 - x / width), 0.0)
+
+    x, v = np.full(width.shape, X0), np.zeros(width.shape)
+    x_min = x.copy()
+    h = DT
+    for _ in range(int(round(T_FINAL / DT))):
+        a1, b1 = rate(x, v)
+        a2, b2 = rate(x + h / 2 * a1, v + h / 2 * b1)
+        a3, b3 = rate(x + h / 2 * a2, v + h / 2 * b2)
+        a4, b4 = rate(x + h * a3, v + h * b3)
+        x, v = x + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4), v + h / 6 * (b1 + 2 * b2 + 2 * b3 + b4)
+        np.minimum(x_min, x, out=x_min)
+    return time.perf_counter() - started, x_min
 
 
-def bench_one_by_one(specs) -> tuple[float, np.ndarray]:
+def solve_ivp_loop(width: np.ndarray) -> tuple[float, np.ndarray]:
+    """One solve_ivp per point; returns (seconds, min x per point)."""
     from scipy.integrate import solve_ivp
 
-    from pfnav.sim.simulate import record_times
-    from pfnav.sim.system import build_system
-
+    t_eval = np.arange(int(round(T_FINAL / DT)) + 1) * DT
     started = time.perf_counter()
     minima = []
-    for spec in specs:
-        system = build_system([spec])
-        t_eval, _, _ = record_times(spec.sim)
+    for w in width:
+        def rhs(t, y, w=w):
+            x, v = y
+            ppc = GAIN / w * abs(v) * (1.0 - x / w) if 0.0 <= x <= w else 0.0
+            return [v, -KP * x - KD * v + ppc]
 
-        def rhs(t, y, system=system):
-            return system.derivative(t, y[None, :])[0]
-
-        solution = solve_ivp(rhs, (0.0, spec.sim.t_final), system.initial[0], t_eval=t_eval, rtol=1e-8, atol=1e-10)
+        solution = solve_ivp(rhs, (0.0, T_FINAL), [X0, 0.0], t_eval=t_eval, rtol=1e-6, atol=1e-9)
         minima.append(solution.y[0].min())
     return time.perf_counter() - started, np.array(minima)
+
+
+def run_cli(config: Path, out: Path, *args: str, env: dict | None = None) -> dict:
+    """``pfnav run`` as a subprocess: wall time, exit code, the largest peak RSS of the process tree."""
+    wrapper = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:]).returncode; "
+               "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, r)")
+    command = [sys.executable, "-c", wrapper, *pfnav_command(), "run", str(config), "--out", str(out), "--force",
+               *args]
+    started = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True, env={**os.environ, **(env or {})})
+    wall = time.perf_counter() - started
+    rss_kib, code = done.stdout.split()[-2:]
+    if int(code) != 0:
+        print(done.stdout, done.stderr, file=sys.stderr)
+    return {"wall": wall, "code": int(code), "rss_mib": int(rss_kib) / 1024}
+
+
+def sweep_csv_min_x(run_dir: Path) -> np.ndarray:
+    import csv
+
+    with open(run_dir / "sweep.csv", newline="") as handle:
+        return np.array([float(row["state_min.x"]) for row in csv.DictReader(handle)])
 
 
 def help_startup() -> float:
     times = []
     for _ in range(5):
         started = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "pfnav.cli", "--help"], capture_output=True, check=True)
+        subprocess.run([*pfnav_command(), "--help"], capture_output=True, check=True)
         times.append(time.perf_counter() - started)
     return statistics.median(times)
 
 
+def files_in(folder: Path) -> tuple[int, int]:
+    files = [p for p in folder.rglob("*") if p.is_file()]
+    return len(files), sum(p.stat().st_size for p in files)
+
+
+def machine() -> str:
+    cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                if line.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").exists() else ""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    return f"{cpu}, {cores} cores usable; load average at start {load:.2f}"
+
+
 def main() -> None:
-    specs = point_specs()
-    batched_s, batched_min = bench_batched(specs)
-    single_s, single_min = bench_one_by_one(specs)
-    startup = help_startup()
-    agreement = float(np.max(np.abs(batched_min - single_min)))
+    root = Path(tempfile.mkdtemp(prefix="pfnav-bench-"))
+    load_start = machine()
+    rows: list[tuple[str, str]] = []
+    configs = {}
+    for n in (10_000, 50_000, 100_000):
+        configs[n] = root / f"ex1_{n}.yaml"
+        configs[n].write_text(EX1.format(n=n))
+
+    results = {}
+    for n in (10_000, 50_000):
+        fused_s, fused_min = fused_rk4(widths(n))
+        default = run_cli(configs[n], root / f"d{n}")
+        agreement = float(np.max(np.abs(sweep_csv_min_x(root / f"d{n}" / "bench/ex1") - fused_min)))
+        subset_s, subset_min = solve_ivp_loop(widths(n)[:SOLVE_IVP_SUBSET])
+        ivp_s = subset_s * n / SOLVE_IVP_SUBSET
+        ivp_agreement = float(np.max(np.abs(subset_min - fused_min[:SOLVE_IVP_SUBSET])))
+        results[n] = (fused_s, default, ivp_s)
+        rows += [
+            (f"**Ex1, {n:,} points**", ""),
+            ("hand-fused numpy RK4, all points, 1 process", f"{fused_s:.2f} s"),
+            (f"`pfnav run` (CLI process, default settings: {os.cpu_count()} workers, auto batch)",
+             f"{default['wall']:.2f} s (exit {default['code']})"),
+            ("pfnav speed / fused kernel speed (target >= 0.67)", f"**{fused_s / default['wall']:.2f}**"),
+            (f"per-point solve_ivp loop (RK45, rtol 1e-6; {SOLVE_IVP_SUBSET} points timed, x {n / SOLVE_IVP_SUBSET:g})",
+             f"{ivp_s:.1f} s (extrapolated)"),
+            ("pfnav speed / solve_ivp loop speed (target >= 95)", f"**{ivp_s / default['wall']:.0f}x**"),
+            ("max abs difference of min x: pfnav vs fused | solve_ivp vs fused",
+             f"{agreement:.1e} | {ivp_agreement:.1e}"),
+        ]
+
+    one = run_cli(configs[10_000], root / "w1", "--workers", "1")
+    two = results[10_000][1]
+    rows += [("**Workers (Ex1, 10,000 points)**", ""),
+             ("`--workers 1`", f"{one['wall']:.2f} s"),
+             ("`--workers 2` (the default run above)", f"{two['wall']:.2f} s"),
+             ("speed-up 2 vs 1 worker (target >= 1.25)", f"**{one['wall'] / two['wall']:.2f}x**")]
+
+    try:
+        import distributed  # noqa: F401
+
+        dask = run_cli(configs[50_000], root / "dask", "--backend", "dask", "--workers", "2")
+        pool = results[50_000][1]
+        rows += [("**Backends (Ex1, 50,000 points, 2 workers)**", ""),
+                 ("process pool (the default run above)", f"{pool['wall']:.2f} s"),
+                 ("dask LocalCluster (cluster start-up included)", f"{dask['wall']:.2f} s (exit {dask['code']})"),
+                 ("dask / process pool time (target <= 1.10)", f"**{dask['wall'] / pool['wall']:.2f}**")]
+    except ImportError:
+        rows.append(("dask", "not installed"))
+
+    ex2 = Path(__file__).resolve().parents[1] / "configs/vector_potential/ex2_targets_sweep.yaml"
+    if ex2.exists():
+        heavy = ["--set", "sim.batch_size=null"]  # the engine's automatic chunks (8 for 200 points)
+        heavy1 = run_cli(ex2, root / "ex2_w1", "--workers", "1", *heavy)
+        heavy2 = run_cli(ex2, root / "ex2_w2", "--workers", "2", *heavy)
+        rows += [("**Compute-bound: Ex2, 200 random targets (harmonic fields, 60 s at dt 0.02)**", ""),
+                 ("`--workers 1`", f"{heavy1['wall']:.2f} s (exit {heavy1['code']})"),
+                 ("`--workers 2`", f"{heavy2['wall']:.2f} s (exit {heavy2['code']})"),
+                 ("speed-up 2 vs 1 worker (target >= 1.7)", f"**{heavy1['wall'] / heavy2['wall']:.2f}x**")]
+
+    big = run_cli(configs[100_000], root / "big")
+    count, size = files_in(root / "big" / "bench/ex1")
+    rows += [("**Memory: Ex1, 100,000 points, no time series, default settings**", ""),
+             ("wall time", f"{big['wall']:.2f} s (exit {big['code']})"),
+             ("peak RSS of the largest process (parent or worker; target < 200 MiB)", f"**{big['rss_mib']:.0f} MiB**"),
+             ("files written", f"{count} ({size / 2**20:.1f} MiB; sweep.csv + config, metrics, claims, manifest)")]
+    rows += [("**Start-up**", ""), ("`pfnav --help` (median of 5)", f"{help_startup():.3f} s")]
+
+    import numpy
+
     lines = [
-        "# pfnav benchmark",
+        "# pfnav benchmark (`make bench`)",
         "",
-        f"Machine: {Path('/proc/cpuinfo').read_text().count('processor')} cores; Python {sys.version.split()[0]}.",
+        f"Date {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {load_start}; "
+        f"load average at end {os.getloadavg()[0]:.2f}.",
+        f"Python {sys.version.split()[0]}, numpy {numpy.__version__}. One run each; wall-clock times. "
+        "Timings on a machine shared with other jobs are pessimistic (see the load averages).",
         "",
         "| what | value |",
         "|---|---|",
-        f"| Ex1 sweep, {POINTS} points, batched RK4 (dt = 0.01, chunks of 250, 1 process) | {batched_s:.2f} s |",
-        f"| same points one by one, solve_ivp RK45 (rtol 1e-8) | {single_s:.2f} s |",
-        f"| ratio one-by-one / batched | {single_s / batched_s:.1f}x |",
-        f"| max difference of min x between the two | {agreement:.2e} |",
-        f"| `pfnav --help` start-up (median of 5, target < 0.3 s) | {startup:.3f} s |",
+        *(f"| {what} | {value} |" for what, value in rows),
         "",
     ]
     out = Path("results/bench.md")
     out.parent.mkdir(exist_ok=True)
     out.write_text("\n".join(lines))
     print("\n".join(lines))
+    import shutil
+
+    shutil.rmtree(root, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -19,7 +19,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import root
 
 Potential = Callable[[np.ndarray, np.ndarray], np.ndarray]
 
@@ -119,6 +118,8 @@ def find_critical_points(U: Potential, box: tuple[tuple[float, float], tuple[flo
     ``grad(x, y) -> (..., 2)`` and ``hess(x, y) -> (2, 2)`` are optional analytic derivatives. ``gtol``:
     acceptance threshold on |grad U| relative to max(1, typical |grad U| on the grid). Sorted by (x, y).
     """
+    from scipy.optimize import root
+
     (x0, x1), (y0, y1) = box
     size = max(x1 - x0, y1 - y0)
     step = fd_step if fd_step is not None else 1e-6 * size

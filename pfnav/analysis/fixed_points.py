@@ -32,7 +32,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
 
 TWO_PI = 2.0 * np.pi
 FIXED_POINT_DTYPE = np.dtype([("d", "f8"), ("phi", "f8"), ("kind", "U9"), ("slope", "f8")])
@@ -98,6 +97,8 @@ class _Finder:
         return out
 
     def rescue(self, xc: float, h: float, ya: float, yb: float, s: float, depth: int) -> list[tuple]:
+        from scipy.optimize import minimize_scalar
+
         a, b = xc - h, xc + h
         res = minimize_scalar(lambda x: s * self.g1(x), bounds=(a, b), method="bounded",
                               options={"xatol": min(1e-12, h * 1e-6)})
@@ -107,6 +108,8 @@ class _Finder:
         return self.cell(a, res.x, ya, ym, s > 0, depth) + self.cell(res.x, b, ym, yb, s < 0, depth)
 
     def cell(self, a: float, b: float, ya: float, yb: float, plus_to_minus: bool, depth: int) -> list[tuple]:
+        from scipy.optimize import brentq
+
         kind = "attractor" if plus_to_minus else "repeller"
         fa, fb = self.g1(a), self.g1(b)  # re-evaluated: batched and scalar calls may differ by an ulp
         if fa == 0.0 or fb == 0.0 or (fa > 0) == (fb > 0):

@@ -23,9 +23,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
 from .harmonic import (
     DIRS,
@@ -60,6 +57,8 @@ def trace_flow_line(band: Band, normal: GriddedField, start) -> np.ndarray:
     """The flow line rho of eq 8 from ``start`` (projected onto Gamma) along the outward unit normal field
     to Gamma_delta (``solve_ivp`` RK45, terminal event sdf = band_width). Returns a polyline ``(M, 2)``
     with vertices h/4 apart, extended by 2h into the obstacle and 2h beyond Gamma_delta."""
+    from scipy.integrate import solve_ivp
+
     h, w, sdf = band.grid.h, band.width, band.sdf
     xi = project_to_level(sdf, start, 0.0)
 
@@ -115,6 +114,9 @@ def polyline_crossings(grid: Grid, line: np.ndarray, value: float, arm, val, the
 def band_pieces(mask: np.ndarray, arm_cut: np.ndarray) -> np.ndarray:
     """Label the connected pieces of the nodes in ``mask`` when grid edges crossing a cut are removed
     (-1 outside ``mask``)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
     nx, ny = mask.shape
     idx = np.arange(nx * ny).reshape(nx, ny)
     rows, cols = [], []

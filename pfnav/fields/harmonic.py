@@ -27,12 +27,12 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.interpolate import RegularGridInterpolator
-from scipy.sparse.csgraph import connected_components
-from scipy.sparse.linalg import spsolve
+
+if TYPE_CHECKING:  # scipy is imported where it is used: `pfnav run` starts without it
+    from scipy.interpolate import RegularGridInterpolator
 
 SDF = Callable[[np.ndarray], np.ndarray]
 DIRS = ((1, 0), (-1, 0), (0, 1), (0, -1))  # E, W, N, S; the opposite of direction d is d ^ 1
@@ -167,6 +167,10 @@ def assemble_and_solve(unknown, arm, val, coef) -> np.ndarray:
     """Assemble sum_d coef_d (u_p - u_d) = 0 (u_d = Dirichlet value where direction d is crossed, else the
     neighbour unknown) as a CSR matrix and solve with ``spsolve``. Connected pieces with no Dirichlet
     data (singular: pure Neumann) are left NaN."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+    from scipy.sparse.linalg import spsolve
+
     nx, ny = unknown.shape
     idx = np.full((nx, ny), -1)
     I, J = np.nonzero(unknown)
@@ -272,6 +276,8 @@ class GriddedField:
 
     def interpolator(self) -> RegularGridInterpolator:
         """The interpolant of ``(V, dV/dx, dV/dy, sdf)``, NaN outside the grid (built once)."""
+        from scipy.interpolate import RegularGridInterpolator
+
         if self._rgi is None:
             table = np.concatenate([self.values[..., None], self.gradient, self.phi[..., None]], axis=-1)
             rgi = RegularGridInterpolator(

@@ -76,7 +76,6 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from scipy.optimize import brentq
 
 from .fields import NLADParams, PFMFig2Params, nlad_fig2_terms
 
@@ -115,6 +114,8 @@ def slope_at(p: NLADParams, d: float, phi: float, obstacle_radius: float = 0.0, 
 def back_transition_distance(p: NLADParams, obstacle_radius: float = 0.0, lo: float = 1e-3,
                              hi: float = 5.0) -> float:
     """d_b where f'(pi) changes sign (the back pitchfork); nan if it does not within [lo, hi]."""
+    from scipy.optimize import brentq
+
     g = lambda d: slope_at(p, d, np.pi, obstacle_radius)  # noqa: E731
     if g(lo) * g(hi) > 0:
         return float("nan")
@@ -123,6 +124,8 @@ def back_transition_distance(p: NLADParams, obstacle_radius: float = 0.0, lo: fl
 
 def derive_dtheta(d_back: float, lambda_t: float, beta1: float, beta2: float, robot_radius: float) -> float:
     """Sensitivity angle dtheta (rad) putting the back pitchfork (single central sensor) at ``d_back``."""
+    from scipy.optimize import brentq
+
     ratio = beta1 * np.exp(-d_back / beta2) / lambda_t
     sigma = brentq(lambda s: 1.0 + ratio * back_tail_slope(s), 0.3, np.pi / 2 - 1e-9, xtol=1e-14)
     t = np.tan(sigma) - robot_radius / (robot_radius + d_back)
