@@ -11,7 +11,8 @@ Never asserted in unit tests. What is measured (issue 8):
 3. the same points one at a time with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6, atol 1e-9, samples
    every 0.01 s): a subset is timed and the time extrapolated to the sweep;
 4. 1 vs 2 workers; dask LocalCluster vs the process pool (50,000 points);
-5. a compute-bound sweep (vector_potential Ex2, 200 random targets, harmonic-field terms) 1 vs 2 workers;
+5. a compute-bound sweep (vector_potential Ex2, 200 random targets, harmonic-field terms, the first 20 s)
+   1 vs 2 workers;
 6. peak RSS of a 100,000-point sweep without time series, and the files it writes;
 7. ``pfnav --help`` start-up.
 """
@@ -197,10 +198,11 @@ def main() -> None:
 
     ex2 = Path(__file__).resolve().parents[1] / "configs/vector_potential/ex2_targets_sweep.yaml"
     if ex2.exists():
-        heavy = ["--set", "sim.batch_size=null"]  # the engine's automatic chunks (8 for 200 points)
+        # the engine's automatic chunks (7 of <= 32 points), 20 s of the 60 (keeps `make bench` short)
+        heavy = ["--set", "sim.batch_size=null", "--set", "sim.t_final=20.0"]
         heavy1 = run_cli(ex2, root / "ex2_w1", "--workers", "1", *heavy)
         heavy2 = run_cli(ex2, root / "ex2_w2", "--workers", "2", *heavy)
-        rows += [("**Compute-bound: Ex2, 200 random targets (harmonic fields, 60 s at dt 0.02)**", ""),
+        rows += [("**Compute-bound: Ex2, 200 random targets (harmonic-field terms, 20 s at dt 0.02)**", ""),
                  ("`--workers 1`", f"{heavy1['wall']:.2f} s (exit {heavy1['code']})"),
                  ("`--workers 2`", f"{heavy2['wall']:.2f} s (exit {heavy2['code']})"),
                  ("speed-up 2 vs 1 worker (target >= 1.7)", f"**{heavy1['wall'] / heavy2['wall']:.2f}x**")]

@@ -162,6 +162,7 @@ def _terminate(signum, frame):
 
 def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
                final: Path, resume_hint: str):
+    import shutil
     import signal
     import sys
 
@@ -172,7 +173,7 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
     from pfnav.sweep.engine import ChunkPayload, execute
     from pfnav.sweep.expand import expand_columns
     from pfnav.sweep.plan import build_plan
-    from pfnav.sweep.store import Journal, SweepCsv, chunk_key
+    from pfnav.sweep.store import Journal, SweepCsv, chunk_key, stale_temp_dirs
 
     n, columns = expand_columns(spec.sweep)
     plan = build_plan(spec, data, source, columns, n)
@@ -180,6 +181,9 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
     fingerprint = spec_hash({"spec": spec_to_dict(spec), "pfnav": __version__, "commit": git_commit()})
     journal = Journal(final, fingerprint)
     journal.open()
+    for stale in stale_temp_dirs(final):  # a dead run's half-written copy; its finished chunks are journaled
+        shutil.rmtree(stale, ignore_errors=True)
+        journal.notes.append(f"removed {stale}, the temp dir of a run that died")
     for note in journal.notes:
         print(f"note: {note}", file=sys.stderr)
     first = [int(g.indices[0]) if len(g.indices) else n + k for k, g in enumerate(plan.groups)]

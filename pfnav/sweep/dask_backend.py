@@ -20,7 +20,10 @@ def execute_dask(payloads, workers, run_chunk):
 
     address = os.environ.get("PFNAV_DASK_SCHEDULER")  # an existing cluster, else a local one
     cluster = None
-    with dask.config.set({"distributed.scheduler.allowed-failures": 1, "distributed.worker.daemon": False}):
+    # One task per worker thread at a time (worker-saturation 1.0), so a worker's death is charged to the
+    # chunk it was running only; that chunk is then retried once (allowed-failures 1).
+    settings = {"distributed.scheduler.allowed-failures": 1, "distributed.scheduler.worker-saturation": 1.0}
+    with dask.config.set(settings):
         if address:
             client = Client(address, timeout="20s")
         else:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import functools
 import io
 import json
+import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
@@ -89,7 +90,6 @@ def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
     """Analysis kinds sweep point by point: each point's full spec is validated and executed; its tables
     are kept (runs/<i>/) when its time series would be."""
     import copy
-    import math
     import tempfile
     from pathlib import Path
 
@@ -117,16 +117,24 @@ def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
             errors.append(f"{type(exc).__name__}: {exc}")
             continue
         names += [n for n in metrics if n not in names]
-        rows.append({n: None if isinstance(v, float) and not math.isfinite(v) else _scalar(v)
-                     for n, v in metrics.items()})
+        rows.append({n: _finite(v) for n, v in metrics.items()})
         status.append("ok")
         errors.append("")
     columns = [[row.get(n) for row in rows] for n in names]
     return ChunkResult(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files)
 
 
-def _scalar(value):
-    return value.item() if isinstance(value, np.generic) else value
+def _finite(value):
+    """A metric value as plain JSON data; non-finite numbers (also inside lists) become None."""
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    return value
 
 
 def execute(

@@ -215,6 +215,16 @@ class Journal:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
+def stale_temp_dirs(final: Path) -> list[Path]:
+    """Temp dirs ``.<name>.tmp-<pid>`` beside ``final`` left by runs that died (their pid is gone)."""
+    stale = []
+    for path in final.parent.glob(f".{final.name}.tmp-*"):
+        pid = path.name.rsplit("-", 1)[-1]
+        if pid.isdigit() and int(pid) != os.getpid() and not _pid_alive(int(pid)):
+            stale.append(path)
+    return sorted(stale)
+
+
 def chunk_key(point_hashes: list[str], keep_rows: np.ndarray) -> str:
     text = ",".join(point_hashes) + "|" + ",".join(map(str, keep_rows.tolist()))
     return hashlib.sha256(text.encode()).hexdigest()

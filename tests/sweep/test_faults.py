@@ -155,6 +155,7 @@ def test_kill_9_of_the_run_leaves_no_orphan_and_the_rerun_resumes(config, tmp_pa
                            timeout=300)
     assert again.returncode == 0, again.stderr
     assert "resuming" in again.stderr
+    assert "the temp dir of a run that died" in again.stderr and not list(tmp_path.glob(".faults.tmp-*"))
     _same_outputs(tmp_path / "faults", reference)
 
 
@@ -191,3 +192,30 @@ def test_an_external_dask_cluster_gives_the_process_pool_bytes(config, tmp_path)
                     process.wait(timeout=10)
                 except subprocess.TimeoutExpired:
                     process.kill()
+
+
+def _dask_die_or_ok(payload):
+    from pfnav.sweep.engine import ChunkResult
+
+    marker, mode = payload.key, payload.spec_data["mode"]
+    if mode == "always" or (mode == "once" and not os.path.exists(marker)):
+        Path(marker).touch()
+        os.kill(os.getpid(), signal.SIGKILL)
+    return ChunkResult(payload.chunk, payload.indices.tolist(), ["m"], [[1.0]], ["ok"], [""])
+
+
+def test_a_dead_dask_worker_costs_one_retry_then_its_chunk_only(tmp_path, monkeypatch):
+    pytest.importorskip("distributed")
+    import numpy as np
+
+    from pfnav.sweep.dask_backend import execute_dask
+    from pfnav.sweep.engine import ChunkPayload
+
+    monkeypatch.delenv("PFNAV_DASK_SCHEDULER", raising=False)
+    modes = ["ok", "once", "always", "ok"]
+    payloads = [ChunkPayload(c, str(tmp_path / f"m{c}"), {"mode": mode}, [], np.empty((1, 0)), np.array([c]),
+                             np.array([], dtype=int)) for c, mode in enumerate(modes)]
+    results = {r.chunk: r for r in execute_dask(payloads, 2, _dask_die_or_ok)}
+    assert sorted(results) == [0, 1, 2, 3]
+    assert [results[c].status for c in range(4)] == [["ok"], ["ok"], ["failed"], ["ok"]]
+    assert "dask" in results[2].errors[0]
