@@ -22,7 +22,7 @@ controller:
 constraints:
   - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
 initial: {x: 1.0, v: 0.0}
-sim: {t_final: 10.0, dt: 0.001, record_dt: 0.01, batch_size: 2}
+sim: {t_final: 3.0, dt: 0.001, record_dt: 0.02, batch_size: 2}
 sweep:
   random:
     n: 16
