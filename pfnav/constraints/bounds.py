@@ -85,7 +85,8 @@ class BoundConstraint(Constraint):
         return values[:, self.axis]
 
     def margin(self, state):
-        return self.normal * (self.coordinate(state) - self.bound)
+        offset = self.coordinate(state) - self.bound
+        return offset if self.normal == 1.0 else -offset  # = normal * offset, normal = +-1, one op less
 
     def term(self) -> Term | None:
         if self.spec.ppc is None:
@@ -113,6 +114,9 @@ class BoundPPC(Term):
         else:
             speed = np.abs(c.plant.task_velocity(state)[:, c.axis])
             magnitude = self.gain_per_width * speed * shape
+        pushed = magnitude if c.normal == 1.0 else -magnitude  # e_n magnitude, e_n = +-1
+        if len(c.plant.task_names) == 1:
+            return c.plant.to_generalized(state, pushed[:, None])
         task_force = np.zeros((state.shape[0], len(c.plant.task_names)))
-        task_force[:, c.axis] = c.normal * magnitude
+        task_force[:, c.axis] = pushed
         return c.plant.to_generalized(state, task_force)

@@ -30,6 +30,7 @@ class PDGoal(Term):
         self.name = name
         self.kp = kp[:, None]
         self.kd = kd[:, None]
+        self.minus_kp = -self.kp  # -kp * e with the negation hoisted (the same floating-point result)
         self.space = space
         self.plant = world.plant
         self.goal = world.goal
@@ -40,8 +41,8 @@ class PDGoal(Term):
         plant = self.plant
         if self.space == "task":
             error = plant.task_position(state) - self.goal
-            force = -self.kp * error - self.kd * plant.task_velocity(state)
+            force = self.minus_kp * error - self.kd * plant.task_velocity(state)
             return plant.to_generalized(state, force)
         m = plant.n_controls
         error = state[:, :m] - self.goal_configuration
-        return -self.kp * error - self.kd * state[:, m : 2 * m]
+        return self.minus_kp * error - self.kd * state[:, m : 2 * m]

@@ -36,8 +36,10 @@ class System:
 
     def total(self, state: np.ndarray, controls: list[np.ndarray]) -> np.ndarray:
         """The sum of the terms' forces, always in the same order (so it is bit-reproducible)."""
-        total = np.zeros((state.shape[0], self.plant.n_controls))
-        for control in controls:
+        if not controls:
+            return np.zeros((state.shape[0], self.plant.n_controls))
+        total = controls[0] + 0.0  # a new array (+0.0 also turns a -0.0 into 0.0, as a sum from zero does)
+        for control in controls[1:]:
             total = total + control
         return total
 
