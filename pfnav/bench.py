@@ -62,9 +62,9 @@ def widths(n: int) -> np.ndarray:
     return np.random.default_rng(0).uniform(0.1, 0.8, n)
 
 
-def fused_rk4(width: np.ndarray) -> tuple[float, np.ndarray]:
-    """Hand-fused RK4 over all points at once; returns (seconds, min x per point)."""
-    started = time.perf_counter()
+def fused_rk4(width: np.ndarray) -> tuple[float, np.ndarray, float]:
+    """Hand-fused RK4 over all points at once; returns (seconds, min x per point, CPU seconds)."""
+    started, cpu = time.perf_counter(), time.process_time()
     gain_per_width = GAIN / width
 
     def rate(x, v):
@@ -81,7 +81,7 @@ def fused_rk4(width: np.ndarray) -> tuple[float, np.ndarray]:
         a4, b4 = rate(x + h * a3, v + h * b3)
         x, v = x + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4), v + h / 6 * (b1 + 2 * b2 + 2 * b3 + b4)
         np.minimum(x_min, x, out=x_min)
-    return time.perf_counter() - started, x_min
+    return time.perf_counter() - started, x_min, time.process_time() - cpu
 
 
 def solve_ivp_loop(width: np.ndarray) -> tuple[float, np.ndarray]:
@@ -105,16 +105,16 @@ def solve_ivp_loop(width: np.ndarray) -> tuple[float, np.ndarray]:
 def run_cli(config: Path, out: Path, *args: str, env: dict | None = None) -> dict:
     """``pfnav run`` as a subprocess: wall time, exit code, the largest peak RSS of the process tree."""
     wrapper = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:]).returncode; "
-               "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, r)")
+               "u = resource.getrusage(resource.RUSAGE_CHILDREN); print(u.ru_maxrss, r, u.ru_utime + u.ru_stime)")
     command = [sys.executable, "-c", wrapper, *pfnav_command(), "run", str(config), "--out", str(out), "--force",
                *args]
     started = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True, env={**os.environ, **(env or {})})
     wall = time.perf_counter() - started
-    rss_kib, code = done.stdout.split()[-2:]
+    rss_kib, code, cpu = done.stdout.split()[-3:]
     if int(code) != 0:
         print(done.stdout, done.stderr, file=sys.stderr)
-    return {"wall": wall, "code": int(code), "rss_mib": int(rss_kib) / 1024}
+    return {"wall": wall, "code": int(code), "rss_mib": int(rss_kib) / 1024, "cpu": float(cpu)}
 
 
 def sweep_csv_min_x(run_dir: Path) -> np.ndarray:
@@ -157,7 +157,7 @@ def main() -> None:
 
     results = {}
     for n in (10_000, 50_000):
-        fused_s, fused_min = fused_rk4(widths(n))
+        fused_s, fused_min, fused_cpu = fused_rk4(widths(n))
         default = run_cli(configs[n], root / f"d{n}")
         agreement = float(np.max(np.abs(sweep_csv_min_x(root / f"d{n}" / "bench/ex1") - fused_min)))
         subset_s, subset_min = solve_ivp_loop(widths(n)[:SOLVE_IVP_SUBSET])
@@ -166,10 +166,12 @@ def main() -> None:
         results[n] = (fused_s, default, ivp_s)
         rows += [
             (f"**Ex1, {n:,} points**", ""),
-            ("hand-fused numpy RK4, all points, 1 process", f"{fused_s:.2f} s"),
-            (f"`pfnav run` (CLI process, default settings: {os.cpu_count()} workers, auto batch)",
-             f"{default['wall']:.2f} s (exit {default['code']})"),
-            ("pfnav speed / fused kernel speed (target >= 0.67)", f"**{fused_s / default['wall']:.2f}**"),
+            ("hand-fused numpy RK4, all points, 1 process: wall (CPU)", f"{fused_s:.2f} s ({fused_cpu:.2f} s)"),
+            (f"`pfnav run` (CLI process, default settings: {os.cpu_count()} workers, auto batch): wall (CPU, "
+             "all processes)", f"{default['wall']:.2f} s ({default['cpu']:.2f} s; exit {default['code']})"),
+            ("pfnav speed / fused kernel speed, wall (target >= 0.67)", f"**{fused_s / default['wall']:.2f}**"),
+            ("fused kernel CPU / pfnav CPU (the work ratio, less sensitive to a loaded machine)",
+             f"{fused_cpu / default['cpu']:.2f}"),
             (f"per-point solve_ivp loop (RK45, rtol 1e-6; {SOLVE_IVP_SUBSET} points timed, x {n / SOLVE_IVP_SUBSET:g})",
              f"{ivp_s:.1f} s (extrapolated)"),
             ("pfnav speed / solve_ivp loop speed (target >= 95)", f"**{ivp_s / default['wall']:.0f}x**"),
@@ -180,8 +182,8 @@ def main() -> None:
     one = run_cli(configs[10_000], root / "w1", "--workers", "1")
     two = results[10_000][1]
     rows += [("**Workers (Ex1, 10,000 points)**", ""),
-             ("`--workers 1`", f"{one['wall']:.2f} s"),
-             ("`--workers 2` (the default run above)", f"{two['wall']:.2f} s"),
+             ("`--workers 1`: wall (CPU)", f"{one['wall']:.2f} s ({one['cpu']:.2f} s)"),
+             ("`--workers 2` (the default run above)", f"{two['wall']:.2f} s ({two['cpu']:.2f} s)"),
              ("speed-up 2 vs 1 worker (target >= 1.25)", f"**{one['wall'] / two['wall']:.2f}x**")]
 
     try:
@@ -199,21 +201,28 @@ def main() -> None:
     ex2 = Path(__file__).resolve().parents[1] / "configs/vector_potential/ex2_targets_sweep.yaml"
     if ex2.exists():
         # the engine's automatic chunks (7 of <= 32 points), 20 s of the 60 (keeps `make bench` short)
-        heavy = ["--set", "sim.batch_size=null", "--set", "sim.t_final=20.0"]
+        heavy = ["--set", "sim.batch_size=null", "--set", "sim.t_final=20.0", "--set", "expect=[]"]
         heavy1 = run_cli(ex2, root / "ex2_w1", "--workers", "1", *heavy)
         heavy2 = run_cli(ex2, root / "ex2_w2", "--workers", "2", *heavy)
         rows += [("**Compute-bound: Ex2, 200 random targets (harmonic-field terms, 20 s at dt 0.02)**", ""),
-                 ("`--workers 1`", f"{heavy1['wall']:.2f} s (exit {heavy1['code']})"),
-                 ("`--workers 2`", f"{heavy2['wall']:.2f} s (exit {heavy2['code']})"),
+                 ("`--workers 1`: wall (CPU)", f"{heavy1['wall']:.2f} s ({heavy1['cpu']:.2f} s)"),
+                 ("`--workers 2`: wall (CPU)", f"{heavy2['wall']:.2f} s ({heavy2['cpu']:.2f} s)"),
                  ("speed-up 2 vs 1 worker (target >= 1.7)", f"**{heavy1['wall'] / heavy2['wall']:.2f}x**")]
 
     big = run_cli(configs[100_000], root / "big")
     count, size = files_in(root / "big" / "bench/ex1")
     rows += [("**Memory: Ex1, 100,000 points, no time series, default settings**", ""),
-             ("wall time", f"{big['wall']:.2f} s (exit {big['code']})"),
+             ("wall (CPU)", f"{big['wall']:.2f} s ({big['cpu']:.2f} s; exit {big['code']})"),
              ("peak RSS of the largest process (parent or worker; target < 200 MiB)", f"**{big['rss_mib']:.0f} MiB**"),
              ("files written", f"{count} ({size / 2**20:.1f} MiB; sweep.csv + config, metrics, claims, manifest)")]
-    rows += [("**Start-up**", ""), ("`pfnav --help` (median of 5)", f"{help_startup():.3f} s")]
+    validate = []
+    for _ in range(3):
+        started = time.perf_counter()
+        subprocess.run([*pfnav_command(), "validate", str(configs[10_000])], capture_output=True, check=True)
+        validate.append(time.perf_counter() - started)
+    rows += [("**Start-up**", ""), ("`pfnav --help` (median of 5)", f"{help_startup():.3f} s"),
+             ("`pfnav validate` of the sweep config (imports + registry + spec; median of 3): the start-up "
+              "inside every `pfnav run` above", f"{statistics.median(validate):.3f} s")]
 
     import numpy
 
