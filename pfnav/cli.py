@@ -49,7 +49,12 @@ class _interrupts:
     def __exit__(self, kind, exc, tb):
         from pfnav.runner import RunInterrupted
 
-        if isinstance(exc, RunInterrupted) and "PYTEST_CURRENT_TEST" not in os.environ:
+        if isinstance(exc, KeyboardInterrupt):  # outside a sweep: nothing to keep
+            typer.echo("interrupted", err=True)
+            exc = RunInterrupted(130)
+        if isinstance(exc, RunInterrupted):
+            if "PYTEST_CURRENT_TEST" in os.environ:
+                raise typer.Exit(exc.code)
             sys.stdout.flush()
             sys.stderr.flush()
             os._exit(exc.code)
