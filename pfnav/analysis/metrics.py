@@ -294,6 +294,7 @@ def result_columns(result: Result) -> dict[str, np.ndarray]:
     return columns
 
 
+@np.errstate(all="ignore")  # a diverged point's overflow is reported by its status and None values, not warnings
 def point_metrics(result: Result, b: int) -> dict:
     """The metrics of batch row ``b`` (nested, JSON-ready)."""
     columns = result_columns(result)
