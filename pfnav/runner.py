@@ -227,7 +227,7 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
             continue
         group = plan.groups[g]
         payloads.append(ChunkPayload(c, group.key, group.data, plan.array_paths, plan.values(indices), indices,
-                                     keep_rows))
+                                     keep_rows, tuple(wanted)))
     previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
         with _progress(progress, n, spec.name) as advance:

@@ -8,6 +8,7 @@ and returns metric columns (and the samples of the points whose time series are 
 
 from __future__ import annotations
 
+import csv
 import functools
 import io
 import json
@@ -27,6 +28,7 @@ class ChunkPayload:
     values: np.ndarray  # (B, P)
     indices: np.ndarray  # (B,) global point indices
     keep: np.ndarray  # batch rows whose time series are kept
+    wanted: tuple[str, ...] = ()  # metrics the claims read (returned as values, the rest as CSV text only)
 
 
 @dataclass
@@ -34,15 +36,38 @@ class ChunkResult:
     chunk: int
     indices: list[int]
     names: list[str]  # metric columns, in order
-    columns: list[list]  # per metric, the values of the chunk's points (None: not defined)
+    cells: list[str]  # per point, its metric cells as CSV text (formatted once, in the worker)
+    values: dict[str, list]  # the metrics the claims read, per point (None: not defined)
     status: list[str]
     errors: list[str]
     files: dict[int, dict[str, bytes]] = field(default_factory=dict)  # index -> {runs/<i>/ file: content}
 
     @classmethod
+    def build(cls, chunk, indices, names, columns, status, errors, files=None, wanted=()) -> ChunkResult:
+        """From metric columns (plain values): the CSV text of every point, the wanted columns kept."""
+        cells = format_cells(columns, len(indices))
+        values = {n: c for n, c in zip(names, columns, strict=True) if n in wanted}
+        return cls(chunk, list(indices), list(names), cells, values, list(status), list(errors), files or {})
+
+    @classmethod
     def failed(cls, payload: ChunkPayload, message: str) -> ChunkResult:
         n = len(payload.indices)
-        return cls(payload.chunk, [int(i) for i in payload.indices], [], [], ["failed"] * n, [message] * n)
+        return cls(payload.chunk, [int(i) for i in payload.indices], [], [""] * n, {}, ["failed"] * n, [message] * n)
+
+
+def format_cells(columns: list[list], n: int) -> list[str]:
+    """Each point's cells joined as one CSV row would hold them (the csv module's quoting and float repr)."""
+    if not columns:
+        return [""] * n
+    buffer = io.StringIO()
+    writer = csv.writer(buffer)
+    cells = []
+    for row in zip(*columns, strict=True):
+        writer.writerow(row)
+        cells.append(buffer.getvalue()[:-2])  # without the "\r\n" terminator
+        buffer.seek(0)
+        buffer.truncate(0)
+    return cells
 
 
 @functools.lru_cache(maxsize=16)
@@ -75,8 +100,8 @@ def run_chunk(payload: ChunkPayload) -> ChunkResult:
         files = {int(payload.indices[b]): {"timeseries.csv": csv_bytes(columns, run.result.table(k))}
                  for k, b in enumerate(run.kept)}
     names = list(run.metrics)
-    return ChunkResult(payload.chunk, [int(i) for i in payload.indices], names,
-                       [_plain(run.metrics[n]) for n in names], run.status, run.errors, files)
+    return ChunkResult.build(payload.chunk, [int(i) for i in payload.indices], names,
+                             [_plain(run.metrics[n]) for n in names], run.status, run.errors, files, payload.wanted)
 
 
 def csv_bytes(columns: list[str], table: np.ndarray) -> bytes:
@@ -121,7 +146,8 @@ def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
         status.append("ok")
         errors.append("")
     columns = [[row.get(n) for row in rows] for n in names]
-    return ChunkResult(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files)
+    return ChunkResult.build(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files,
+                             payload.wanted)
 
 
 def _finite(value):

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import io
 import json
 import os
 import shutil
@@ -55,12 +56,11 @@ class SweepCsv:
         if result.names and group not in self.group_names:
             self.group_names[group] = result.names
         self.chunks_left[group] -= 1
-        lookup = dict(zip(result.names, result.columns, strict=True))
         for k, index in enumerate(result.indices):
             self.status[index], self.errors[index] = result.status[k], result.errors[k]
-            self.ready[index] = (result.status[k], result.errors[k], {n: v[k] for n, v in lookup.items()})
+            self.ready[index] = (result.status[k], result.errors[k], result.names, result.cells[k])
             for name, values in self.wanted.items():
-                column = lookup.get(name)
+                column = result.values.get(name)
                 values[index] = column[k] if column is not None else None
         self._flush()
 
@@ -73,6 +73,12 @@ class SweepCsv:
             names += [n for n in self.group_names[g] if n not in names]
         return names
 
+    def _row(self, cells: list) -> str:
+        self._buffer.seek(0)
+        self._buffer.truncate(0)
+        self._prefix.writerow(cells)
+        return self._buffer.getvalue()
+
     def _flush(self) -> None:
         if self.header is None:
             names = self._metric_names()
@@ -81,20 +87,26 @@ class SweepCsv:
             self.header = names
             self.writer.writerow(["index", *self.params, "status", "error", *names])
             self.handle.flush()
-        rows = []
+            self._buffer = io.StringIO()
+            self._prefix = csv.writer(self._buffer)
+        lines = []
         while self.next < self.n:
             i = self.next
             if i in self.failures:
-                status, error, metrics = "failed", self.failures[i], {}
+                status, error, names, cells = "failed", self.failures[i], [], ""
             elif i in self.ready:
-                status, error, metrics = self.ready.pop(i)
+                status, error, names, cells = self.ready.pop(i)
             else:
                 break
-            params = [_python(self.columns[p][i]) for p in self.params]
-            rows.append([i, *params, status, error, *(metrics.get(m) for m in self.header)])
+            row = [i, *(_python(self.columns[p][i]) for p in self.params), status, error]
+            if self.header and names == self.header:  # the worker's text as it is
+                lines.append(self._row(row)[:-2] + "," + cells + "\r\n")
+            else:  # another group's columns, or none: cells by name, blank where missing
+                found = dict(zip(names, next(csv.reader([cells])), strict=True)) if names else {}
+                lines.append(self._row([*row, *(found.get(n, "") for n in self.header)]))
             self.next += 1
-        if rows:
-            self.writer.writerows(rows)
+        if lines:
+            self.handle.write("".join(lines))
             self.handle.flush()
 
     def close(self) -> None:
@@ -184,7 +196,8 @@ class Journal:
         for index, names in data["kept"].items():
             if not all((self.dir / "runs" / index / name).exists() for name in names):
                 return None
-        return ChunkResult(chunk, data["indices"], data["names"], data["columns"], data["status"], data["errors"])
+        return ChunkResult(chunk, data["indices"], data["names"], data["cells"], data["values"], data["status"],
+                           data["errors"])
 
     def add(self, key: str, result: ChunkResult) -> None:
         """Write the chunk's kept files (time series), then append its record durably."""
@@ -195,7 +208,8 @@ class Journal:
                 tmp = target.with_name(f".{target.name}.tmp")
                 tmp.write_bytes(content)
                 os.replace(tmp, target)
-        body = json.dumps({"key": key, "indices": result.indices, "names": result.names, "columns": result.columns,
+        body = json.dumps({"key": key, "indices": result.indices, "names": result.names, "cells": result.cells,
+                           "values": result.values,
                            "status": result.status, "errors": result.errors,
                            "kept": {str(i): sorted(files) for i, files in result.files.items()}},
                           allow_nan=False)

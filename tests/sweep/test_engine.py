@@ -67,8 +67,8 @@ def test_sweep_csv_rows_stream_in_point_order_whatever_the_chunk_order(tmp_path)
     n = 12
     columns = {"p": np.arange(n) * 0.5}
     chunks = [[0, 1, 2], [3, 4, 5], [6, 7], [9, 10, 11]]  # point 8 failed its checks
-    results = [ChunkResult(c, idx, ["m"], [[i * 1.25 for i in idx]], ["ok"] * len(idx), [""] * len(idx))
-               for c, idx in enumerate(chunks)]
+    results = [ChunkResult.build(c, idx, ["m"], [[i * 1.25 for i in idx]], ["ok"] * len(idx), [""] * len(idx),
+                                 wanted=("m",)) for c, idx in enumerate(chunks)]
     texts = []
     for seed in range(4):
         order = results[:]

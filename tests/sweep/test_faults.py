@@ -201,7 +201,7 @@ def _dask_die_or_ok(payload):
     if mode == "always" or (mode == "once" and not os.path.exists(marker)):
         Path(marker).touch()
         os.kill(os.getpid(), signal.SIGKILL)
-    return ChunkResult(payload.chunk, payload.indices.tolist(), ["m"], [[1.0]], ["ok"], [""])
+    return ChunkResult.build(payload.chunk, payload.indices.tolist(), ["m"], [[1.0]], ["ok"], [""])
 
 
 def test_a_dead_dask_worker_costs_one_retry_then_its_chunk_only(tmp_path, monkeypatch):
