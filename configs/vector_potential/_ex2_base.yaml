@@ -9,17 +9,15 @@ plant:
   mass: 1.0            # M = 1 kg; Coriolis 2 M r r' theta' (printed without r'), centrifugal -M r theta'^2
 controller:
   # The target is NOT given in the paper. (1.5, -0.3) lies behind (below) the rectangle, 1.1 m under its
-  # bottom face and directly below xi_r, outside the 0.3 m band (a target inside the band would be pushed
-  # away by the PPC); the free joint-PD path from (2, 2) to it cuts through the rectangle (Fig 6, claimed in
-  # ex2_free). With the PPC alone the gripper lands on the top face near x = 2 and the PD (r pulled toward
-  # r_d = 1.53, theta toward theta_d = -11.3 deg) holds it there: a local equilibrium near x = 1.43 (Fig 7).
-  # Around the LEFT end the joint PD helps (its radial part pulls the gripper in and then right along the
-  # bottom face); around the right end it would have to beat the pull of r from 6 back to 1.5.
-  # Why 1.1 m and not closer: the first choice, (1.5, 0.3) (0.5 m under the face), gave a Fig 10 in which
-  # the gripper never got inside Gamma' (the LAC's region), so the LAC never acted. A target farther
-  # behind the obstacle pulls harder (kp times a larger joint error), the gripper lands faster and the
-  # landing carries it inside Gamma' (Fig 10); the range of targets where all five figures behave as the
-  # paper says is given in ex2_full.yaml ("How the values were found").
+  # bottom face, outside the 0.3 m band (a target inside the band would be pushed away by the PPC); the
+  # free joint-PD path from (2, 2) to it cuts through the rectangle (Fig 6, claimed in ex2_free). With the
+  # PPC alone the gripper lands on the top face near x = 2 and the PD (r pulled toward r_d = 1.53, theta
+  # toward theta_d = -11.3 deg) holds it there: a local equilibrium near x = 1.43 (Fig 7).
+  # Everything the steering derives from the target (Gamma_T / Gamma_o, xi_r, xi_n, the clamp's extent,
+  # the way round) is derived automatically from the target and the band's model of u_g (band.u_g, the
+  # goal PD's kp and space) by pfnav/control/partition.py, so `--set controller.goal=[X, Y]` is the only
+  # change needed for another target; ex2_targets_sweep.yaml measures how often each figure's behaviour
+  # holds over 60 targets behind the rectangle.
   goal: [1.5, -0.3]
   goal_tolerance: 0.01 # "reached": final |gripper - target| <= 1 cm
   terms:
@@ -36,8 +34,9 @@ initial:
   theta_dot: 0.0
   r_dot: 0.0
 sim:
-  # The joint PD is slow (theta: r^2 theta'' + 3 theta' + 0.5 theta = ..., time constant ~5 s at r ~ 2.8);
-  # 60 s covers the detour of Fig 8 (settled at the target at ~29 s) and the settling of the trapped runs.
-  t_final: 60.0
+  # The joint PD is slow (theta: r^2 theta'' + 3 theta' + 0.5 theta = ..., time constant ~5 s at r ~ 2.8,
+  # an oscillation of period ~40 s at r ~ 5): 100 s covers the detour of Fig 8 for targets up to x ~ 5
+  # (the shipped target is reached at ~29 s) and the settling of the trapped runs.
+  t_final: 100.0
   dt: 0.02             # fixed-step RK4; dt = 0.01 gives the same metrics to 3 digits (checked when chosen)
   record_dt: 0.02      # every step: path_jitter is computed from the samples

@@ -6,7 +6,10 @@ controller:
     - {type: pd_goal, name: goal, kp: 1.0, kd: 2.0}   # xi = 1 -> b = 2
 expect:
   # Closed form x(t) = (1 + t) e^{-t} never crosses 0.
-  - metric: state_min.x
+  - kind: check
+    note: "The closed form (1 + t) e^-t of the critically damped response never crosses 0: an integrator check."
+    figure: fig4
+    metric: state_min.x
     op: ge
     value: 0.0
     claim: "Fig 4 reference: the critically damped free response does not overshoot"

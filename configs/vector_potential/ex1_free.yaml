@@ -9,13 +9,18 @@ figures:
 expect:
   # Analytic overshoot of an underdamped 2nd-order step response: exp(-pi xi / sqrt(1 - xi^2)),
   # xi = 0.3 -> 0.37233; here the response starts at x = 1 and overshoots below 0, so min x = -0.37233.
-  - metric: state_min.x
+  - kind: check
+    note: "The paper states no number for Fig 3.1; the overshoot is the closed form of the free xi = 0.3
+      response, so this checks the integrator and the PD, not a statement of the paper."
+    metric: state_min.x
     op: approx
     value: -0.37233
     rel: 0.01
     claim: "Fig 3.1: the free response overshoots below 0 by exp(-pi xi/sqrt(1-xi^2)) = 0.372 (xi = 0.3)"
     figure: fig3_1
-  - metric: final_goal_error
+  - kind: paper
+    quote: "A PD controller is used to drive the state to equilibrium in the unconstrained state space"
+    metric: final_goal_error
     op: le
     value: 0.01
     claim: "Fig 3.1: the PD control drives the free system to X = 0"

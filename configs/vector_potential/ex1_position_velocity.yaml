@@ -22,17 +22,23 @@ figures:
     labels: {x: "x", v: "x'"}
     guides: {x: 0.0, v: -0.2}
 expect:
-  - metric: state_min.x
+  - kind: paper
+    quote: "Figure-3.3 show the response when both the position and speed are constrained not go below X=0 and X'=-0.2."
+    metric: state_min.x
     op: ge
     value: 0.0
     claim: "Fig 3.3: x >= 0 at all times"
     figure: fig3_3
-  - metric: state_min.v
+  - kind: paper
+    quote: "Figure-3.3 show the response when both the position and speed are constrained not go below X=0 and X'=-0.2."
+    metric: state_min.v
     op: ge
     value: -0.2
     claim: "Fig 3.3: x' >= vc = -0.2 at all times"
     figure: fig3_3
-  - metric: final_goal_error
+  - kind: paper
+    quote: "to a final point X(inf)=0 without crossing the X=0 axis"
+    metric: final_goal_error
     op: le
     value: 0.01
     claim: "Fig 3.3: x -> 0"

@@ -19,12 +19,16 @@ figures:
     labels: {x: "x", v: "x'"}
     guides: {v: -0.2}
 expect:
-  - metric: state_min.v
+  - kind: paper
+    quote: "In Figure-3.2 the response is shown when the speed alone is constrained not to go below v_c=-0.2 at all times."
+    metric: state_min.v
     op: ge
     value: -0.2
     claim: "Fig 3.2: x' >= vc = -0.2 at all times"
     figure: fig3_2
-  - metric: final_goal_error
+  - kind: paper
+    quote: "The navigation control is required to drive a mass (m) along the X-axis from an initial point X(0)=1 to a final point X(inf)=0"
+    metric: final_goal_error
     op: le
     value: 0.01
     claim: "Fig 3.2: the constrained system still reaches X = 0"

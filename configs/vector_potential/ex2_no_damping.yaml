@@ -1,5 +1,5 @@
 # Fig 9: PPC + LAC + clamp, without the damping along the normal: "This results in a shaky path."
-# Band and gains as in ex2_full.yaml (reasons there).
+# Reading and gains as in ex2_full.yaml (reasons there).
 extends: _ex2_base.yaml
 description: PPC + LAC + clamp without normal damping; a shakier path.
 controller:
@@ -7,11 +7,10 @@ controller:
     - {type: pd_goal, name: goal, kp: 0.5, kd: 3.0, space: joint}
     - type: harmonic_ppc
       name: ppc
-      band: &band {width: 0.3, spacing: 0.02, C: 1.0, xi_r: [1.5, 0.8], xi_n: [3.0, 1.2],
-                   clamp_ends: [[0.6, 0.8], [6.0, 0.8]]}
+      band: &band {width: 0.3, spacing: 0.02, C: 1.0, u_g: {kp: 0.5, space: joint}}
       a0: 1.0
       a1: 2.5
-    - {type: harmonic_lac, name: lac, band: *band, gain: 1.5, profile: inner}
+    - {type: harmonic_lac, name: lac, band: *band, gain: 1.5, dominate: 1.0, profile: plateau}
     - {type: harmonic_clamp, name: clamp, band: *band, a0: 1.0}
 figures:
   - type: workspace_path
@@ -19,16 +18,38 @@ figures:
     caption: "Figure-9 PPC+LAC+Clamp Controls"
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:
-  - metric: collided
+  - kind: paper
+    metric: collided
     op: eq
     value: false
     claim: "Fig 9: no penetration without the damping either"
+    quote: "It smoothly deflects the motion away from the obstacles in a manner that prevents collision"
     figure: fig9
-  # path_jitter: RMS of the path's normal acceleration (pfnav/analysis/metrics.py). "Visibly shakier" is
-  # stated as at least 25 % more than Fig 8's, read from ex2_full's results (run it first; `pfnav check`
-  # runs the configs in name order, ex2_full before ex2_no_damping).
-  - metric: path_jitter
+  - kind: paper
+    metric: final_goal_error
+    op: le
+    value: 0.01
+    claim: "Fig 9: still reaches the target (the damping is removed, not the LAC or the clamp)"
+    quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
+    figure: fig9
+  # heading_variation: total turning of the path [rad] (pfnav/analysis/metrics.py); reads ex2_full's
+  # results from the same output root (`pfnav check` re-checks cross-run claims after all runs).
+  - kind: paper
+    metric: heading_variation
     op: gt
-    value_from: {run: vector_potential/ex2_full, factor: 1.25}
-    claim: "Fig 9: without the normal damping the path is shakier than Fig 8's"
+    value_from: {run: vector_potential/ex2_full, factor: 1.0}
+    claim: "Fig 9: without the normal damping the path turns more than Fig 8's (shakier)"
+    quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
+    figure: fig9
+  - kind: finding
+    metric: heading_variation
+    op: lt
+    value_from: {run: vector_potential/ex2_full, factor: 2.0}
+    claim: "Fig 9: 'visibly shakier' read as >= 2x Fig 8's heading variation is NOT reached"
+    quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
+    note: "Measured at the shipped target: heading variation 13.3 rad vs Fig 8's 7.8 rad (1.7x; path
+      jitter 0.131 vs 0.081, 1.6x); at (2.5, -0.3) 2.4x, at (4, -0.3) 1.3x. Without the damping the clamp's
+      pull into the band is undamped and the landing bounces more (9 vs 7 sign changes of the normal
+      velocity), but the clamp + LAC keep the path close to Fig 8's. This claim pins '< 2x' so a change
+      that reaches 2x shows up."
     figure: fig9

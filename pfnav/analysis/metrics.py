@@ -45,6 +45,37 @@ def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
     return _finite_or_none(np.sqrt(np.mean(np.sum(normal**2, axis=1))))
 
 
+def heading_variation(t: np.ndarray, path: np.ndarray, min_speed: float = 1e-3) -> float | None:
+    """Total turning [rad] of a planar path ``(T, 2)``: the sum of |change of the velocity's heading| between
+    consecutive samples where the speed is above ``min_speed`` (so a path at rest adds nothing). Every
+    wiggle adds twice its angle; a straight path gives 0. None unless the path is planar with >= 3 samples."""
+    if len(t) < 3 or path.shape[1] != 2:
+        return None
+    velocity = np.gradient(path, t, axis=0)
+    moving = np.linalg.norm(velocity, axis=1) > min_speed
+    heading = np.arctan2(velocity[:, 1], velocity[:, 0])
+    turn = np.abs(np.angle(np.exp(1j * np.diff(heading))))
+    return float(np.sum(turn[moving[1:] & moving[:-1]]))
+
+
+def sign_changes(t: np.ndarray, values: np.ndarray, deadband: float) -> int:
+    """How often the rate of ``values`` changes sign, rates within +-``deadband`` not counting as a sign."""
+    rate = np.gradient(values, t)
+    signs = np.sign(rate[np.abs(rate) > deadband])
+    return int(np.sum(signs[1:] != signs[:-1]))
+
+
+def active_time(t: np.ndarray, control: np.ndarray) -> float:
+    """Seconds during which a control ``(T, m)`` is non-zero (sample intervals that start non-zero)."""
+    if len(t) < 2:
+        return 0.0
+    active = np.any(control != 0.0, axis=1)
+    return float(np.sum(np.diff(t)[active[:-1]]))
+
+
+BOUNCE_DEADBAND = 1e-3  # m/s: obstacle_bounces ignores distance rates below this (settling, noise)
+
+
 def point_metrics(result: Result, b: int) -> dict:
     """The metrics of batch row ``b``."""
     rows = result.rows(b)
@@ -74,6 +105,7 @@ def point_metrics(result: Result, b: int) -> dict:
         "max_constraint_violation": max(0.0, -min_margin) if min_margin is not None else 0.0,
         "path_length": _finite_or_none(np.sum(np.linalg.norm(np.diff(task, axis=0), axis=1))),
         "path_jitter": path_jitter(t, task),
+        "heading_variation": heading_variation(t, task),
         "peak_control": _finite_or_none(np.max(np.linalg.norm(control, axis=1))),
         "term_peak_control": {
             n: _finite_or_none(np.max(np.linalg.norm(u[rows, b], axis=1))) for n, u in result.term_controls.items()
@@ -84,6 +116,10 @@ def point_metrics(result: Result, b: int) -> dict:
         "final_state": {n: _finite_or_none(v) for n, v in zip(names, values[-1], strict=True)},
         "constraint_min_margin": {n: float(np.min(m[rows, b])) for n, m in result.constraint_margins.items()},
         "obstacle_min_distance": {n: float(np.min(d[rows, b])) for n, d in result.obstacle_distances.items()},
+        "obstacle_bounces": {
+            n: sign_changes(t, d[rows, b], BOUNCE_DEADBAND) for n, d in result.obstacle_distances.items()
+        },
+        "term_active_time": {n: active_time(t, u[rows, b]) for n, u in result.term_controls.items()},
     }
 
 

@@ -23,11 +23,14 @@ from pfnav.registry import register
 
 
 class PPCSpec(BaseModel):
-    """Penetration-prevention control of a bound: band width and gain."""
+    """Penetration-prevention control of a bound: band width, gain and (position PPC) the band profile."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
     width: PositiveFloat
     gain: NonNegativeFloat = 1.0
+    # position PPC only: "vn" = eq 18 as intended, (gain/width)|q'| V_n; "flat" = the alternative reading
+    # alpha_1 = (gain/width)|q'| alone (no V_n factor), constant across the band
+    profile: Literal["vn", "flat"] = "vn"
 
 
 class BoundSpec(ConstraintSpec):
@@ -107,6 +110,8 @@ class BoundPPC(Term):
         margin = c.margin(state)
         in_band = (margin >= 0.0) & (margin <= self.width)
         shape = np.where(in_band, 1.0 - margin / self.width, 0.0)
+        if not c.velocity and c.spec.ppc.profile == "flat":
+            shape = np.where(in_band, 1.0, 0.0)
         if c.velocity:
             magnitude = self.gain * shape
         else:

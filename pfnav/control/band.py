@@ -6,19 +6,38 @@ All four terms (``harmonic_ppc``, ``harmonic_lac``, ``harmonic_clamp``, ``normal
 space (Cartesian for the polar arm) and are mapped to generalized forces with ``plant.to_generalized``
 (J^T f). They carry the same ``band`` block, so in a config one YAML anchor gives all of them one key of
 the field cache: a run (or a sweep worker) solves the fields once.
+
+Only eq 6 (V1n, hence Q_n and V2n = V1n / C) is solved on the grid; it does not depend on the target. What
+depends on the target (Gamma_T / Gamma_o, xi_r, xi_n: the LAC's direction and the clamp's extent) is given
+per sweep point as arrays over the boundary's arc coordinate (:mod:`pfnav.fields.boundary`), derived from
+the target and the band's model of u_g (:mod:`pfnav.control.partition`) unless ``xi_r``, ``xi_n`` and
+``clamp_ends`` are given. So one sweep batch holds many targets with one field solve.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, PositiveFloat, model_validator
 
 from pfnav.control.base import TermSpec
+from pfnav.control.partition import Partition, goal_static_force, partition, path_clear
+from pfnav.fields.boundary import BoundaryLoop, boundary_loop
 from pfnav.fields.flowlines import BandFields, _bbox_of, cached_band_fields
 
 Point = tuple[float, float]
+
+
+class GoalModelSpec(BaseModel):
+    """The steering terms' model of u_g (eq 3: "u_1 is dependent on u_g"): the goal PD's stiffness and
+    space. Give the goal term's kp and space (tests/papers check that they agree)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    kp: PositiveFloat
+    space: Literal["task", "joint"] = "task"
 
 
 class BandSpec(BaseModel):
@@ -29,9 +48,11 @@ class BandSpec(BaseModel):
     width: PositiveFloat  # delta: Gamma_delta = {sdf = width}
     spacing: PositiveFloat = 0.02  # grid step h of the finite-difference solves
     C: PositiveFloat = 1.0  # V1n = C on Gamma (eq 6), V1t = C on rho_r (eq 8)
-    xi_r: Point | None = None  # a point of Gamma_T (eq 8's rho_r starts here)
-    xi_n: Point | None = None  # a point of Gamma_o (rho_n; also the clamp's reference point)
-    clamp_ends: tuple[Point, Point] | None = None  # the two ends of Gamma_o on Gamma (clamp of eq 7)
+    xi_r: Point | None = None  # a point of Gamma_T (eq 8's rho_r starts here); None: derived from u_g
+    xi_n: Point | None = None  # a point of Gamma_o (rho_n; also the clamp's reference point); None: derived
+    clamp_ends: tuple[Point, Point] | None = None  # the two ends of Gamma_o on Gamma (clamp of eq 7); None: derived
+    u_g: GoalModelSpec | None = None  # the model of u_g the derivation (and the LAC's dominance) uses
+    ramp: PositiveFloat = 0.05  # derived clamp: ramp of its weight at the ends of Gamma_o [m of arc]
     obstacle: str | None = None  # the obstacle's name; None: the world must hold exactly one obstacle
 
     @model_validator(mode="after")
@@ -47,10 +68,38 @@ class BandSpec(BaseModel):
 
 @dataclass
 class BandContext:
-    """One obstacle's solved fields and the plant, evaluated for a batch of states."""
+    """One obstacle's solved fields, its boundary loop and per-point partition, and the plant, evaluated for
+    a batch of states."""
 
     fields: BandFields
     plant: object
+    shape: object = None
+    loop: BoundaryLoop | None = None
+    parts: Partition | None = None
+    goal: np.ndarray | None = None
+    u_g: GoalModelSpec | None = None
+
+    def sample(self, position: np.ndarray) -> np.ndarray:
+        """Each row's nearest boundary sample ``(B,)``."""
+        return self.loop.index(self.shape, position)
+
+    def tangent(self, position: np.ndarray, qn: np.ndarray) -> np.ndarray:
+        """The LAC's unit vector: Q_n turned by +90 deg (counter-clockwise) or -90 deg per the partition."""
+        sign = self.parts.direction[np.arange(len(position)), self.sample(position)]
+        return sign[:, None] * np.stack([-qn[:, 1], qn[:, 0]], axis=1)
+
+    def clamp_weight(self, position: np.ndarray) -> np.ndarray:
+        return self.parts.clamp[np.arange(len(position)), self.sample(position)]
+
+    def goal_force(self, state: np.ndarray) -> np.ndarray:
+        """u_g's stiffness force in the task space, -kp (x - x_d) or J^-T (-kp (q - q_d)), ``(B, d)``."""
+        plant, kp = self.plant, self.u_g.kp
+        if self.u_g.space == "task":
+            return -kp * (plant.task_position(state) - self.goal)
+        m = plant.n_controls
+        error = state[:, :m] - plant.configuration_from_task(self.goal)
+        jacobian_t = np.swapaxes(plant.jacobian(state), 1, 2)
+        return np.linalg.solve(jacobian_t, -kp * error[..., None])[..., 0]
 
     def kinematics(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.plant.task_position(state), self.plant.task_velocity(state)
@@ -79,23 +128,54 @@ def band_context(band: BandSpec, world, needs: str = "") -> BandContext:
     obstacle = obstacles[0]
     if getattr(obstacle.motion, "type", "static") != "static":
         raise ValueError("harmonic band fields are solved once for a static obstacle; this one moves")
-    if needs == "tangent" and band.xi_r is None:
-        raise ValueError("the LAC needs band.xi_r and band.xi_n (eq 8)")
-    if needs == "strength" and band.clamp_ends is None:
-        raise ValueError("the clamp needs band.clamp_ends and band.xi_n (eq 7 with V2n = -1 on Gamma'_o)")
+    if needs == "dominance" and band.u_g is None:
+        raise ValueError("the LAC's `dominate` needs band.u_g ({kp, space}), the goal control it works against")
+    if needs == "tangent" and band.xi_r is None and band.u_g is None:
+        raise ValueError("the LAC needs band.xi_r and band.xi_n (eq 8), or band.u_g ({kp, space}) to derive them")
+    if needs == "strength" and band.clamp_ends is None and band.u_g is None:
+        raise ValueError("the clamp needs band.clamp_ends and band.xi_n, or band.u_g ({kp, space}) to derive "
+                         "Gamma_o from")
     shape = obstacle.shape
-    fields = cached_band_fields(
-        (shape.type, shape.model_dump_json()),  # hashable key that identifies the geometry
-        band.width,
-        band.spacing,
-        band.C,
-        band.xi_r,
-        band.xi_n,
-        band.clamp_ends,
-        sdf=shape.signed_distance,
-        obstacle_bbox=_bbox_of(shape),
-    )
-    return BandContext(fields, world.plant)
+    key = (shape.type, shape.model_dump_json())  # hashable key that identifies the geometry
+    fields = cached_band_fields(key, band.width, band.spacing, band.C, sdf=shape.signed_distance,
+                                obstacle_bbox=_bbox_of(shape))
+    loop = cached_loop(key, shape, 0.5 * band.width, band.spacing / 2)
+    goal = np.asarray(world.goal, dtype=float)
+    parts = None if band.xi_r is None and band.u_g is None else band_partition(band, loop, world.plant, shape, goal)
+    return BandContext(fields, world.plant, shape, loop, parts, goal, band.u_g)
+
+
+_LOOPS: dict = {}
+
+
+def cached_loop(key, shape, level: float, spacing: float) -> BoundaryLoop:
+    """:func:`boundary_loop`, once per process per geometry."""
+    full = (key, float(level), float(spacing))
+    if full not in _LOOPS:
+        _LOOPS[full] = boundary_loop(shape, level, spacing)
+    return _LOOPS[full]
+
+
+def band_partition(band: BandSpec, loop: BoundaryLoop, plant, shape, goal: np.ndarray) -> Partition:
+    """The partition of every row: given (xi_r, xi_n, clamp_ends) or derived from u_g and the row's goal."""
+    B, K = len(goal), loop.size
+    if band.xi_r is None:
+        points = np.broadcast_to(loop.points, (B, K, 2))
+        force, potential = goal_static_force(plant, points, goal, band.u_g.space)
+        clear = path_clear(plant, shape, points, goal, band.u_g.space)
+        return partition(loop, force, potential, goal, clear, band.ramp)
+    k = np.arange(K)
+    r, n = loop.nearest(band.xi_r), loop.nearest(band.xi_n)
+    direction = np.where((k - n) % K < (r - n) % K, 1, -1)
+    direction[n] = 1
+    trapping = np.zeros(K, dtype=bool)
+    if band.clamp_ends is not None:
+        a, b = sorted(loop.nearest(e) for e in band.clamp_ends)
+        inner = (k >= a) & (k <= b)
+        trapping = inner if inner[n] else ~inner | (k == a) | (k == b)
+    rows = np.zeros(B, dtype=int)
+    return Partition(np.broadcast_to(~trapping, (B, K)), np.broadcast_to(direction, (B, K)),
+                     np.broadcast_to(trapping.astype(float), (B, K)), rows + r, rows + n, rows + n)
 
 
 def alpha_1(a0: np.ndarray, a1: np.ndarray, normal_speed: np.ndarray) -> np.ndarray:

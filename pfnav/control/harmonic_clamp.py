@@ -1,9 +1,15 @@
 """The clamp of vector_potential eq 7, as its own term: what the extra Dirichlet value V2n = -1 on the
 trapping part of Gamma' (= {V1n = C/2}) adds to the PPC.
 
-With the clamp, the PPC magnitude is alpha_1 V2n_c, V2n_c the harmonic function equal to 1 on Gamma, 0 on
-Gamma_delta and -1 on Gamma'_o (``pfnav.fields.flowlines.strength_field``). This term is the difference
-a0 (V2n_c - V2n) Q_n, V2n = V1n / C, a0 = alpha_1'' the PPC's static gain, so ``harmonic_ppc`` +
+With the clamp, the PPC magnitude is alpha_1 V2n_c, V2n_c harmonic, 1 on Gamma, 0 on Gamma_delta and -1 on
+Gamma'_o. Over a trapping part that runs the whole way round, V2n_c is a function of V1n alone, and a
+harmonic function of V1n is affine in it: with v = V1n / C, V2n_c = 4 v - 3 between Gamma and Gamma'
+(v >= 1/2) and -2 v beyond (exact). Here that profile is applied over Gamma_o through the band's clamp
+weight w (1 on Gamma_o, 0 on Gamma_T, ramped over a few cm of arc at the ends; given by ``clamp_ends`` or
+derived from u_g per sweep point, :mod:`pfnav.control.partition`) instead of a harmonic solve per target
+(``pfnav.fields.flowlines.strength_field`` solves it for given ends; the two agree away from the ends).
+This term is the difference a0 w (V2n_c - V2n) Q_n, V2n = V1n / C, a0 = alpha_1'' the PPC's static gain,
+so ``harmonic_ppc`` +
 ``harmonic_clamp`` = (a0 V2n_c + a1 |q'_n| V2n) Q_n and a config switches the clamp off by dropping one term.
 The clamp value is applied to the static part of alpha_1 only: multiplying the speed part a1 |q'_n| by
 V2n_c < 0 would make the clamp pull an approaching robot harder INTO the obstacle the faster it comes
@@ -39,6 +45,12 @@ class HarmonicClampSpec(BandTermSpec):
         return HarmonicClamp(self.label, context, self.stacked(batch, "a0"))
 
 
+def clamped_strength(v2n: np.ndarray) -> np.ndarray:
+    """V2n_c for a clamp all the way round: 1 on Gamma, -1 on Gamma' (v = 1/2), 0 on Gamma_delta, affine in
+    v = V1n / C on each side of Gamma' (so harmonic)."""
+    return np.where(v2n >= 0.5, 4.0 * v2n - 3.0, -2.0 * v2n)
+
+
 class HarmonicClamp(Term):
     def __init__(self, name, context, a0):
         self.name, self.context, self.a0 = name, context, a0
@@ -46,7 +58,6 @@ class HarmonicClamp(Term):
     def __call__(self, t, state):
         position = self.context.plant.task_position(state)
         v2n, qn, inside = self.context.normal(position)
-        v2n_clamped, _, _ = self.context.fields.strength.evaluate(position)
-        difference = np.where(inside, v2n_clamped - v2n, 0.0)
+        difference = np.where(inside, clamped_strength(v2n) - v2n, 0.0) * self.context.clamp_weight(position)
         force = (self.a0 * difference)[:, None] * qn
         return self.context.to_generalized(state, force)

@@ -48,8 +48,8 @@ def lac_region_edge(shape, band: dict) -> tuple[np.ndarray, np.ndarray, np.ndarr
     from pfnav.fields.flowlines import _bbox_of, cached_band_fields
 
     spec = BandSpec.model_validate(band)
-    fields = cached_band_fields((shape.type, shape.model_dump_json()), spec.width, spec.spacing, spec.C, spec.xi_r,
-                                spec.xi_n, spec.clamp_ends, sdf=shape.signed_distance, obstacle_bbox=_bbox_of(shape))
+    fields = cached_band_fields((shape.type, shape.model_dump_json()), spec.width, spec.spacing, spec.C,
+                                sdf=shape.signed_distance, obstacle_bbox=_bbox_of(shape))
     normal = fields.normal
     return normal.grid.x, normal.grid.y, normal.values.T, 0.5 * fields.C
 
@@ -97,6 +97,11 @@ def draw_world(ax, config: dict, extent: tuple[float, float, float, float], reso
                 labelled_edge = True
 
 
+def outside_legend(ax) -> None:
+    """The legend below the axes, off the obstacle and the path."""
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=8, frameon=False)
+
+
 @register("figure", "workspace_path")
 class WorkspacePathSpec(FigureSpec):
     """The task-space path with obstacles, band boundary, start and target; optional joint-torque panel."""
@@ -113,9 +118,9 @@ class WorkspacePathSpec(FigureSpec):
         series = ctx.timeseries()
         config = ctx.config
         if self.torques:
-            fig, (ax, ax_u) = new_figure(1, 2, figsize=(13, 4.6), gridspec_kw={"width_ratios": [1.5, 1]})
+            fig, (ax, ax_u) = new_figure(1, 2, figsize=(13, 5.4), gridspec_kw={"width_ratios": [1.5, 1]})
         else:
-            fig, ax = new_figure(figsize=(8.5, 4.2))
+            fig, ax = new_figure(figsize=(8.5, 5.0))
         draw_world(ax, config, self.extent)
         ax.plot(series[self.x], series[self.y], color="C0", lw=1.4, zorder=3, label="gripper path")
         if self.highlight_term:
@@ -127,7 +132,7 @@ class WorkspacePathSpec(FigureSpec):
         ax.set(xlim=self.extent[:2], ylim=self.extent[2:], xlabel=f"{self.x} [m]", ylabel=f"{self.y} [m]")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
+        outside_legend(ax)
         if self.torques:
             for name in _plant(config).control_names:
                 ax_u.plot(series["t"], series[f"u_{name}"], label=f"{name} (total)")
@@ -160,7 +165,7 @@ class WorkspaceTargetsSpec(FigureSpec):
     extent: tuple[float, float, float, float] = (-0.5, 6.8, -0.6, 2.6)
 
     def draw(self, ctx: FigureContext):
-        fig, ax = new_figure(figsize=(8.5, 4.2))
+        fig, ax = new_figure(figsize=(8.5, 5.0))
         draw_world(ax, ctx.config, self.extent)
         groups: dict[str, list[tuple[float, float]]] = {k: [] for k in OUTCOME_COLOURS}
         for row, _ in ctx.sweep_points():
@@ -183,5 +188,5 @@ class WorkspaceTargetsSpec(FigureSpec):
         ax.set(xlim=self.extent[:2], ylim=self.extent[2:], xlabel="x [m]", ylabel="y [m]")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
+        outside_legend(ax)
         return fig
