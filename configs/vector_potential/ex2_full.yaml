@@ -16,8 +16,11 @@
 # LAC (eqs 5, 8, 9): Q_t = Q_n turned by 90 deg toward xi_r (eq 8's field, see pfnav/fields/boundary.py),
 #   magnitude alpha_2(q) V2t, alpha_2 = gain + dominate * (u_g's pull back along the face): eq 5's
 #   alpha_2(q) is a function of q and eq 11 sizes a PPC gain from the opposing dynamics in the same way.
-#   gain 1.5 N on top of the cancelled pull; `inner` profile: "an LAC is added between Gamma and Gamma' with
-#   a strength that is set to zero at Gamma'" (V2t = clip(2 V1n / C - 1, 0, 1)).
+#   gain 1.5 N on top of the cancelled pull; `plateau` profile: V2t = 1 between Gamma and Gamma' (eq 9's
+#   data) with a ramp to zero AT Gamma' over the outer 20 % of [C/2, C] ("an LAC is added between Gamma and
+#   Gamma' with a strength that is set to zero at Gamma'"). The linear `inner` profile (1 on Gamma, 0 on
+#   Gamma') stalled at targets x ~ 2.9-3.5: the clamp holds a gripper that u_g pulls outward at V1n ~ 0.65,
+#   where `inner` gives 30 % strength, exactly what cancels u_g's pull (13 of 60 sweep targets not reached).
 # PPC (eqs 4, 6, 7): alpha_1 = a0 + a1 |q'_n|, a0 = 1 N (the PD's push into the top face is 0.1-0.5 N for
 #   targets behind the rectangle), a1 = 2.5 N s/m (Example 1's speed term (k/dx)|x'|, brakes the landing).
 # clamp (eq 7, V2n = -1 on Gamma'_o): the exact profile for a clamp all round (affine in V1n on each side

@@ -1,6 +1,6 @@
 # Fig 10: PPC + LAC only (no clamp, no damping): "the field from u_g pushed the arm outside the region of
 # efficacy of the LAC therefore trapping the robot in a local minima." Reading and gains as in
-# ex2_full.yaml. The LAC (`inner` profile) acts between Gamma and Gamma' = {V1n = C/2} only (the figure
+# ex2_full.yaml. The LAC (`plateau` profile) acts between Gamma and Gamma' = {V1n = C/2} only (the figure
 # draws Gamma' dotted and the samples where the LAC acts in orange).
 # What happens (shipped target): the gripper lands on the top face near x = 1.95; the landing carries it
 # inside Gamma' (closest approach 0.135 m from the face, Gamma' at 0.150 m) and the LAC acts for ~0.6 s,
