@@ -28,6 +28,7 @@ from pydantic import NonNegativeFloat
 
 from pfnav.control.band import BandTermSpec, band_context
 from pfnav.control.base import Term, World
+from pfnav.control.harmonic_ppc import static_gain
 from pfnav.registry import register
 
 
@@ -37,12 +38,13 @@ class HarmonicClampSpec(BandTermSpec):
 
     type: Literal["harmonic_clamp"] = "harmonic_clamp"
     a0: NonNegativeFloat = 1.0  # the PPC's alpha_1'' (use the same value)
+    dominate: NonNegativeFloat = 0.0  # as the PPC's: alpha_1'' = a0 + dominate |Q_n . f_g|
 
-    batch_fields = ("a0",)
+    batch_fields = ("a0", "dominate")
 
     def build(self, batch=None, world: World | None = None) -> HarmonicClamp:
         context = band_context(self.band, world, needs="strength")
-        return HarmonicClamp(self.label, context, self.stacked(batch, "a0"))
+        return HarmonicClamp(self.label, context, self.stacked(batch, "a0"), self.stacked(batch, "dominate"))
 
 
 def clamped_strength(v2n: np.ndarray) -> np.ndarray:
@@ -52,12 +54,12 @@ def clamped_strength(v2n: np.ndarray) -> np.ndarray:
 
 
 class HarmonicClamp(Term):
-    def __init__(self, name, context, a0):
-        self.name, self.context, self.a0 = name, context, a0
+    def __init__(self, name, context, a0, dominate):
+        self.name, self.context, self.a0, self.dominate = name, context, a0, dominate
 
     def __call__(self, t, state):
         position = self.context.plant.task_position(state)
         v2n, qn, inside = self.context.normal(position)
         difference = np.where(inside, clamped_strength(v2n) - v2n, 0.0) * self.context.clamp_weight(position)
-        force = (self.a0 * difference)[:, None] * qn
+        force = (static_gain(self.context, self.a0, self.dominate, state, qn) * difference)[:, None] * qn
         return self.context.to_generalized(state, force)

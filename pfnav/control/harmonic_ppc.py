@@ -3,7 +3,12 @@
 u_1n = M_n Q_n with Q_n the unit normal field of eq 6 (V1n harmonic in the band A_delta, C on Gamma,
 0 on Gamma_delta; here oriented OUT of the obstacle, -grad V1n/|grad V1n|) and the magnitude of eq 7,
 M_n = alpha_1(q, q') V2n(q), where V2n (1 on Gamma, 0 on Gamma_delta) is V1n / C. alpha_1 is eq 4's
-alpha_1'' + alpha_1'(q'_n) = a0 + a1 |q'_n| (see :func:`pfnav.control.band.alpha_1`), q'_n = Q_n^T q'.
+alpha_1'' + alpha_1'(q'_n) = a0 + dominate |Q_n^T f_g(q)| + a1 |q'_n| (see :func:`pfnav.control.band.alpha_1`),
+q'_n = Q_n^T q', f_g u_g's stiffness force (the band's ``u_g`` model): the static part is sized from the
+normal component of the dynamics it must hold, as eq 11 sizes the velocity PPC's alpha_2 from
+|e_n^T f| ("u_1 is dependent on u_g", eq 3). With ``dominate = 1`` the rest point of PPC + u_g on a face
+where u_g pushes with p lies at V2n = p / (a0 + p) < 1 (no static penetration whatever the target), inside
+Gamma' where p > a0.
 Zero outside the band. The clamp (the extra Dirichlet value V2n = -1 on Gamma'_o) is the separate term
 ``harmonic_clamp``.
 """
@@ -27,21 +32,31 @@ class HarmonicPPCSpec(BandTermSpec):
     type: Literal["harmonic_ppc"] = "harmonic_ppc"
     a0: NonNegativeFloat = 1.0  # alpha_1'': static strength at Gamma [N]
     a1: NonNegativeFloat = 0.0  # alpha_1' = a1 |q'_n| [N s/m]
+    dominate: NonNegativeFloat = 0.0  # times |Q_n . f_g| added to alpha_1'' (needs band.u_g)
 
-    batch_fields = ("a0", "a1")
+    batch_fields = ("a0", "a1", "dominate")
 
     def build(self, batch=None, world: World | None = None) -> HarmonicPPC:
-        return HarmonicPPC(self.label, band_context(self.band, world), self.stacked(batch, "a0"),
-                           self.stacked(batch, "a1"))
+        context = band_context(self.band, world, needs="dominance" if self.dominate > 0 else "")
+        return HarmonicPPC(self.label, context, self.stacked(batch, "a0"), self.stacked(batch, "a1"),
+                           self.stacked(batch, "dominate"))
+
+
+def static_gain(context, a0, dominate, state, qn) -> np.ndarray:
+    """alpha_1'' = a0 + dominate |Q_n . f_g| (the PPC's and the clamp's static gain)."""
+    if not np.any(dominate > 0):
+        return a0
+    return a0 + dominate * np.abs(np.sum(qn * context.goal_force(state), axis=1))
 
 
 class HarmonicPPC(Term):
-    def __init__(self, name, context, a0, a1):
-        self.name, self.context, self.a0, self.a1 = name, context, a0, a1
+    def __init__(self, name, context, a0, a1, dominate):
+        self.name, self.context, self.a0, self.a1, self.dominate = name, context, a0, a1, dominate
 
     def __call__(self, t, state):
         position, velocity = self.context.kinematics(state)
         v2n, qn, _ = self.context.normal(position)
         normal_speed = np.sum(velocity * qn, axis=1)
-        force = (alpha_1(self.a0, self.a1, normal_speed) * v2n)[:, None] * qn
+        a0 = static_gain(self.context, self.a0, self.dominate, state, qn)
+        force = (alpha_1(a0, self.a1, normal_speed) * v2n)[:, None] * qn
         return self.context.to_generalized(state, force)
