@@ -66,7 +66,10 @@ expect:
     note: "Measured: the LAC acts for 0.6 s, during the landing only (peak |u_lac| 0.23). At rest u_g's push
       into the top face (0.34 N) is below a0 / 2 = 0.5 N, so the PPC holds the gripper beyond Gamma'; only the
       landing's momentum takes it inside. A PPC weak enough to let it rest inside Gamma' (a0 < 0.68) let
-      targets of the sweep through the rectangle (a0 = 0.6: 39 of 200 in the earlier sweep)."
+      targets of the sweep through the rectangle (a0 = 0.6: 39 of 200 in the earlier sweep). Making the
+      static gain u_g-dependent instead (alpha_1'' = 0.2 + |Q_n . f_g|, a1 = 5; harmonic_ppc `dominate`) lets
+      it rest inside Gamma' here: the LAC then acts 27 s and the arm is trapped at (1.16, 1.39), 0.31 m from
+      Fig 7's end, but Fig 8 goes through the rectangle at (4.5, -0.3) and stalls at (3, 0): rejected."
     figure: fig10
   - kind: finding
     metric: final_state.x

@@ -32,13 +32,14 @@ expect:
     claim: "Fig 9: still reaches the target (the damping is removed, not the LAC or the clamp)"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
     figure: fig9
-  # heading_variation: total turning of the path [rad] (pfnav/analysis/metrics.py); reads ex2_full's
-  # results from the same output root (`pfnav check` re-checks cross-run claims after all runs).
+  # path_jitter: RMS of the path's normal acceleration; heading_variation: total turning of the path [rad]
+  # (pfnav/analysis/metrics.py). Both read ex2_full's results from the same output root (`pfnav check`
+  # re-checks cross-run claims after all runs). "Shaky" relative to Fig 8, "visibly": >= 25 % more jitter.
   - kind: paper
-    metric: heading_variation
+    metric: path_jitter
     op: gt
-    value_from: {run: vector_potential/ex2_full, factor: 1.0}
-    claim: "Fig 9: without the normal damping the path turns more than Fig 8's (shakier)"
+    value_from: {run: vector_potential/ex2_full, factor: 1.25}
+    claim: "Fig 9: without the normal damping the path is visibly shakier than Fig 8's (jitter > 1.25x)"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
     figure: fig9
   - kind: finding
@@ -47,9 +48,9 @@ expect:
     value_from: {run: vector_potential/ex2_full, factor: 2.0}
     claim: "Fig 9: 'visibly shakier' read as >= 2x Fig 8's heading variation is NOT reached"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
-    note: "Measured at the shipped target: heading variation 13.3 rad vs Fig 8's 7.8 rad (1.7x; path
-      jitter 0.131 vs 0.081, 1.6x); at (2.5, -0.3) 2.4x, at (4, -0.3) 1.3x. Without the damping the clamp's
-      pull into the band is undamped and the landing bounces more (9 vs 7 sign changes of the normal
-      velocity), but the clamp + LAC keep the path close to Fig 8's. This claim pins '< 2x' so a change
-      that reaches 2x shows up."
+    note: "Measured at the shipped target: heading variation 12.9 rad vs Fig 8's 12.2 rad (1.05x), path
+      jitter 0.159 vs 0.112 (1.42x), clearance 1.7 cm vs 4.4 cm. Without the damping the landing bounces
+      higher into the band (visible in the figure), but the clamp + LAC, which cancel u_g's pull along the
+      face, make Fig 8's own path turn about as much. This claim pins '< 2x' so a change that reaches 2x
+      shows up."
     figure: fig9

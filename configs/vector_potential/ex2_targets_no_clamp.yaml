@@ -12,6 +12,9 @@ sweep:
       controller.goal[1]: {low: -0.6, high: 0.45}
   save_timeseries: false
 sim:
+  # dt 0.04 (the single runs use 0.02): checked on the Fig 8 sweep, the same reached / collided verdict at
+  # all 60 targets, clearances within 7.6 mm (2 cm clearance: 34/60 at 0.04, 33/60 at 0.02); 2.5x faster.
+  dt: 0.04
   record_dt: 0.1
   batch_size: 30
 figures:
@@ -36,4 +39,30 @@ expect:
     min_rate: 0.9
     claim: "(sweep) without the clamp the arm is trapped short of the target for >= 90 % of the targets"
     quote: "therefore trapping the robot in a local minima"
+    figure: ex2_targets_no_clamp
+  - kind: paper
+    metric: final_clearance
+    op: ge
+    value: 0.15
+    over: rate
+    min_rate: 0.9
+    claim: "(sweep) without the clamp the arm ends outside the LAC's region (beyond Gamma') for >= 90 %"
+    quote: "As a result the field from u_g pushed the arm outside the region of efficacy of the LAC"
+    figure: ex2_targets_no_clamp
+  # "Trapped somewhere else than Fig 7" needs each target's Fig 7 end point; a sweep's rate is over one
+  # config's points, so it is not measured here (the shipped target's comparison is in ex2_no_clamp).
+  - kind: finding
+    metric: term_active_time.lac
+    op: ge
+    value: 1.0
+    over: rate
+    max_rate: 0.1
+    claim: "(sweep) the LAC acts for a second or more before the arm is pushed out at only a few targets"
+    quote: "As a result the field from u_g pushed the arm outside the region of efficacy of the LAC"
+    note: "Measured (seed 3): 1 of 60 targets (LAC 33 s); at the other 59 it acts 0-0.6 s, during the
+      landing only: u_g's push into the top face at the rest point (0.03-0.5 N) is below a0 / 2, so the
+      PPC holds the arm beyond Gamma' and only the landing's momentum takes it inside. With the static PPC
+      gain made u_g-dependent (alpha_1'' = 0.2 + |Q_n . f_g|, a1 = 5) Fig 10 at the shipped target is
+      trapped 0.31 m from Fig 7's end after 27 s of LAC action, but then Fig 8 goes through the
+      rectangle at (4.5, -0.3) and stalls at (3, 0): rejected."
     figure: ex2_targets_no_clamp

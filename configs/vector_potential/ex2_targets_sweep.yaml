@@ -14,7 +14,10 @@ sweep:
       controller.goal[1]: {low: -0.6, high: 0.45}
   save_timeseries: false
 sim:
-  record_dt: 0.1       # metrics only (no time series saved); 0.1 s resolves the clearance well enough
+  # dt 0.04 (the single runs use 0.02): checked on the Fig 8 sweep, the same reached / collided verdict at
+  # all 60 targets, clearances within 7.6 mm (2 cm clearance: 34/60 at 0.04, 33/60 at 0.02); 2.5x faster.
+  dt: 0.04
+  record_dt: 0.1       # metrics only (no time series saved)
   batch_size: 30       # two batches: one per worker on 2 cores
 figures:
   - type: workspace_targets
@@ -38,4 +41,30 @@ expect:
     min_rate: 0.9
     claim: "(sweep) Fig 8's controller reaches the target from >= 90 % of the targets behind the rectangle"
     quote: "the LAC yanked the arm from the local equilibrium zone and drove it around the obstacle so that u_g was able to sweep it to the target"
+    figure: ex2_targets
+  - kind: finding
+    metric: min_clearance
+    op: ge
+    value: 0.02
+    over: rate
+    min_rate: 0.4
+    max_rate: 0.7
+    claim: "(sweep) Fig 8's >= 2 cm clearance (shipped target: 4.4 cm) holds for only part of the targets"
+    quote: "the LAC yanked the arm from the local equilibrium zone and drove it around the obstacle"
+    note: "Measured (seed 3): 33/60 targets keep >= 2 cm, the smallest clearance is 3.0 mm (none touches).
+      The landing's bounce into the band and the clamp's pull at the corners bring the gripper to within
+      0.3-2 cm of the face for targets far from the shipped one; the PPC, clamp and damping gains are the
+      shipped ones, not retuned per target."
+    figure: ex2_targets
+  - kind: finding
+    metric: final_goal_error
+    op: le
+    value: 0.03
+    over: rate
+    min_rate: 1.0
+    claim: "(sweep) the targets not reached in 100 s (x > 4.5) end within 3 cm of the target"
+    quote: "so that u_g was able to sweep it to the target"
+    note: "Measured: the 3 of 60 targets not reached within 1 cm lie at x = 4.57-4.89 and end 1.1-2.5 cm
+      away at t = 100 s: the joint PD's theta motion at r ~ 5 is an oscillation of period ~40 s
+      (r^2 theta'' + 3 theta' + 0.5 theta), so the last centimetres take longer than the run."
     figure: ex2_targets

@@ -32,6 +32,6 @@ def test_partition_predicts_where_ppc_only_motion_ends():
     final = result.task_position[-1]
     reached = np.linalg.norm(final - [1.5, -0.3], axis=1) < 0.05
     predicted = parts.target_part[0, picks]
-    assert np.mean(reached == predicted) >= 0.9, list(zip(loop.points[picks].round(2), reached, predicted))
+    assert np.mean(reached == predicted) >= 0.9, list(zip(loop.points[picks].round(2), reached, predicted, strict=True))
     trapped = final[~reached]
     np.testing.assert_allclose(trapped[:, 0], loop.points[parts.rest[0], 0], atol=0.1)
