@@ -40,7 +40,7 @@ figures:
     parameter_label: "dx"
     ylabel: "control force u = u_g + u_x"
 sim:
-  t_final: 40.0        # the paper claims X(inf) = 0: 40 s puts the check 10x inside its 1 cm tolerance
+  t_final: 40.0        # the paper claims X(inf) = 0; at 40 s |x| = 0.0031, 0.0010, 6e-5, 1e-7 (dx = 0.1 .. 0.8)
 expect:
   - kind: paper
     metric: state_min.x
@@ -50,7 +50,8 @@ expect:
     claim: "Fig 4: x >= 0 for every dx shown (with k = 2, see above)"
     quote: "The navigation control is required to drive a mass (m) along the X-axis from an initial point X(0)=1 to a final point X(inf)=0 without crossing the X=0 axis."
     figure: fig4
-  # "X(inf) = 0": x(t) still decreases at 20 s (0.0087 there); at 40 s the claim holds with a margin.
+  # "X(inf) = 0": x(t) still decreases at 20 s (0.0087 there at dx = 0.1); at 40 s the largest is 0.0031,
+  # a factor 3 inside the 1 cm tolerance.
   - kind: paper
     metric: final_goal_error
     op: le

@@ -12,6 +12,8 @@ constraints:
     side: lower
     ppc: {width: 0.2, gain: 1.0}
 figures: []
+sim:
+  t_final: 10.0        # the dip happens in the first 5 s; the convergence claims live in ex1_position_dx
 expect:
   - kind: finding
     metric: state_min.x
