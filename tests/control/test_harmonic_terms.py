@@ -109,3 +109,18 @@ def test_bad_band_and_missing_fields_are_rejected():
         HarmonicLACSpec(band={"width": 0.3, "spacing": 0.05}).build(None, world(1))
     with pytest.raises(ValueError, match="clamp needs"):
         HarmonicClampSpec(band={"width": 0.3, "spacing": 0.05}).build(None, world(1))
+
+
+def test_plateau_profile_and_the_lac_dominating_u_g():
+    """`plateau`: full strength inside Gamma' but for the ramp, zero at and beyond it. With `dominate = 1` the
+    LAC's tangential force is gain + u_g's pull back along the face (u_g: a task PD toward a goal)."""
+    from pfnav.control.harmonic_lac import lac_profile
+
+    np.testing.assert_allclose(lac_profile(np.array([1.0, 0.7, 0.55, 0.5, 0.2]), 1.0, "plateau", 0.2),
+                               [1.0, 1.0, 0.5, 0.0, 0.0])
+    band = {**BAND, "u_g": {"kp": 1.0, "space": "task"}}
+    spec = HarmonicLACSpec(band=band, gain=0.5, dominate=1.0, profile="plateau")
+    w = world(1)
+    w.goal[:] = [5.0, 1.25]  # u_g pulls right along the top face, the LAC (left of xi_n) flows left
+    u = spec.build([spec], w)(0.0, states([(2.0, 1.25)], [(0.0, 0.0)]))
+    np.testing.assert_allclose(u[0], [-(0.5 + 3.0), 0.0], atol=0.05)
