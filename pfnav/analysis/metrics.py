@@ -45,6 +45,40 @@ def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
     return _finite_or_none(np.sqrt(np.mean(np.sum(normal**2, axis=1))))
 
 
+HEADING_MIN_SPEED = 1e-3  # m/s: heading_variation ignores slower motion (a path at rest has no heading)
+BOUNCE_DEADBAND = 1e-3  # m/s: obstacle_bounces ignores distance rates below this (settling, noise)
+
+
+def heading_variation(t: np.ndarray, path: np.ndarray, min_speed: float = HEADING_MIN_SPEED) -> float | None:
+    """Total turning [rad] of a planar path ``(T, 2)``: the sum of |change of heading| between consecutive
+    first-order velocities (p_i - p_{i-1}) / (t_i - t_{i-1}) that both exceed ``min_speed`` (a path at rest
+    adds nothing). Every wiggle adds twice its angle; a straight path gives 0. None unless planar, >= 3
+    samples. :class:`MetricStream` accumulates the same sum."""
+    if len(t) < 3 or path.shape[1] != 2:
+        return None
+    velocity = np.diff(path, axis=0) / np.diff(t)[:, None]
+    moving = np.linalg.norm(velocity, axis=1) > min_speed
+    heading = np.arctan2(velocity[:, 1], velocity[:, 0])
+    turn = np.abs(np.angle(np.exp(1j * np.diff(heading))))
+    return float(np.sum(turn[moving[1:] & moving[:-1]]))
+
+
+def sign_changes(t: np.ndarray, values: np.ndarray, deadband: float) -> int:
+    """How often the first-order rate of ``values`` changes sign, rates within +-``deadband`` not counting
+    as a sign (:class:`MetricStream`'s obstacle_bounces)."""
+    rate = np.diff(values) / np.diff(t)
+    signs = np.sign(rate[np.abs(rate) > deadband])
+    return int(np.sum(signs[1:] != signs[:-1]))
+
+
+def active_time(t: np.ndarray, control: np.ndarray) -> float:
+    """Seconds during which a control ``(T, m)`` is non-zero (sample intervals that start non-zero)."""
+    if len(t) < 2:
+        return 0.0
+    active = np.any(control != 0.0, axis=1)
+    return float(np.sum(np.diff(t)[active[:-1]]))
+
+
 class MetricStream:
     """Per-point metrics of a batch, accumulated sample by sample during the integration.
 
@@ -66,6 +100,7 @@ class MetricStream:
         self.last_row = np.full(batch, len(t) - 1)
         self.first_end = len(t) - 1  # the smallest last row (a plain int: no reduction per sample)
         self.planar = len(names.get("task", (0, 0))) > 1  # the normal acceleration is 0 on a line
+        self.plane = len(names.get("task", (0, 0))) == 2  # heading_variation: the plane only
         self.batch = batch
         inf = np.full(batch, np.inf)
         self.value_min = self.value_max = self.final_values = None
@@ -79,6 +114,13 @@ class MetricStream:
         self.last_outside = np.full(batch, -1)
         self.band = None
         self.normal_sq_sum = np.zeros(batch)
+        self.heading_sum = np.zeros(batch)  # heading_variation
+        self.v_first = None  # the last first-order velocity
+        self.distance_last = [None for _ in self.distance_names]
+        self.bounce_sign = [np.zeros(batch) for _ in self.distance_names]
+        self.bounces = [np.zeros(batch) for _ in self.distance_names]
+        self.term_active = [np.zeros(batch) for _ in self.term_names]
+        self.term_was_active = [np.zeros(batch, dtype=bool) for _ in self.term_names]
         self.p = []  # the last positions (window of 2)
         self.v = []  # the last velocities (window of 2)
         self.i = -1
@@ -118,10 +160,36 @@ class MetricStream:
             _running(np.maximum, peak, _norm(u), within)
         for low, x in zip([*self.margin_min, *self.distance_min], boundaries, strict=True):
             _running(np.minimum, low, x, within)
+        self._events(i, task, terms, distances, within)
         if self.planar:
             self._jitter(i, task)
         else:
             self.p = [task]
+
+    def _events(self, i, task, terms, distances, within) -> None:
+        """term_active_time, obstacle_bounces and heading_variation (first-order differences)."""
+        dt = self.t[i] - self.t[i - 1] if i else 0.0
+        for k, u in enumerate(terms):
+            if i:
+                _add(self.term_active[k], dt * self.term_was_active[k], within)
+            self.term_was_active[k] = _norm(u) > 0
+        for k, d in enumerate(distances):
+            if i:
+                rate = (d - self.distance_last[k]) / dt
+                sign = np.where(np.abs(rate) > BOUNCE_DEADBAND, np.sign(rate), 0.0)
+                last = self.bounce_sign[k]
+                _add(self.bounces[k], ((sign != 0) & (last != 0) & (sign != last)).astype(float), within)
+                keep = sign != 0 if within is None else (sign != 0) & within
+                self.bounce_sign[k] = np.where(keep, sign, last)
+            self.distance_last[k] = d
+        if self.plane and i:
+            v = (task - self.p[-1]) / dt
+            if self.v_first is not None:
+                moving = (_norm(v) > HEADING_MIN_SPEED) & (_norm(self.v_first) > HEADING_MIN_SPEED)
+                turn = np.abs(np.angle(np.exp(1j * (np.arctan2(v[:, 1], v[:, 0])
+                                                    - np.arctan2(self.v_first[:, 1], self.v_first[:, 0])))))
+                _add(self.heading_sum, np.where(moving, turn, 0.0), within)
+            self.v_first = v
 
     def _finalise(self, rows: np.ndarray) -> None:
         values, error, boundaries = self._current
@@ -194,6 +262,7 @@ class MetricStream:
             else np.zeros(self.batch),
             "path_length": self.path_length,
             "path_jitter": np.where(rows >= 3, np.sqrt(self.normal_sq_sum / rows), np.nan),  # 0 on a line
+            "heading_variation": np.where(rows >= 3, self.heading_sum, np.nan) if self.plane else nan,
             "peak_control": self.peak,
         }
         columns.update({f"term_peak_control.{n}": v for n, v in zip(self.term_names, self.term_peak, strict=True)})
@@ -205,6 +274,8 @@ class MetricStream:
                                                                           strict=True)})
         columns.update({f"obstacle_min_distance.{n}": v for n, v in zip(self.distance_names, self.distance_min,
                                                                           strict=True)})
+        columns.update({f"obstacle_bounces.{n}": v for n, v in zip(self.distance_names, self.bounces, strict=True)})
+        columns.update({f"term_active_time.{n}": v for n, v in zip(self.term_names, self.term_active, strict=True)})
         return columns
 
 
@@ -264,7 +335,7 @@ def columns_to_points(columns: dict[str, np.ndarray], status: list[str], errors:
 
 
 NESTED = ("term_peak_control", "state_min", "state_max", "final_state", "constraint_min_margin",
-          "obstacle_min_distance")
+          "obstacle_min_distance", "obstacle_bounces", "term_active_time")
 
 
 def _plain(values: np.ndarray) -> list:
