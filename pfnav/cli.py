@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import sys
 from pathlib import Path
@@ -56,11 +57,15 @@ class _errors:
 
         if isinstance(exc, SpecError):
             _fail(str(exc))
+        if isinstance(exc, KeyboardInterrupt):
+            _fail("interrupted; the run directory being written was discarded, earlier ones are unchanged", 130)
         if exc is None or not isinstance(exc, Exception) or isinstance(exc, (click.exceptions.Exit,
                                                                               click.ClickException)):
             return False
         summary = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
-        what = "could not write the results" if isinstance(exc, OSError) else "internal error"
+        writing = (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO, errno.EROFS)
+        what = ("could not write the results" if isinstance(exc, OSError) and exc.errno in writing
+                else "file error" if isinstance(exc, OSError) else "internal error")
         _fail(f"{what} ({summary}); {self._write_log(kind, exc, tb)}", 3)
 
     def _write_log(self, kind, exc, tb) -> str:
@@ -91,7 +96,12 @@ class _interrupts:
     def __exit__(self, kind, exc, tb):
         from pfnav.runner import RunInterrupted
 
-        if isinstance(exc, RunInterrupted) and "PYTEST_CURRENT_TEST" not in os.environ:
+        if isinstance(exc, KeyboardInterrupt):  # outside a sweep: nothing to keep
+            typer.echo("interrupted", err=True)
+            exc = RunInterrupted(130)
+        if isinstance(exc, RunInterrupted):
+            if "PYTEST_CURRENT_TEST" in os.environ:
+                raise typer.Exit(exc.code)
             sys.stdout.flush()
             sys.stderr.flush()
             os._exit(exc.code)

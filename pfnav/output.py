@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
 import hashlib
 import json
@@ -31,6 +32,8 @@ def prepare_out(out: Path) -> Path:
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
+        if exc.errno in (errno.ENOSPC, errno.EDQUOT, errno.EIO):
+            raise  # the machine's trouble, not the input's: a failed run (exit 3)
         raise SpecError(str(out), f"--out: cannot create the output directory ({exc.strerror})") from None
     return out
 
@@ -92,7 +95,10 @@ def run_lock(final: Path):
     """Hold the lock of run directory ``final`` (a POSIX lock on ``.<name>.lock`` beside it, holding the owner's
     pid) while a run writes it; a second run is refused while the first lives. The OS drops the lock when
     its owner dies, so the lock of a killed run is taken over; forked workers do not inherit it."""
-    final.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        final.parent.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise SpecError(str(final), "field `name`: a folder on the way to the run directory is a file") from None
     lock_path = final.parent / f".{final.name}.lock"
     while True:
         fd = os.open(lock_path, os.O_RDWR | os.O_CREAT, 0o644)

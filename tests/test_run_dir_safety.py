@@ -2,7 +2,6 @@
 write one run directory at once (issue 9, failures 1 and 6)."""
 
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -145,8 +144,9 @@ def _wait_until_writing(out: Path, name: str, process: subprocess.Popen, timeout
 SLOW = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 400.0, dt: 0.001, record_dt: 0.1}")
 
 
-def test_a_second_run_into_the_same_run_dir_is_refused(tmp_path, write_yaml):
-    """Issue 9 failure 6: two runs into one run dir at once both reported success."""
+def test_a_second_run_into_the_same_run_dir_is_refused_while_the_first_lives(tmp_path, write_yaml):
+    """Issue 9 failure 6: two runs into one run dir at once both reported success. Once the first is
+    killed (kill -9 leaves its lock file behind), its lock is taken over."""
     config = write_yaml("exp.yaml", SLOW)
     out = tmp_path / "out"
     first = _start_run(config, out)
@@ -159,15 +159,6 @@ def test_a_second_run_into_the_same_run_dir_is_refused(tmp_path, write_yaml):
     finally:
         first.send_signal(signal.SIGKILL)
         first.wait()
-
-
-def test_the_lock_of_a_killed_run_is_taken_over(tmp_path, write_yaml):
-    config = write_yaml("exp.yaml", SLOW)
-    out = tmp_path / "out"
-    first = _start_run(config, out)
-    _wait_until_writing(out, "exp", first)
-    os.kill(first.pid, signal.SIGKILL)
-    first.wait()
     lock = out / ".exp.lock"
     assert lock.read_text().strip() == str(first.pid)  # left behind by the dead run
     result = invoke("run", config, "--out", out, "--set", "sim.t_final=1.0")
@@ -180,3 +171,36 @@ def test_sequential_runs_release_the_lock(tmp_path, write_yaml):
     assert invoke("run", config, "--out", tmp_path).exit_code == 0
     assert invoke("run", config, "--out", tmp_path, "--force").exit_code == 0
     assert not list(tmp_path.glob(".exp*"))
+
+
+@pytest.mark.parametrize("reference", [
+    "expect:\n  - {metric: peak_control, op: ge, value_from: {run: /etc}, claim: c}\n",
+    "figures:\n  - {type: sweep_overlay, id: f, parameter: x, references: {a: ../../etc}}\n",
+])
+def test_other_runs_are_read_from_inside_out_only(write_yaml, reference):
+    """A claim's `value_from.run` and a figure's reference runs name runs under --out, nothing else."""
+    result = invoke("validate", write_yaml("exp.yaml", SPEC + reference))
+    assert_bad_input(result, "inside --out")
+    assert "value_from.run" in result.stderr or "references" in result.stderr
+
+
+def test_figures_are_copied_inside_out_only(tmp_path, write_yaml, victim):
+    """A run's figures are copied to OUT/<paper>/figures, so `paper` is a name inside --out too."""
+    figure = "figures:\n  - {type: response_phase, id: figA}\n"
+    config = write_yaml("exp.yaml", SPEC + figure + f"paper: ../{victim.name}\n")
+    assert_bad_input(invoke("run", config, "--out", tmp_path / "out"), "`paper`", "..")
+    assert_untouched(victim)
+
+
+@pytest.mark.parametrize("figure_id", ["../../escape", "/tmp/escape", "a/b"])
+def test_a_figure_id_is_one_safe_file_name(tmp_path, write_yaml, figure_id):
+    figure = f"figures:\n  - {{type: response_phase, id: '{figure_id}'}}\n"
+    assert_bad_input(invoke("run", write_yaml("exp.yaml", SPEC + figure), "--out", tmp_path / "out"),
+                     "`figures[0].id`")
+    assert not list(tmp_path.rglob("*.png"))
+
+
+def test_a_file_on_the_way_to_the_run_dir_is_bad_input(tmp_path, write_yaml):
+    (tmp_path / "paper").write_text("a file, not a folder")
+    result = invoke("run", write_yaml("exp.yaml", SPEC), "--out", tmp_path, "--set", "name=paper/exp")
+    assert_bad_input(result, "`name`", "is a file")

@@ -23,11 +23,14 @@ from pfnav.registry import register
 
 
 class PPCSpec(BaseModel):
-    """Penetration-prevention control of a bound: band width and gain."""
+    """Penetration-prevention control of a bound: band width, gain and (position PPC) the band profile."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
     width: PositiveFloat
     gain: NonNegativeFloat = 1.0
+    # position PPC only: "vn" = eq 18 as intended, (gain/width)|q'| V_n; "flat" = the alternative reading
+    # alpha_1 = (gain/width)|q'| alone (no V_n factor), constant across the band
+    profile: Literal["vn", "flat"] = "vn"
 
 
 class BoundSpec(ConstraintSpec):
@@ -85,7 +88,8 @@ class BoundConstraint(Constraint):
         return values[:, self.axis]
 
     def margin(self, state):
-        return self.normal * (self.coordinate(state) - self.bound)
+        offset = self.coordinate(state) - self.bound
+        return offset if self.normal == 1.0 else -offset  # = normal * offset, normal = +-1, one op less
 
     def term(self) -> Term | None:
         if self.spec.ppc is None:
@@ -108,11 +112,16 @@ class BoundPPC(Term):
         margin = c.margin(state)
         in_band = (margin >= 0.0) & (margin <= self.width)
         shape = np.where(in_band, 1.0 - margin / self.width, 0.0)
+        if not c.velocity and c.spec.ppc.profile == "flat":
+            shape = np.where(in_band, 1.0, 0.0)
         if c.velocity:
             magnitude = self.gain * shape
         else:
             speed = np.abs(c.plant.task_velocity(state)[:, c.axis])
             magnitude = self.gain_per_width * speed * shape
+        pushed = magnitude if c.normal == 1.0 else -magnitude  # e_n magnitude, e_n = +-1
+        if len(c.plant.task_names) == 1:
+            return c.plant.to_generalized(state, pushed[:, None])
         task_force = np.zeros((state.shape[0], len(c.plant.task_names)))
-        task_force[:, c.axis] = c.normal * magnitude
+        task_force[:, c.axis] = pushed
         return c.plant.to_generalized(state, task_force)

@@ -13,9 +13,12 @@ import sys
 from pathlib import Path
 
 import yaml
+from pydantic import field_validator
 
 from pfnav.output import read_csv
 from pfnav.registry import ComponentSpec
+from pfnav.spec.errors import SpecError
+from pfnav.spec.names import run_name_problem
 
 
 class MissingInput(Exception):
@@ -28,6 +31,15 @@ class FigureSpec(ComponentSpec):
     id: str
     caption: str = ""
     title: str | None = None
+
+    @field_validator("id")
+    @classmethod
+    def _file_name(cls, id: str) -> str:
+        """The id names the PNG file, so it is one safe path segment."""
+        problem = run_name_problem(id) or ("expected one segment, without /" if "/" in id else None)
+        if problem:
+            raise ValueError(f"a figure id names its PNG file: {problem}")
+        return id
 
     def draw(self, ctx: FigureContext):  # pragma: no cover - abstract
         raise NotImplementedError
@@ -47,6 +59,8 @@ class FigureContext:
         self.config = yaml.safe_load((self.run_dir / "config.yaml").read_text())
 
     def run_path(self, name: str | None) -> Path:
+        if name is not None and run_name_problem(name):  # figures read inside --out only
+            raise SpecError(str(self.run_dir), f"a figure reads run {name!r}: {run_name_problem(name)}")
         path = self.run_dir if name is None else self.out / name
         if not path.exists():
             raise MissingInput(f"run {name!r} has no results under {self.out} (run its config first)")
@@ -59,6 +73,8 @@ class FigureContext:
         return json.loads((self.run_path(run) / "metrics.json").read_text())
 
     def table(self, filename: str, run: str | None = None) -> list[dict]:
+        if run_name_problem(filename) or "/" in filename:  # a file of the run directory itself
+            raise SpecError(str(self.run_dir), f"a figure reads file {filename!r}: expected a file name of the run")
         with open(self.run_path(run) / filename, newline="") as handle:
             return list(csv.DictReader(handle))
 
@@ -107,6 +123,9 @@ def draw_figures(spec, run_dir: Path, out: Path) -> list[Path]:
         except MissingInput as exc:
             print(f"warning: figure {figure.id} of {spec.name} skipped: {exc}", file=sys.stderr)
             continue
+        except FileNotFoundError as exc:  # the spec asks a figure of files its run does not write
+            raise SpecError(spec.name, f"figure `{figure.id}` ({figure.type}) reads {exc.filename}, which the run "
+                                       "does not write (e.g. a sweep figure on a run without `sweep:`)") from None
         if figure.title:
             fig.suptitle(figure.title)
         target = run_dir / "figures" / f"{figure.id}.png"

@@ -19,6 +19,7 @@ _TOKEN = re.compile(r"([^.\[\]]+)|\[(-?\d+)\]")
 # hostile or a mistake, and must fail fast instead of exhausting memory or time.
 MAX_CONFIG_BYTES = 2 * 1024 * 1024  # a spec file and all its `extends:` bases together
 MAX_YAML_NODES = 500_000  # YAML nodes after expanding aliases (an alias bomb expands exponentially)
+MAX_YAML_CHARS = 4 * MAX_CONFIG_BYTES  # characters of scalar values after expanding aliases
 MAX_YAML_DEPTH = 100  # nesting of mappings/lists
 MAX_EXTENDS_DEPTH = 32  # files in one `extends:` chain
 
@@ -32,7 +33,10 @@ def read_text_capped(path: Path, budget: int = MAX_CONFIG_BYTES) -> str:
     except OSError as exc:
         raise SpecError(str(path), f"cannot read the file ({exc.strerror})") from None
     if not stat.S_ISREG(info.st_mode):
-        raise SpecError(str(path), "expected a regular YAML file, found a directory, device, pipe or socket")
+        kinds = {stat.S_ISDIR: "a directory", stat.S_ISCHR: "a character device", stat.S_ISBLK: "a block device",
+                 stat.S_ISFIFO: "a pipe", stat.S_ISSOCK: "a socket"}
+        kind = next((name for test, name in kinds.items() if test(info.st_mode)), "not a regular file")
+        raise SpecError(str(path), f"expected a regular YAML file, found {kind}")
     if info.st_size > budget:
         raise SpecError(str(path), f"the file has {info.st_size:,} bytes; a spec (with its `extends:` bases) may "
                                    f"have at most {MAX_CONFIG_BYTES:,} bytes")
@@ -52,11 +56,13 @@ def read_text_capped(path: Path, budget: int = MAX_CONFIG_BYTES) -> str:
 
 
 def _check_node_graph(root: yaml.Node) -> None:
-    """Refuse recursive aliases, deep nesting and documents whose alias expansion exceeds MAX_YAML_NODES.
+    """Refuse recursive aliases, deep nesting and documents whose alias expansion exceeds MAX_YAML_NODES
+    nodes or MAX_YAML_CHARS characters.
 
     The composed graph shares aliased nodes, so its expanded size is counted with memoisation in time linear
     in the distinct nodes, before anything expands it (construction, validation, error messages)."""
     size: dict[int, int] = {}
+    chars: dict[int, int] = {}  # characters of the scalars once expanded (one long string aliased many times)
     on_path: set[int] = set()
     stack: list[tuple[yaml.Node, int, bool]] = [(root, 1, False)]
     while stack:
@@ -66,9 +72,13 @@ def _check_node_graph(root: yaml.Node) -> None:
             on_path.discard(key)
             children = _children(node)
             size[key] = 1 + sum(size[id(c)] for c in children)
+            chars[key] = len(node.value) if isinstance(node, yaml.ScalarNode) else sum(chars[id(c)] for c in children)
             if size[key] > MAX_YAML_NODES:
                 raise ValueError(f"the document expands to more than {MAX_YAML_NODES:,} YAML nodes (an alias "
                                  "bomb, or a spec far larger than any experiment needs)")
+            if chars[key] > MAX_YAML_CHARS:
+                raise ValueError(f"the document's aliases expand to more than {MAX_YAML_CHARS:,} characters of "
+                                 "values (an alias bomb)")
             continue
         if key in size:
             continue
@@ -161,7 +171,7 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
         if len(chain) >= MAX_EXTENDS_DEPTH:
             raise SpecError(str(chain[0]), f"field `extends`: the chain of bases is more than {MAX_EXTENDS_DEPTH} "
                                            f"files long (stopped at {chain[-1]})")
-        data, size = read_yaml(resolved, budget)
+        data, size = read_yaml(current if not chain else resolved, budget)  # the top file as named
         budget -= size
         chain.append(resolved)
         base_name = data.pop("extends", None)
@@ -171,8 +181,14 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
         if not isinstance(base_name, str) or not base_name.strip():
             raise SpecError(str(resolved), f"field `extends`: expected a file path, got {describe(base_name)}")
         current = resolved.parent / base_name
-        if not current.exists():
-            raise SpecError(str(resolved), f"field `extends`: base file {base_name!r} not found (looked at {current})")
+        try:
+            found = current.exists()
+        except OSError as exc:  # e.g. a name too long for the file system
+            raise SpecError(str(resolved), f"field `extends`: cannot use the base file {describe(base_name)} "
+                                           f"({exc.strerror})") from None
+        if not found:
+            raise SpecError(str(resolved), f"field `extends`: base file {describe(base_name)} not found (looked at "
+                                           f"{describe(str(current))})")
     merged: dict = {}
     for data in reversed(layers):
         merged = deep_merge(merged, data)
@@ -190,7 +206,7 @@ def parse_path(path: str) -> list[str | int]:
         tokens.append(int(index) if index is not None else key)
         position = match.end()
     if not tokens or position != len(path):
-        raise ValueError(f"malformed field path {path!r} (expected e.g. sim.t_final or constraints[0].bound)")
+        raise ValueError(f"malformed field path {describe(path)} (expected e.g. sim.t_final or constraints[0].bound)")
     return tokens
 
 
@@ -228,7 +244,7 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
     data = copy.deepcopy(data)
     for item in overrides:
         if "=" not in item:
-            raise SpecError(source, f"override {item!r}: expected PATH=VALUE, e.g. sim.t_final=30")
+            raise SpecError(source, f"override {describe(item)}: expected PATH=VALUE, e.g. sim.t_final=30")
         path, text = item.split("=", 1)
         if len(text) > MAX_CONFIG_BYTES:
             raise SpecError(source, f"override of `{path.strip()}`: the value has more than {MAX_CONFIG_BYTES:,} bytes")
@@ -241,7 +257,7 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
         try:
             set_path(data, path.strip(), value)
         except ValueError as exc:
-            raise SpecError(source, f"override {item!r}: {exc}") from None
+            raise SpecError(source, f"override {describe(item)}: {exc}") from None
     return data
 
 

@@ -8,9 +8,11 @@ and returns metric columns (and the samples of the points whose time series are 
 
 from __future__ import annotations
 
+import csv
 import functools
 import io
 import json
+import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
@@ -26,6 +28,7 @@ class ChunkPayload:
     values: np.ndarray  # (B, P)
     indices: np.ndarray  # (B,) global point indices
     keep: np.ndarray  # batch rows whose time series are kept
+    wanted: tuple[str, ...] = ()  # metrics the claims read (returned as values, the rest as CSV text only)
 
 
 @dataclass
@@ -33,15 +36,38 @@ class ChunkResult:
     chunk: int
     indices: list[int]
     names: list[str]  # metric columns, in order
-    columns: list[list]  # per metric, the values of the chunk's points (None: not defined)
+    cells: list[str]  # per point, its metric cells as CSV text (formatted once, in the worker)
+    values: dict[str, list]  # the metrics the claims read, per point (None: not defined)
     status: list[str]
     errors: list[str]
     files: dict[int, dict[str, bytes]] = field(default_factory=dict)  # index -> {runs/<i>/ file: content}
 
     @classmethod
+    def build(cls, chunk, indices, names, columns, status, errors, files=None, wanted=()) -> ChunkResult:
+        """From metric columns (plain values): the CSV text of every point, the wanted columns kept."""
+        cells = format_cells(columns, len(indices))
+        values = {n: c for n, c in zip(names, columns, strict=True) if n in wanted}
+        return cls(chunk, list(indices), list(names), cells, values, list(status), list(errors), files or {})
+
+    @classmethod
     def failed(cls, payload: ChunkPayload, message: str) -> ChunkResult:
         n = len(payload.indices)
-        return cls(payload.chunk, [int(i) for i in payload.indices], [], [], ["failed"] * n, [message] * n)
+        return cls(payload.chunk, [int(i) for i in payload.indices], [], [""] * n, {}, ["failed"] * n, [message] * n)
+
+
+def format_cells(columns: list[list], n: int) -> list[str]:
+    """Each point's cells joined as one CSV row would hold them (the csv module's quoting and float repr)."""
+    if not columns:
+        return [""] * n
+    buffer = io.StringIO()
+    writer = csv.writer(buffer)
+    cells = []
+    for row in zip(*columns, strict=True):
+        writer.writerow(row)
+        cells.append(buffer.getvalue()[:-2])  # without the "\r\n" terminator
+        buffer.seek(0)
+        buffer.truncate(0)
+    return cells
 
 
 @functools.lru_cache(maxsize=16)
@@ -74,8 +100,8 @@ def run_chunk(payload: ChunkPayload) -> ChunkResult:
         files = {int(payload.indices[b]): {"timeseries.csv": csv_bytes(columns, run.result.table(k))}
                  for k, b in enumerate(run.kept)}
     names = list(run.metrics)
-    return ChunkResult(payload.chunk, [int(i) for i in payload.indices], names,
-                       [_plain(run.metrics[n]) for n in names], run.status, run.errors, files)
+    return ChunkResult.build(payload.chunk, [int(i) for i in payload.indices], names,
+                             [_plain(run.metrics[n]) for n in names], run.status, run.errors, files, payload.wanted)
 
 
 def csv_bytes(columns: list[str], table: np.ndarray) -> bytes:
@@ -89,7 +115,6 @@ def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
     """Analysis kinds sweep point by point: each point's full spec is validated and executed; its tables
     are kept (runs/<i>/) when its time series would be."""
     import copy
-    import math
     import tempfile
     from pathlib import Path
 
@@ -117,16 +142,25 @@ def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
             errors.append(f"{type(exc).__name__}: {exc}")
             continue
         names += [n for n in metrics if n not in names]
-        rows.append({n: None if isinstance(v, float) and not math.isfinite(v) else _scalar(v)
-                     for n, v in metrics.items()})
+        rows.append({n: _finite(v) for n, v in metrics.items()})
         status.append("ok")
         errors.append("")
     columns = [[row.get(n) for row in rows] for n in names]
-    return ChunkResult(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files)
+    return ChunkResult.build(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files,
+                             payload.wanted)
 
 
-def _scalar(value):
-    return value.item() if isinstance(value, np.generic) else value
+def _finite(value):
+    """A metric value as plain JSON data; non-finite numbers (also inside lists) become None."""
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    return value
 
 
 def execute(

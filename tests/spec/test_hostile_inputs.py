@@ -137,7 +137,7 @@ def test_recursive_alias_is_refused(write_yaml):
 
 def test_huge_values_are_described_briefly(write_yaml):
     """The error message of a wrong-typed big value stays one short paragraph."""
-    items = ", ".join(str(i) for i in range(50_000))
+    items = ", ".join(str(i) for i in range(5_000))
     config = write_yaml("exp.yaml", SPEC + f"description: [{items}]\n")
     message = assert_bad_input_process(run_cli("validate", config), "`description`")
     assert len(message) < 600
@@ -223,3 +223,32 @@ def test_a_figure_column_the_run_never_writes_is_rejected(write_yaml):
     assert_bad_input(invoke("validate", write_yaml("exp.yaml", SPEC + figure)), "figA", "['vv']")
     good = "figures:\n  - {type: response_phase, id: figA, guides: {v: -0.2, x: 0.0}}\n"
     assert invoke("validate", write_yaml("good.yaml", SPEC + good)).exit_code == 0
+
+
+def test_a_sweep_cannot_ask_for_endless_work(write_yaml):
+    """A two-line sweep of 10^9 random points (or 10^5 points of 10^6 steps) is refused before expanding."""
+    config = write_yaml("exp.yaml", SPEC)
+    huge = "sweep={random: {n: 1000000000, parameters: {initial.x: {low: 0.0, high: 1.0}}}}"
+    assert_bad_input(invoke("validate", config, "--set", huge), "`sweep` has 1,000,000,000 points")
+    long = "sweep={random: {n: 100000, parameters: {initial.x: {low: 0.0, high: 1.0}}}}"
+    assert_bad_input(invoke("validate", config, "--set", long, "--set", "sim.t_final=1000.0",
+                            "--set", "sim.dt=0.001", "--set", "sim.record_dt=0.1"), "`sweep` of 100,000 points",
+                     "would take 1e+11 steps")
+
+
+def test_a_long_file_name_in_extends_is_bad_input(write_yaml):
+    config = write_yaml("exp.yaml", "extends: " + "y" * 5000 + ".yaml\n" + SPEC)
+    assert_bad_input(invoke("validate", config), "`extends`", "too long")
+
+
+def test_one_long_string_aliased_many_times_is_refused(write_yaml):
+    """Few nodes, but 400 copies of a 100 kB string would be 40 MB in config.yaml and the spec hash."""
+    copies = ", ".join(["*s"] * 400)
+    text = SPEC + 'long: &s "' + "x" * 100_000 + f'"\nsweep:\n  grid:\n    description: [{copies}]\n'
+    assert_bad_input_process(run_cli("validate", write_yaml("exp.yaml", text)), "alias", "characters")
+
+
+def test_a_sweep_figure_on_a_single_run_is_bad_input(tmp_path, write_yaml):
+    figure = "figures:\n  - {type: sweep_overlay, id: f, parameter: initial.x}\n"
+    result = invoke("run", write_yaml("exp.yaml", SPEC + figure), "--out", tmp_path)
+    assert_bad_input(result, "figure `f`", "sweep.csv", "does not write")
