@@ -30,7 +30,6 @@ from typing import Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, PositiveInt
-from scipy.optimize import brentq
 
 from pfnav.analysis.base import AnalysisSpec
 from pfnav.analysis.fixed_points import counts, find_fixed_points, fixed_points_on_grid, transitions, write_csv
@@ -147,6 +146,8 @@ def pitchfork(probe: _Probe, ds: np.ndarray, psi_t: float, formula: float | None
     bracket = sign_change(probe, psi_t, ds, negative_far=True)
     if bracket is None:
         return out
+    from scipy.optimize import brentq
+
     d_star = float(brentq(lambda d: probe.slope(d, psi_t), *bracket, xtol=1e-10))
     out.update(measured=d_star, bracket=list(bracket),
                formula_error=None if formula is None else abs(d_star - formula))
@@ -173,6 +174,8 @@ def pitchfork(probe: _Probe, ds: np.ndarray, psi_t: float, formula: float | None
 
 def back(probe: _Probe, rows: np.ndarray, ds: np.ndarray, psi_back: float, lower: float | None) -> dict:
     """Attractors nearer than the lower threshold: all at the back? And where f'(back) changes sign."""
+    from scipy.optimize import brentq
+
     bracket = sign_change(probe, psi_back, ds, negative_far=False)
     measured = (float(brentq(lambda d: probe.slope(d, psi_back), *bracket, xtol=1e-10))
                 if bracket is not None else None)
