@@ -60,6 +60,12 @@ class GravityCompensation(Term):
     def __call__(self, t, state):
         return self.plant.gravity_torque(state)
 
+    def state_jacobian(self, t, state):
+        """d(term)/d(state), (B, 2N, 4N), for the implicit solver's Jacobian."""
+        jac = np.zeros((len(state), self.plant.n_controls, state.shape[1]))
+        jac[:, :, : self.plant.n_controls] = self.plant.gravity_torque_jacobian(state)
+        return jac
+
 
 def target_shape(kind: str, value: float, s: np.ndarray) -> np.ndarray:
     """theta_T(s) = q_T(s): ``value * s`` (eq 27, linear) or ``value`` (eq 28, constant)."""
@@ -104,6 +110,11 @@ class ShapePD(Term):
         m = self.plant.n_controls
         return -self.k1 * (state[:, :m] - self.target) - self.k2 * state[:, m:]
 
+    def state_jacobian(self, t, state):
+        m = self.plant.n_controls
+        eye = np.eye(m)[None]
+        return np.concatenate([-self.k1[:, :, None] * eye, -self.k2[:, :, None] * eye], axis=2)
+
 
 @register("term", "tentacle_repulsion")
 class TentacleRepulsionSpec(TermSpec):
@@ -142,11 +153,49 @@ def repulsive_force(points: np.ndarray, obstacle: np.ndarray, eta: float, d0: fl
         return np.where(d > 0, magnitude * offset / d, 0.0)
 
 
+def repulsive_force_gradient(points: np.ndarray, obstacle: np.ndarray, eta: float, d0: float) -> np.ndarray:
+    """d(repulsive_force)/d(point), (..., 3, 3): phi'(d) e e^T + phi(d)/d (Id - e e^T), phi = eta (1/d - 1/d0)/d^2."""
+    offset = points - obstacle
+    d = np.linalg.norm(offset, axis=-1)[..., None, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        e = offset[..., :, None] / d  # (..., 3, 1)
+        outer = e * np.swapaxes(e, -1, -2)
+        phi = eta * (1 / d - 1 / d0) / d**2
+        phi_prime = -eta * (1 / d**4 + 2 * (1 / d - 1 / d0) / d**3)
+        grad = phi_prime * outer + phi / d * (np.eye(3) - outer)
+        return np.where((d <= d0) & (d > 0), grad, 0.0)
+
+
 class Repulsion(Term):
     def __init__(self, name, plant, obstacle, eta, d0, s, weight):
         self.name, self.plant, self.obstacle, self.eta, self.d0 = name, plant, obstacle, eta, d0
         self.s, self.weight = s, weight
 
     def __call__(self, t, state):
-        force = repulsive_force(self.plant.points(state, self.s), self.obstacle, self.eta, self.d0)
-        return self.weight * np.einsum("bpdm,bpd->bm", self.plant.point_jacobians(state, self.s), force)
+        points = self.plant.points(state, self.s)
+        keep = (np.linalg.norm(points - self.obstacle, axis=-1) <= self.d0).any(axis=0)  # the rest feel nothing
+        force = repulsive_force(points[:, keep], self.obstacle, self.eta, self.d0)
+        return self.weight * np.einsum("bpdm,bpd->bm", self.plant.point_jacobians(state, self.s[keep]), force)
+
+    def state_jacobian(self, t, state):
+        """d/dp of weight * sum_i J_i^T f_i = weight * sum_i [(dJ_i^T/dp) f_i + J_i^T (df/dr)_i J_i] (B, 2N, 4N)."""
+        from pfnav.plants.tentacle_arm import _block_diagonal, unit_derivative
+
+        plant, n = self.plant, self.plant.segments
+        points = plant.points(state, self.s)
+        near = np.linalg.norm(points - self.obstacle, axis=-1) <= self.d0  # (B, P): only these contribute
+        jac = np.zeros((len(state), 2 * n, state.shape[1]))
+        if not near.any():
+            return jac
+        keep = near.any(axis=0)
+        s, points = self.s[keep], points[:, keep]
+        force = repulsive_force(points, self.obstacle, self.eta, self.d0)  # (B, P, 3)
+        gradient = repulsive_force_gradient(points, self.obstacle, self.eta, self.d0)
+        point_jac = plant.point_jacobians(state, s)  # (B, P, 3, 2N)
+        pulled = np.einsum("bpde,bpen->bpdn", gradient, point_jac).reshape(len(state), -1, 2 * n)
+        jac[:, :, : 2 * n] = np.swapaxes(point_jac.reshape(len(state), -1, 2 * n), 1, 2) @ pulled  # sum_i J^T H J
+        theta, q = plant.split(state)[:2]
+        w_force = np.einsum("pk,bpd->bkd", plant.weights(s), force)  # sum_i w_k(s_i) f_i
+        jac[:, :, : 2 * n] += _block_diagonal(*(np.einsum("bkd,bkd->bk", unit_derivative(theta, q, i, j), w_force)
+                                               for i, j in ((2, 0), (1, 1), (1, 1), (0, 2))))
+        return self.weight * jac

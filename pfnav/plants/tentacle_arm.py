@@ -27,8 +27,26 @@ dV/dtheta_k = 0, dV/dq_k = rho g h cos q_k (l - s_k)  (the density rho g cos q(s
     M(p) p'' = u - c(p, p') - g(p),  solved with numpy.linalg.solve over the batch.
 M is symmetric positive definite except where a segment is vertical (cos q_k = 0: theta_k is then
 undefined, the usual singularity of the (theta, q) parametrisation), never approached in the paper's tests.
+Gravity along a unit direction g^ (default (0, 0, -1), eq 12): dV/dtheta_k = -m g (l - s_k) g^ . a_k,
+dV/dq_k = -m g (l - s_k) g^ . b_k (= the above for g^ = -z). Another direction only rotates the world; the
+hanging-chain check uses g^ = -y so that the hanging arm lies where (theta, q) = (pi, 0) is regular.
+
+Analytic Jacobian of the state derivative (for the implicit solver, :meth:`derivative_jacobian`). The
+inertial force is M A + c = (a_k . (C beta)_k, b_k . (C beta)_k) with beta_k = u_k'' = a_k A_thk + b_k A_qk
++ alpha_k (the acceleration of the unit vector u_k), so with u_ij = d^i/dtheta^i d^j/dq^j u,
+    dR/dv_m = C~_jm (v_j . gamma_m),  gamma = d alpha / d(theta', q') = (2 u_20 th' + 2 u_11 q', 2 u_11 th'
+              + 2 u_02 q');
+    dR/dp_m = C~_jm (v_j . delta_m) + [the 2 x 2 block of segment k: (u_20, u_11; u_11, u_02) . (C beta)_k],
+              delta = d beta / d(theta, q) (third derivatives of u),
+and M dA = du - dg - dR (implicit differentiation of M A + c = u - g at the current A).
+
+``ablation`` (power tests only, never in a paper config): ``no_velocity_terms`` drops c (Coriolis and
+centrifugal), ``diagonal_mass`` keeps only M's diagonal, ``mass_x10`` multiplies M by 10. The ablated arm's
+Jacobian is taken by batched central differences.
+
 Verified in tests/components/test_tentacle_arm.py: energy conservation (u = 0), M against finite-difference
-Jacobians, c against finite differences of M, g against finite differences of V, convergence in N.
+Jacobians, c against finite differences of M, g against finite differences of V, the analytic Jacobian
+against finite differences, convergence in N.
 """
 
 from __future__ import annotations
@@ -36,7 +54,7 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, PositiveFloat, PositiveInt
+from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 
 from pfnav.plants.base import Plant, PlantSpec
 from pfnav.registry import register
@@ -51,13 +69,32 @@ class TentacleArmSpec(PlantSpec):
     length: PositiveFloat = Field(0.8, description="l [m]")
     density: PositiveFloat = Field(0.07, description="rho [kg/m]")
     diameter: float = Field(0.05, ge=0.0, description="D [m] (enters the segments' moment of inertia)")
-    gravity: float = Field(9.81, ge=0.0, description="g [m/s^2], along -z")
+    gravity: float = Field(9.81, ge=0.0, description="g [m/s^2], along gravity_direction")
+    gravity_direction: tuple[float, float, float] = Field(
+        (0.0, 0.0, -1.0), description="unit vector of gravity (eq 12: -z); normalised")
+    ablation: Literal["no_velocity_terms", "diagonal_mass", "mass_x10"] | None = Field(
+        None, description="POWER TESTS ONLY: break one ingredient of the dynamics (see the module docstring)")
+
+    @model_validator(mode="after")
+    def _direction(self):
+        if not np.linalg.norm(self.gravity_direction) > 0:
+            raise ValueError("gravity_direction must be a non-zero vector")
+        return self
 
     def build(self, batch=None, world=None) -> TentacleArm:
         specs = batch or [self]
         if any(s.model_dump() != self.model_dump() for s in specs):
             raise ValueError("tentacle_arm: every point of a batch must share the arm's parameters")
-        return TentacleArm(self.segments, self.length, self.density, self.diameter, self.gravity)
+        return TentacleArm(self.segments, self.length, self.density, self.diameter, self.gravity,
+                           self.gravity_direction, self.ablation)
+
+
+def unit_derivative(theta: np.ndarray, q: np.ndarray, i: int, j: int) -> np.ndarray:
+    """u_ij = d^i/dtheta^i d^j/dq^j u(theta, q), (..., 3): each derivative shifts sin/cos by pi/2."""
+    st, ct = np.sin(theta + i * np.pi / 2), np.cos(theta + i * np.pi / 2)
+    cq = np.cos(q + j * np.pi / 2)
+    z = np.sin(q + j * np.pi / 2) if i == 0 else np.zeros_like(q)
+    return np.stack([st * cq, ct * cq, z], axis=-1)
 
 
 def directions(theta: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -73,9 +110,12 @@ class TentacleArm(Plant):
     task_names = ("tip_x", "tip_y", "tip_z")
     output_names = ("tip_x", "tip_y", "tip_z")
 
-    def __init__(self, segments: int, length: float, density: float, diameter: float, gravity: float):
+    def __init__(self, segments: int, length: float, density: float, diameter: float, gravity: float,
+                 gravity_direction=(0.0, 0.0, -1.0), ablation: str | None = None):
         n = self.segments = int(segments)
         self.length, self.density, self.diameter, self.gravity = length, density, diameter, gravity
+        self.gravity_direction = np.asarray(gravity_direction, float) / np.linalg.norm(gravity_direction)
+        self.ablation = ablation
         self.h = length / n
         self.mass = density * self.h
         self.inertia = self.mass * (self.h**2 / 12 + diameter**2 / 16)
@@ -123,7 +163,10 @@ class TentacleArm(Plant):
         theta, q = self.split(state)[:2]
         _, a, b = directions(theta, q)
         v = np.concatenate([a, b], axis=1)  # (B, 2N, 3)
-        return self.C2 * np.einsum("bjd,bld->bjl", v, v)
+        mass = self.C2 * np.einsum("bjd,bld->bjl", v, v)
+        if self.ablation == "diagonal_mass":
+            return np.einsum("bjj->bj", mass)[:, :, None] * np.eye(mass.shape[1])
+        return 10.0 * mass if self.ablation == "mass_x10" else mass
 
     def velocity_terms(self, state: np.ndarray) -> np.ndarray:
         """c(p, p') = dM/dt p' - 1/2 d(p'^T M p')/dp (see the module docstring)."""
@@ -134,15 +177,28 @@ class TentacleArm(Plant):
         d_tq = np.stack([-ct * sq, st * sq, np.zeros_like(q)], axis=-1)
         alpha = d_tt * (dtheta**2)[..., None] + 2 * d_tq * (dtheta * dq)[..., None] - u * (dq**2)[..., None]
         c_alpha = np.einsum("kl,bld->bkd", self.C, alpha)
+        if self.ablation == "no_velocity_terms":
+            return np.zeros_like(state[:, : 2 * self.segments])
         return np.concatenate([np.einsum("bkd,bkd->bk", a, c_alpha), np.einsum("bkd,bkd->bk", b, c_alpha)], axis=1)
 
     def gravity_torque(self, state: np.ndarray) -> np.ndarray:
-        """dE_pot/dp (eq 12): 0 for theta_k, m g (l - s_k) cos q_k for q_k."""
-        q = self.split(state)[1]
-        return np.concatenate([np.zeros_like(q), self.gravity_lever * np.cos(q)], axis=1)
+        """dE_pot/dp (eq 12): -m g (l - s_k) g^ . (a_k, b_k); for g^ = -z: 0 and m g (l - s_k) cos q_k."""
+        theta, q = self.split(state)[:2]
+        _, a, b = directions(theta, q)
+        lever = -self.gravity_lever
+        return np.concatenate([lever * (a @ self.gravity_direction), lever * (b @ self.gravity_direction)], axis=1)
+
+    def gravity_torque_jacobian(self, state: np.ndarray) -> np.ndarray:
+        """d(gravity_torque)/dp, (B, 2N, 2N): block diagonal, the 2 x 2 block of segment k from u_20, u_11, u_02."""
+        theta, q = self.split(state)[:2]
+        g = self.gravity_direction
+        lever = -self.gravity_lever
+        blocks = [lever * (unit_derivative(theta, q, i, j) @ g) for i, j in ((2, 0), (1, 1), (0, 2))]
+        return _block_diagonal(blocks[0], blocks[1], blocks[1], blocks[2])
 
     def potential_energy(self, state: np.ndarray) -> np.ndarray:
-        return self.mass * self.gravity * self.points(state, self.s_mid)[..., 2].sum(axis=1)
+        heights = -self.points(state, self.s_mid) @ self.gravity_direction
+        return self.mass * self.gravity * heights.sum(axis=1)
 
     def kinetic_energy(self, state: np.ndarray) -> np.ndarray:
         n = self.segments
@@ -157,6 +213,51 @@ class TentacleArm(Plant):
         n = self.segments
         return np.concatenate([state[:, 2 * n :], self.accelerations(state, control)], axis=1)
 
+    def derivative_jacobian(self, t, state, control) -> tuple[np.ndarray, np.ndarray]:
+        """(d derivative / d state (B, 4N, 4N), d derivative / d control (B, 4N, 2N)) at fixed control."""
+        if self.ablation is not None:
+            return self._finite_difference_jacobian(t, state, control)
+        n, m = self.segments, 2 * self.segments
+        theta, q, dth, dq = self.split(state)
+        mass = self.mass_matrix(state)
+        accel = self.accelerations(state, control)
+        a_th, a_q = accel[:, :n], accel[:, n:]
+        u = {(i, j): unit_derivative(theta, q, i, j) for i in range(4) for j in range(4) if i + j <= 3}
+        v = np.concatenate([u[1, 0], u[0, 1]], axis=1)  # (B, 2N, 3): the vectors a_k, b_k
+        col = lambda x: x[..., None]  # noqa: E731
+        alpha = u[2, 0] * col(dth**2) + 2 * u[1, 1] * col(dth * dq) + u[0, 2] * col(dq**2)
+        beta = u[1, 0] * col(a_th) + u[0, 1] * col(a_q) + alpha
+        c_beta = np.einsum("kl,bld->bkd", self.C, beta)
+        gamma = np.concatenate([2 * u[2, 0] * col(dth) + 2 * u[1, 1] * col(dq),
+                                2 * u[1, 1] * col(dth) + 2 * u[0, 2] * col(dq)], axis=1)
+        delta = np.concatenate([
+            u[2, 0] * col(a_th) + u[1, 1] * col(a_q) + u[3, 0] * col(dth**2) + 2 * u[2, 1] * col(dth * dq)
+            + u[1, 2] * col(dq**2),
+            u[1, 1] * col(a_th) + u[0, 2] * col(a_q) + u[2, 1] * col(dth**2) + 2 * u[1, 2] * col(dth * dq)
+            + u[0, 3] * col(dq**2)], axis=1)
+        dr_dv = self.C2 * np.einsum("bjd,bmd->bjm", v, gamma)
+        dr_dp = self.C2 * np.einsum("bjd,bmd->bjm", v, delta)
+        dr_dp += _block_diagonal(*(np.einsum("bkd,bkd->bk", u[i, j], c_beta)
+                                   for i, j in ((2, 0), (1, 1), (1, 1), (0, 2))))
+        rhs = np.concatenate([-self.gravity_torque_jacobian(state) - dr_dp, -dr_dv, np.eye(m)[None].repeat(
+            len(state), 0)], axis=2)
+        solved = np.linalg.solve(mass, rhs)  # M^-1 [dA/dp, dA/dv, dA/du]
+        top = np.concatenate([np.zeros((len(state), m, m)), np.eye(m)[None].repeat(len(state), 0)], axis=2)
+        return np.concatenate([top, solved[:, :, : 2 * m]], axis=1), np.concatenate(
+            [np.zeros((len(state), m, m)), solved[:, :, 2 * m :]], axis=1)
+
+    def _finite_difference_jacobian(self, t, state, control, eps: float = 1e-7):
+        """Batched central differences of :meth:`derivative` (the ablated arm; one call for all columns)."""
+        batch, n_x = state.shape
+        n_u = control.shape[1]
+        x = np.concatenate([state, control], axis=1)
+        steps = eps * np.maximum(1.0, np.abs(x))
+        shifted = x[:, None, :] + np.stack([np.diag(steps[b]) for b in range(batch)])[:, :, :]  # (B, k, k)
+        both = np.concatenate([shifted, 2 * x[:, None, :] - shifted], axis=1).reshape(-1, n_x + n_u)
+        f = self.derivative(t, both[:, :n_x], both[:, n_x:]).reshape(batch, 2, n_x + n_u, n_x)
+        jac = np.swapaxes((f[:, 0] - f[:, 1]) / (2 * steps[:, :, None]), 1, 2)  # (B, n_x, k)
+        return jac[:, :, :n_x], jac[:, :, n_x:]
+
     # --- task space: the tip ---------------------------------------------------------------------------
     def task_position(self, state):
         return self.points(state, np.array([self.length]))[:, 0]
@@ -170,3 +271,12 @@ class TentacleArm(Plant):
 
     def outputs(self, state):
         return self.task_position(state)
+
+
+def _block_diagonal(tt: np.ndarray, tq: np.ndarray, qt: np.ndarray, qq: np.ndarray) -> np.ndarray:
+    """(B, 2N, 2N) with the per-segment 2 x 2 blocks (theta_k, q_k) x (theta_k, q_k) given as (B, N) each."""
+    batch, n = tt.shape
+    out = np.zeros((batch, 2 * n, 2 * n))
+    k = np.arange(n)
+    out[:, k, k], out[:, k, n + k], out[:, n + k, k], out[:, n + k, n + k] = tt, tq, qt, qq
+    return out

@@ -18,19 +18,29 @@ def rk4_step(f: Derivative, t: float, x: np.ndarray, dt: float) -> np.ndarray:
     return x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
-def solve_ivp_batch(f: Derivative, x0: np.ndarray, t_eval: np.ndarray, method: str, rtol: float, atol: float):
+def solve_ivp_batch(f: Derivative, x0: np.ndarray, t_eval: np.ndarray, method: str, rtol: float, atol: float,
+                    jacobian: Callable[[float, np.ndarray], np.ndarray] | None = None):
     """The whole batch as one flat system through ``scipy.integrate.solve_ivp`` (adaptive, for checks).
 
-    Returns ``(states (T, B, n), ok, message)``.
+    ``jacobian(t, x) -> (B, n, n)`` (optional) is passed to the implicit methods as ``jac=``, block
+    diagonal over the batch (the points are independent). Returns ``(states (T, B, n), ok, message)``.
     """
     from scipy.integrate import solve_ivp
+    from scipy.linalg import block_diag
 
     shape = x0.shape
 
     def flat(t, y):
         return f(t, y.reshape(shape)).ravel()
 
-    solution = solve_ivp(flat, (t_eval[0], t_eval[-1]), x0.ravel(), method=method, t_eval=t_eval, rtol=rtol, atol=atol)
+    jac = None
+    if jacobian is not None and method in ("LSODA", "BDF", "Radau"):
+        def jac(t, y):
+            blocks = jacobian(t, y.reshape(shape))
+            return blocks[0] if len(blocks) == 1 else block_diag(*blocks)
+
+    solution = solve_ivp(flat, (t_eval[0], t_eval[-1]), x0.ravel(), method=method, t_eval=t_eval, rtol=rtol, atol=atol,
+                         jac=jac)
     states = solution.y.T.reshape(-1, *shape)
     if states.shape[0] < len(t_eval):  # failed part-way: pad with the last state
         pad = np.repeat(states[-1:] if len(states) else x0[None], len(t_eval) - states.shape[0], axis=0)

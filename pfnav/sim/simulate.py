@@ -37,7 +37,9 @@ def integrate(system: System, sim) -> tuple[np.ndarray, np.ndarray, np.ndarray, 
     errors = [""] * batch
     final_time = np.full(batch, t_samples[-1])
     if sim.integrator == "solve_ivp":
-        states, ok, message = solve_ivp_batch(system.derivative, state, t_samples, sim.method, sim.rtol, sim.atol)
+        jacobian = system.jacobian if system.has_jacobian else None
+        states, ok, message = solve_ivp_batch(system.derivative, state, t_samples, sim.method, sim.rtol, sim.atol,
+                                              jacobian)
         if not ok or not np.all(np.isfinite(states)):
             status, errors = ["failed"] * batch, [f"solve_ivp: {message}"] * batch
         return t_samples, states, final_time, status, errors

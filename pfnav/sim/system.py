@@ -39,6 +39,31 @@ class System:
     def derivative(self, t: float, state: np.ndarray) -> np.ndarray:
         return self.plant.derivative(t, state, self.control(t, state))
 
+    @property
+    def has_jacobian(self) -> bool:
+        """Whether the plant gives d(derivative)/d(state, control) (``derivative_jacobian``) for solve_ivp."""
+        return hasattr(self.plant, "derivative_jacobian")
+
+    def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
+        """d(derivative)/d(state), (B, n, n): the plant's partials plus d/du times each term's
+        ``state_jacobian(t, state)`` (B, m, n); a term without one is differentiated numerically."""
+        plant_x, plant_u = self.plant.derivative_jacobian(t, state, self.control(t, state))
+        control_x = np.zeros((state.shape[0], self.plant.n_controls, state.shape[1]))
+        for term in self.terms:
+            exact = getattr(term, "state_jacobian", None)
+            control_x += exact(t, state) if exact is not None else _term_jacobian(term, t, state)
+        return plant_x + plant_u @ control_x
+
+
+def _term_jacobian(term: Term, t: float, state: np.ndarray, eps: float = 1e-7) -> np.ndarray:
+    """Central differences of one term, all columns in one batched call, (B, m, n)."""
+    batch, n = state.shape
+    steps = eps * np.maximum(1.0, np.abs(state))  # (B, n)
+    shift = steps[:, :, None] * np.eye(n)[None]  # (B, n, n): row j perturbs state j
+    both = np.concatenate([state[:, None] + shift, state[:, None] - shift], axis=1).reshape(-1, n)
+    values = term(t, both).reshape(batch, 2, n, -1)
+    return np.swapaxes((values[:, 0] - values[:, 1]) / (2 * steps[:, :, None]), 1, 2)
+
 
 def build_system(specs: Sequence, point_indices: Sequence[int] | None = None) -> System:
     """The batched system for ``specs`` (one per batch row, identical structure)."""
