@@ -18,6 +18,14 @@ def rk4_step(f: Derivative, t: float, x: np.ndarray, dt: float) -> np.ndarray:
     return x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
 
 
+def step_doubling_mismatch(f: Derivative, t: float, x: np.ndarray, two_steps: np.ndarray, dt: float) -> np.ndarray:
+    """Per point: |two RK4 steps of dt from (t, x), ``two_steps``, minus one step of 2 dt|_inf, relative to
+    max(1, |two_steps|_inf). O(dt^5) while the step resolves the dynamics; O(1) once a mode is unstable."""
+    one_step = rk4_step(f, t, x, 2 * dt)
+    scale = np.maximum(1.0, np.max(np.abs(two_steps), axis=1))
+    return np.max(np.abs(two_steps - one_step), axis=1) / scale
+
+
 def solve_ivp_batch(f: Derivative, x0: np.ndarray, t_eval: np.ndarray, method: str, rtol: float, atol: float,
                     jacobian: Callable[[float, np.ndarray], np.ndarray] | None = None):
     """The whole batch as one flat system through ``scipy.integrate.solve_ivp`` (adaptive, for checks).

@@ -1,16 +1,22 @@
 """Integrate a batched system: fixed-step RK4 (default) or solve_ivp, with per-point terminal events.
 
 A point stops early when it reaches the goal (``sim.stop_at_goal``) or when its state becomes non-finite;
-the latter is recorded as a failed point, never raised, and the other points go on.
+the latter is recorded as a failed point, never raised, and the other points go on. RK4 also fails a point
+whose step does not resolve its dynamics (an unstable step, e.g. a stiff arm at too large a dt, which can
+stay finite): every ``DOUBLING_EVERY`` steps one step of 2 dt is compared with the two steps of dt just
+taken (step doubling); a mismatch above ``DOUBLING_LIMIT`` of the state's size fails the point.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from pfnav.sim.integrators import rk4_step, solve_ivp_batch
+from pfnav.sim.integrators import rk4_step, solve_ivp_batch, step_doubling_mismatch
 from pfnav.sim.result import Result
 from pfnav.sim.system import System
+
+DOUBLING_EVERY = 16  # steps between step-doubling checks (+1/16 of the cost)
+DOUBLING_LIMIT = 0.25  # mismatch / max(1, |state|): far above a resolved step's O(dt^5), reached fast when unstable
 
 
 def record_times(sim) -> tuple[np.ndarray, int, int]:
@@ -47,6 +53,7 @@ def integrate(system: System, sim) -> tuple[np.ndarray, np.ndarray, np.ndarray, 
     samples = np.empty((len(t_samples), batch, state.shape[1]))
     samples[0] = state
     active = np.ones(batch, dtype=bool)
+    two_back = state
     with np.errstate(all="ignore"):  # non-finite states are detected below, per point
         for step in range(1, n_steps + 1):
             t = (step - 1) * sim.dt
@@ -56,6 +63,15 @@ def integrate(system: System, sim) -> tuple[np.ndarray, np.ndarray, np.ndarray, 
                 status[b], errors[b] = "failed", f"non-finite state at t = {t + sim.dt:.6g}"
                 final_time[b] = t
             active &= finite
+            if step % DOUBLING_EVERY == 0:
+                mismatch = step_doubling_mismatch(system.derivative, t - sim.dt, two_back, proposed, sim.dt)
+                for b in np.flatnonzero(active & ~(mismatch <= DOUBLING_LIMIT)):
+                    status[b], final_time[b] = "failed", t
+                    errors[b] = (f"RK4 step dt = {sim.dt:g} does not resolve the dynamics (unstable) at t = "
+                                 f"{t + sim.dt:.6g}: one step of 2 dt and two of dt differ by {mismatch[b]:.3g} x "
+                                 f"max(1, |state|) (limit {DOUBLING_LIMIT}); reduce sim.dt or use solve_ivp")
+                    active[b] = False
+            two_back = state
             state = np.where(active[:, None], proposed, state)
             if sim.stop_at_goal:
                 arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)
