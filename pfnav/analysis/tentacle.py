@@ -88,6 +88,54 @@ class TentacleMotionSpec(AnalysisSpec):
                 return np.asarray(term.point, float)
         return None
 
+    def arm_quantities(self, spec, plant, t: np.ndarray, states: np.ndarray, control: np.ndarray) -> dict:
+        """Whole-arm time series from logged states: e, e', joints, obstacle distance, accelerations."""
+        target = _term(spec, self.shape_term, "tentacle_shape_pd").target_angles(plant)
+        e, e_dot = _whole_arm(plant, states, target)
+        joints = plant.joints(states)  # (T, N + 1, 3)
+        target_joints = plant.joints(np.concatenate([target, np.zeros_like(target)])[None])[0]
+        obstacle = self._obstacle(spec)
+        if obstacle is not None:
+            distance, closest_s = polyline_closest(joints, obstacle)
+            closest_s = closest_s * plant.h
+        else:
+            distance = closest_s = np.full(len(t), np.nan)
+        return dict(t=t, states=states, control=control, target=target, e=e, e_dot=e_dot, joints=joints,
+                    target_joints=target_joints, obstacle=obstacle, distance=distance, closest_s=closest_s,
+                    accelerations=plant.accelerations(states, control))
+
+    def arm_metrics(self, plant, q: dict) -> dict:
+        m = plant.n_controls
+        e, states, joints, target_joints = q["e"], q["states"], q["joints"], q["target_joints"]
+        arm = {
+            "segments": plant.segments,
+            "e_initial": float(e[0]),
+            "e_final": float(e[-1]),
+            "e_final_abs": float(abs(e[-1])),
+            "e_dot_final_abs": float(abs(q["e_dot"][-1])),
+            "e_max_abs": float(np.max(np.abs(e))),
+            "final_max_angle_error": float(np.max(np.abs(states[-1, :m] - q["target"]))),
+            "final_tip_to_target_tip": float(np.linalg.norm(joints[-1, -1] - target_joints[-1])),
+            "final_max_joint_to_target": float(np.max(np.linalg.norm(joints[-1] - target_joints, axis=1))),
+            "max_abs_acceleration": float(np.max(np.abs(q["accelerations"]))),
+        }
+        if q["obstacle"] is not None:
+            distance = q["distance"]
+            k = int(np.argmin(distance))
+            arm.update(obstacle_min_distance=float(distance[k]), obstacle_min_distance_time=float(q["t"][k]),
+                       obstacle_min_distance_arc_length=float(q["closest_s"][k]),
+                       obstacle_final_distance=float(distance[-1]),
+                       target_shape_obstacle_distance=float(polyline_distance(target_joints[None],
+                                                                              q["obstacle"])[0]))
+        return arm
+
+    def point_metrics(self, spec, system, result, b: int) -> dict:
+        """``{"arm": ...}`` of batch row ``b``: the sweep engine merges it into each point's metrics."""
+        rows = result.rows(b)
+        q = self.arm_quantities(spec, system.plant, result.t[rows], result.states[rows, b],
+                                result.total_control[rows, b])
+        return {"arm": self.arm_metrics(system.plant, q)}
+
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics
         from pfnav.sim.simulate import simulate
@@ -99,50 +147,21 @@ class TentacleMotionSpec(AnalysisSpec):
         write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
         metrics = point_metrics(result, 0)
         rows = result.rows(0)
-        t, states, control = result.t[rows], result.states[rows, 0], result.total_control[rows, 0]
-        target = _term(spec, self.shape_term, "tentacle_shape_pd").target_angles(plant)
-        e, e_dot = _whole_arm(plant, states, target)
-        joints = plant.joints(states)  # (T, N + 1, 3)
-        obstacle = self._obstacle(spec)
-        if obstacle is not None:
-            distance, closest_s = polyline_closest(joints, obstacle)
-            closest_s = closest_s * plant.h
-        else:
-            distance = closest_s = np.full(len(t), np.nan)
-        write_csv(run_dir / "arm.csv", ["t", "e", "e_dot", "obstacle_distance"],
-                  np.column_stack([t, e, e_dot, distance]))
+        q = self.arm_quantities(spec, plant, result.t[rows], result.states[rows, 0], result.total_control[rows, 0])
+        t, joints = q["t"], q["joints"]
+        write_csv(run_dir / "arm.csv", ["t", "e", "e_dot", "obstacle_distance", "obstacle_closest_s"],
+                  np.column_stack([t, q["e"], q["e_dot"], q["distance"], q["closest_s"]]))
         n_joints = joints.shape[1]
         s = np.arange(n_joints) * plant.h
         table = np.column_stack([np.repeat(t, n_joints), np.tile(np.arange(n_joints), len(t)), np.tile(s, len(t)),
                                  joints.reshape(-1, 3)])
         write_csv(run_dir / "shapes.csv", ["t", "joint", "s", "x", "y", "z"], table)
-        target_state = np.concatenate([target, np.zeros_like(target)])[None]
-        target_joints = plant.joints(target_state)[0]
         write_csv(run_dir / "target_shape.csv", ["joint", "s", "x", "y", "z"],
-                  np.column_stack([np.arange(n_joints), s, target_joints]))
-        accelerations = plant.accelerations(states, control)
+                  np.column_stack([np.arange(n_joints), s, q["target_joints"]]))
         m = plant.n_controls
         names = [n.replace("_dot_", "_ddot_") for n in plant.state_names[m:]]
-        write_csv(run_dir / "accelerations.csv", ["t", *names], np.column_stack([t, accelerations]))
-        metrics["arm"] = {
-            "segments": plant.segments,
-            "e_initial": float(e[0]),
-            "e_final": float(e[-1]),
-            "e_final_abs": float(abs(e[-1])),
-            "e_dot_final_abs": float(abs(e_dot[-1])),
-            "e_max_abs": float(np.max(np.abs(e))),
-            "final_max_angle_error": float(np.max(np.abs(states[-1, :m] - target))),
-            "final_tip_to_target_tip": float(np.linalg.norm(joints[-1, -1] - target_joints[-1])),
-            "final_max_joint_to_target": float(np.max(np.linalg.norm(joints[-1] - target_joints, axis=1))),
-            "max_abs_acceleration": float(np.max(np.abs(accelerations))),
-        }
-        if obstacle is not None:
-            k = int(np.argmin(distance))
-            metrics["arm"].update(obstacle_min_distance=float(distance[k]), obstacle_min_distance_time=float(t[k]),
-                                  obstacle_min_distance_arc_length=float(closest_s[k]),
-                                  obstacle_final_distance=float(distance[-1]),
-                                  target_shape_obstacle_distance=float(polyline_distance(target_joints[None],
-                                                                                         obstacle)[0]))
+        write_csv(run_dir / "accelerations.csv", ["t", *names], np.column_stack([t, q["accelerations"]]))
+        metrics["arm"] = self.arm_metrics(plant, q)
         return metrics
 
 

@@ -76,9 +76,13 @@ def run_chunk(payload: tuple[list[int], list[dict], bool]) -> list[PointOutcome]
         return [PointOutcome(i, {"status": "failed", "error": message}) for i in indices]
     columns = result.columns()
     outcomes = []
+    extra = getattr(specs[0].analysis, "point_metrics", None)  # an analysis's own per-point metrics
     for b, index in enumerate(indices):
         table = result.table(b) if keep_timeseries else None
-        outcomes.append(PointOutcome(index, point_metrics(result, b), columns, table))
+        metrics = point_metrics(result, b)
+        if extra is not None:
+            metrics.update(extra(specs[b], system, result, b))
+        outcomes.append(PointOutcome(index, metrics, columns, table))
     return outcomes
 
 
