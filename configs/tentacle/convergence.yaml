@@ -11,14 +11,15 @@ analysis:
 sim:
   t_final: 1.0   # the motion is over by then (|e| ~ 2e-4 of e(0)); the finest run (N = 32) costs most
 expect:
-  - {metric: tip_change_ratio_max, op: le, value: 0.5,
+  - {kind: check, metric: tip_change_ratio_max, op: le, value: 0.5,
      claim: "The tip trajectory converges as N grows: each doubling of N at least halves its change"}
-  - {metric: e_change_ratio_max, op: le, value: 0.5,
+  - {kind: check, metric: e_change_ratio_max, op: le, value: 0.5,
      claim: "e(t) converges as N grows: each doubling of N at least halves its change"}
-  - {metric: observed_order_tip_min, op: ge, value: 1.8,
+  - {kind: check, metric: observed_order_tip_min, op: ge, value: 1.8,
      claim: "The discretisation is second order: log2 of the change ratio of the tip path >= 1.8 (2 expected)"}
-  - {metric: finest_tip_change, op: le, value: 1.0e-3,
+  - {kind: check, metric: finest_tip_change, op: le, value: 1.0e-3,
      claim: "N = 16 -> 32 moves the tip by less than 1 mm over the whole motion"}
+  # checks: the discretisation's numerics (the paper's continuum is its limit), not a paper statement
 figures:
   - {type: tentacle_convergence, id: convergence,
      caption: "Not in the paper: the discretised arm converges to the continuum as N grows (second order)"}

@@ -39,7 +39,9 @@ sim:
   t_final: 10.0
   dt: 0.005
   record_dt: 0.005
-figures: []
+figures:
+  - {type: tentacle_hanging_chain, id: hanging_chain,
+     caption: "Not in the paper: the passive hanging arm's simulated oscillation and its frequencies vs the hanging chain"}
 expect:
   # Tolerances, a priori. (a) Continuum: the string has no rotary inertia; the rods' (I = m (h^2/12 +
   # D^2/16)) and the discretisation shift the lowest mode, whose shape spans the whole arm, by a fraction of
@@ -47,9 +49,9 @@ expect:
   # more than that fails. Higher modes resolve the arm's discretisation (mode 2 at N = 4 is several %
   # off the string), so only mode 1 is compared with the continuum. (b) Linearisation: the same model, so
   # only the fit (6.7 periods, tight tolerances) and the amplitude (6e-6) separate them: 1e-3.
-  - {metric: lowest_vs_continuum_relative, op: le, value: 0.01, figure: hanging_chain,
+  - {kind: check, metric: lowest_vs_continuum_relative, op: le, value: 0.01, figure: hanging_chain,
      claim: "The passive arm's lowest simulated frequency is the hanging chain's (j_01/2) sqrt(g/L) = 4.21 rad/s within 1 %"}
-  - {metric: lowest_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
+  - {kind: check, metric: lowest_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
      claim: "The lowest simulated frequency agrees with the N-rod linearisation eig(C^-1 K) within 1e-3"}
-  - {metric: max_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
+  - {kind: check, metric: max_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
      claim: "The three lowest simulated frequencies agree with the N-rod linearisation within 1e-3"}

@@ -33,11 +33,13 @@ sim:
   t_final: 2.0
   dt: 0.002
   record_dt: 0.002
-figures: []
+figures:
+  - {type: tentacle_energy, id: passive_energy,
+     caption: "Not in the paper: a large passive swing of the arm and its total energy"}
 expect:
   # 1e-6 of the energy above the hanging rest over 2 s (the issue's tolerance): the integrator's rtol is
   # 1e-11, so the drift of a conservative model stays far below it; a missing or wrong term is O(1).
-  - {metric: energy_relative_drift, op: le, value: 1.0e-6, figure: passive_energy,
+  - {kind: check, metric: energy_relative_drift, op: le, value: 1.0e-6, figure: passive_energy,
      claim: "A large passive swing conserves the total energy: max |E(t) - E(0)| <= 1e-6 of E(0) - E_hanging over 2 s"}
-  - {metric: max_angle_swing_rad, op: ge, value: 1.0, figure: passive_energy,
+  - {kind: check, metric: max_angle_swing_rad, op: ge, value: 1.0, figure: passive_energy,
      claim: "The swing is large: some angle moves by more than 1 rad (not a small oscillation)"}

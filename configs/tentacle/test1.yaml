@@ -19,13 +19,23 @@ expect:
   # Tolerances: the initial error is e(0) = -0.503 rad m; the closed loop's slow mode decays as e^-7.9t,
   # so after 2 s e is ~1e-7 of it. 1e-4 rad m (2e-4 of e(0)) and 1e-3 rad m/s leave room for integrator
   # tolerances while excluding anything that has not converged (at t = 1 s |e| is still 2e-4).
-  - {metric: arm.e_final_abs, op: le, value: 1.0e-4, figure: fig2,
-     claim: "Test 1: the error of the whole arm converges to zero, |e(t_final)| <= 1e-4 rad m (eq 32)"}
-  - {metric: arm.e_dot_final_abs, op: le, value: 1.0e-3, figure: fig2,
-     claim: "Test 1: its derivative converges to zero, |e'(t_final)| <= 1e-3 rad m/s (eq 33)"}
-  - {metric: arm.final_max_angle_error, op: le, value: 1.0e-4, figure: fig1,
-     claim: "Test 1: the arm reaches the target shape: every |theta_k - theta_T|, |q_k - q_T| <= 1e-4 rad"}
-  - {metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, figure: fig1,
-     claim: "Test 1: every joint ends within 0.1 mm of the target curve Gamma_T"}
-  - {metric: arm.obstacle_min_distance, op: lt, value: 0.025, figure: fig1,
-     claim: "Test 2's obstacle point lies on the free path: without repulsion the arm passes within D/2 = 25 mm of it"}
+  # Kinds. With exact gravity compensation and the PD, Pi_att is the closed loop's potential and p_T its
+  # unique minimum, damped: e, e' -> 0 is guaranteed by construction (section 3.2's own argument), so
+  # those two are checks. That the arm ENDS ON THE TARGET SHAPE is the paper's statement for Figs 1-2; it
+  # is as guaranteed for any positive gains, but it is what fails when gravity compensation or a gain is
+  # removed (tests/papers/test_tentacle_power.py), so it is kept as the paper claim of test 1.
+  - {kind: check, metric: arm.e_final_abs, op: le, value: 1.0e-4, figure: fig2,
+     claim: "Test 1: the error of the whole arm converges to zero, |e(t_final)| <= 1e-4 rad m (eq 32)",
+     note: "guaranteed by exact gravity compensation and the PD (a damped quadratic potential with its minimum at p_T)"}
+  - {kind: check, metric: arm.e_dot_final_abs, op: le, value: 1.0e-3, figure: fig2,
+     claim: "Test 1: its derivative converges to zero, |e'(t_final)| <= 1e-3 rad m/s (eq 33)",
+     note: "guaranteed by exact gravity compensation and the PD"}
+  - {kind: paper, metric: arm.final_max_angle_error, op: le, value: 1.0e-4, figure: fig1,
+     claim: "Test 1: the arm reaches the target shape: every |theta_k - theta_T|, |q_k - q_T| <= 1e-4 rad",
+     quote: "The phase portrait of evolution can be seen in Figure 2 where it can be observed the stability of the motion by error convergence to zero."}
+  - {kind: paper, metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, figure: fig1,
+     claim: "Test 1: every joint ends within 0.1 mm of the target curve Gamma_T",
+     quote: "The simulation results are presented in Figure 1 where it can be seen the initial position, the final one as well as the all intermediaty positions."}
+  - {kind: check, metric: arm.obstacle_min_distance, op: lt, value: 0.025, figure: fig1,
+     claim: "Test 2's obstacle point lies on the free path: without repulsion the arm passes within D/2 = 25 mm of it",
+     note: "the construction of test 2's scene (the paper gives no obstacle): measured, not a paper statement"}

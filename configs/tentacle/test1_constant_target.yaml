@@ -8,7 +8,9 @@ controller:
     - {type: tentacle_gravity_compensation, name: gravity}
     - {type: tentacle_shape_pd, name: shape, k1: 12.5, k2: 1.58, target: constant, value: 0.7853981633974483}
 expect:
-  - {metric: arm.final_max_angle_error, op: le, value: 1.0e-4,
-     claim: "Test 1 (eq 28 reading): the arm reaches the constant target shape theta = q = pi/4 (<= 1e-4 rad)"}
-  - {metric: arm.final_tip_to_target_tip, op: le, value: 1.0e-4,
-     claim: "Test 1 (eq 28 reading): the tip ends within 0.1 mm of the target tip (0.4, 0.4, 0.566) m"}
+  - {kind: check, metric: arm.final_max_angle_error, op: le, value: 1.0e-4,
+     claim: "Test 1 (eq 28 reading): the arm reaches the constant target shape theta = q = pi/4 (<= 1e-4 rad)",
+     note: "the alternative reading of the target (eq 28), not the default; reaching it is guaranteed as in test 1"}
+  - {kind: check, metric: arm.final_tip_to_target_tip, op: le, value: 1.0e-4,
+     claim: "Test 1 (eq 28 reading): the tip ends within 0.1 mm of the target tip (0.4, 0.4, 0.566) m",
+     note: "the alternative reading of the target (eq 28)"}

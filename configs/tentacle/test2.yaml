@@ -34,11 +34,18 @@ figures:
     caption: "Fig. 6. a. Evolution of the generalized coordinates; b. Evolution of their derivatives; c. Evolution of accelerations of the model"
     until: 1.0
 expect:
-  - {metric: arm.obstacle_min_distance, op: gt, value: 0.025, figure: fig4,
-     claim: "Test 2: every point of the arm stays clear of the obstacle: min distance > D/2 = 25 mm (the link's radius)"}
-  - {metric: arm.final_max_joint_to_target, op: le, value: 1.0e-3, figure: fig4,
-     claim: "Test 2: the arm still ends near the target shape: every joint within 1 mm of Gamma_T"}
-  - {metric: arm.e_final_abs, op: le, value: 1.0e-3, figure: fig5,
-     claim: "Test 2: the whole-arm error still converges, |e(t_final)| <= 1e-3 rad m"}
-  - {metric: arm.e_dot_final_abs, op: le, value: 1.0e-3, figure: fig5,
-     claim: "Test 2: |e'(t_final)| <= 1e-3 rad m/s"}
+  # This placement only; test2_sweep*.yaml check the same statements over placements along the free path
+  # and N = 4..32, with rates. "Ends near the target": the paper gives test 2 the same target (eq 35 = eq
+  # 27) and the same convergence (Fig 5) as test 1, so the threshold is test 1's: every joint within 0.1 mm
+  # of Gamma_T (the slow mode leaves ~1e-7 of the initial error after 2 s; 0.1 mm is 1/250 of D).
+  - {kind: paper, metric: arm.obstacle_min_distance, op: gt, value: 0.025, figure: fig4,
+     claim: "Test 2: every point of the arm stays clear of the obstacle: min distance > D/2 = 25 mm (the link's radius)",
+     quote: "the repulsive potential acts like a potential barrier around the Γ -obstacle region that cannot be travesed by the robot's configuration"}
+  - {kind: paper, metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, figure: fig4,
+     claim: "Test 2: the arm still ends on the target shape: every joint within 0.1 mm of Gamma_T (test 1's threshold)",
+     quote: "Fig. 4. Motion of the arm towards target position."}
+  - {kind: check, metric: arm.e_final_abs, op: le, value: 1.0e-4, figure: fig5,
+     claim: "Test 2: the whole-arm error still converges, |e(t_final)| <= 1e-4 rad m",
+     note: "guaranteed once the repulsion vanishes at p_T (the point is 0.203 m > d0 from the target shape)"}
+  - {kind: check, metric: arm.e_dot_final_abs, op: le, value: 1.0e-3, figure: fig5,
+     claim: "Test 2: |e'(t_final)| <= 1e-3 rad m/s", note: "guaranteed as e -> 0"}

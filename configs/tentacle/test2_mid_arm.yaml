@@ -18,9 +18,12 @@ figures:
   - {type: tentacle_arm_3d, id: fig4_mid_arm, until: 1.0,
      caption: "Not in the paper: as Fig. 4 with the obstacle point on the path of the arm's middle"}
 expect:
-  - {metric: arm.obstacle_min_distance, op: gt, value: 0.025, figure: fig4_mid_arm,
-     claim: "Whole-arm repulsion keeps the arm's middle clear of the obstacle: min distance > D/2 = 25 mm"}
-  - {metric: arm.obstacle_min_distance_arc_length, op: lt, value: 0.7, figure: fig4_mid_arm,
-     claim: "The arm's closest point to this obstacle is not the tip (s < 0.7 m)"}
-  - {metric: arm.final_max_joint_to_target, op: le, value: 1.0e-3, figure: fig4_mid_arm,
-     claim: "It still ends on the target shape: every joint within 1 mm of Gamma_T"}
+  - {kind: paper, metric: arm.obstacle_min_distance, op: gt, value: 0.025, figure: fig4_mid_arm,
+     claim: "Whole-arm repulsion keeps the arm's middle clear of the obstacle: min distance > D/2 = 25 mm",
+     quote: "the repulsive potential acts like a potential barrier around the Γ -obstacle region that cannot be travesed by the robot's configuration"}
+  - {kind: check, metric: arm.obstacle_min_distance_arc_length, op: lt, value: 0.7, figure: fig4_mid_arm,
+     claim: "The arm's closest point to this obstacle is not the tip (s < 0.7 m)",
+     note: "the construction of this scene: the point lies on the path of the arm's middle"}
+  - {kind: paper, metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, figure: fig4_mid_arm,
+     claim: "It still ends on the target shape: every joint within 0.1 mm of Gamma_T (test 1's threshold)",
+     quote: "Fig. 4. Motion of the arm towards target position."}

@@ -11,7 +11,8 @@ controller:
        points_per_segment: 8, acts_on: tip}
 figures: []
 expect:
-  - {metric: arm.obstacle_min_distance, op: lt, value: 0.025,
-     claim: "Tip-only repulsion: the arm's middle comes within D/2 = 25 mm of the obstacle (a collision)"}
-  - {metric: term_peak_control.repulsion, op: eq, value: 0.0,
-     claim: "Tip-only repulsion never acts: the tip stays beyond d0 of this obstacle"}
+  - {kind: check, metric: arm.obstacle_min_distance, op: lt, value: 0.025,
+     claim: "Tip-only repulsion: the arm's middle comes within D/2 = 25 mm of the obstacle (a collision)",
+     note: "why the repulsion must act on every point (a reading the paper does not use): a contrast, not a paper statement"}
+  - {kind: check, metric: term_peak_control.repulsion, op: eq, value: 0.0,
+     claim: "Tip-only repulsion never acts: the tip stays beyond d0 of this obstacle", note: "the scene's construction"}

@@ -27,13 +27,17 @@ sim:
   batch_size: 1
 figures: []
 expect:
-  - {metric: arm.target_shape_obstacle_distance, op: gt, value: 0.1, over: all,
-     claim: "Construction: every placement of this sweep lies more than d0 = 0.1 m from the target shape"}
-  - {metric: arm.obstacle_min_distance, op: gt, value: 0.025, over: all, figure: fig4,
-     claim: "Test 2 over placements and N: every point of the arm stays clear of the obstacle (min distance > D/2 = 25 mm)"}
-  # the same thresholds as test 1 (test2.yaml says why): the paper states the same target (eq 35 = eq 27)
-  # and the same convergence (Fig 5); beyond d0 of the target nothing may shift the end shape
-  - {metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, over: all, figure: fig4,
-     claim: "Test 2 over placements and N: the arm ends on the target shape, every joint within 0.1 mm of Gamma_T"}
-  - {metric: arm.e_final_abs, op: le, value: 1.0e-4, over: all, figure: fig5,
-     claim: "Test 2 over placements and N: the whole-arm error converges, |e(t_final)| <= 1e-4 rad m"}
+  # Rates over the 16 points (4 placements x 4 N). The paper's statements hold for every placement, so the
+  # passing rate must be 1 (min_rate: 1.0); thresholds as test2.yaml.
+  - {kind: check, metric: arm.target_shape_obstacle_distance, op: gt, value: 0.1, over: all,
+     claim: "Construction: every placement of this sweep lies more than d0 = 0.1 m from the target shape",
+     note: "the sweep's construction (test2_sweep_near_target.yaml holds the others)"}
+  - {kind: paper, metric: arm.obstacle_min_distance, op: gt, value: 0.025, over: rate, min_rate: 1.0, figure: fig4,
+     claim: "Test 2 over placements on the free path and N = 4..32: every point of the arm stays clear of the obstacle (min distance > D/2 = 25 mm)",
+     quote: "the repulsive potential acts like a potential barrier around the Γ -obstacle region that cannot be travesed by the robot's configuration"}
+  - {kind: paper, metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, over: rate, min_rate: 1.0, figure: fig4,
+     claim: "Test 2 over placements and N: the arm ends on the target shape, every joint within 0.1 mm of Gamma_T",
+     quote: "Fig. 4. Motion of the arm towards target position."}
+  - {kind: check, metric: arm.e_final_abs, op: le, value: 1.0e-4, over: all, figure: fig5,
+     claim: "Test 2 over placements and N: the whole-arm error converges, |e(t_final)| <= 1e-4 rad m",
+     note: "guaranteed once the repulsion vanishes at p_T (every placement here is beyond d0 of it)"}

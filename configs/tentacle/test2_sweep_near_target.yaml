@@ -4,6 +4,7 @@
 #   tip,   t = 0.2 s: (0.1859, 0.737, 0.1974) -> (0.1909, 0.737, 0.1924)
 #   tip,   t = 0.4 s: (0.2149, 0.7108, 0.2351) -> (0.2199, 0.7108, 0.2301)  (14 mm from the target tip)
 #   s = 0.6 m, t = 0.1 s: (0.074, 0.5877, 0.0749) -> (0.079, 0.5877, 0.0699)
+#   s = 0.4 m, t = 0.06 s: (0.0195, 0.3987, 0.0195) -> (0.0245, 0.3987, 0.0145)  (early, mid-arm)
 extends: test2_sweep.yaml
 description: "Test 2 with obstacle placements within d0 of the target shape x N = 4, 8, 16, 32"
 sweep:
@@ -14,9 +15,24 @@ sweep:
       - [0.1909, 0.737, 0.1924]
       - [0.2199, 0.7108, 0.2301]
       - [0.079, 0.5877, 0.0699]
+      - [0.0245, 0.3987, 0.0145]
   save_timeseries: false
 expect:
-  - {metric: arm.target_shape_obstacle_distance, op: le, value: 0.1, over: all,
-     claim: "Construction: every placement of this sweep lies within d0 = 0.1 m of the target shape"}
-  - {metric: arm.obstacle_min_distance, op: gt, value: 0.025, over: all, figure: fig4,
-     claim: "Test 2 near the target: every point of the arm stays clear of the obstacle (min distance > D/2)"}
+  - {kind: check, metric: arm.target_shape_obstacle_distance, op: le, value: 0.1, over: all,
+     claim: "Construction: every placement of this sweep lies within d0 = 0.1 m of the target shape",
+     note: "the sweep's construction"}
+  - {kind: paper, metric: arm.obstacle_min_distance, op: gt, value: 0.025, over: rate, min_rate: 1.0, figure: fig4,
+     claim: "Test 2 near the target, N = 4..32: every point of the arm stays clear of the obstacle (min distance > D/2 = 25 mm)",
+     quote: "the repulsive potential acts like a potential barrier around the Γ -obstacle region that cannot be travesed by the robot's configuration"}
+  # Finding: the target is not reached. Pinned: no point reaches it (rate 0), and the offsets stay in the
+  # measured band (with a factor ~2 of tolerance either way).
+  - {kind: finding, metric: arm.final_max_joint_to_target, op: le, value: 1.0e-4, over: rate, max_rate: 0.0,
+     figure: fig4,
+     claim: "Within d0 of the target shape the arm does NOT end on it: 0 of 16 points within 0.1 mm of Gamma_T",
+     quote: "Fig. 4. Motion of the arm towards target position.", note: "Measured (16 points: 4 placements within d0 of the target shape x N = 4, 8, 16, 32): no point ends on the target; every joint-to-target maximum lies in 3.4-55.6 mm (angles 0.005-0.070 rad off p_T). The repulsion does not vanish at p_T when the point lies within d0 of the target shape, so p_T is not the equilibrium of Pi_att + Pi_rep (eq 36): the arm settles where the PD's pull balances eq 23's push. The paper's obstacle is not given; its Fig 4 reaches the target, so it lay beyond d0 of the target shape."}
+  - {kind: finding, metric: arm.final_max_joint_to_target, op: ge, value: 1.5e-3, over: all, figure: fig4,
+     claim: "Within d0 of the target shape every point ends >= 1.5 mm off Gamma_T (measured 3.4-55.6 mm)",
+     quote: "Fig. 4. Motion of the arm towards target position.", note: "Measured (16 points: 4 placements within d0 of the target shape x N = 4, 8, 16, 32): no point ends on the target; every joint-to-target maximum lies in 3.4-55.6 mm (angles 0.005-0.070 rad off p_T). The repulsion does not vanish at p_T when the point lies within d0 of the target shape, so p_T is not the equilibrium of Pi_att + Pi_rep (eq 36): the arm settles where the PD's pull balances eq 23's push. The paper's obstacle is not given; its Fig 4 reaches the target, so it lay beyond d0 of the target shape."}
+  - {kind: finding, metric: arm.final_max_joint_to_target, op: le, value: 0.1, over: all, figure: fig4,
+     claim: "... and <= 0.1 m off (measured at most 55.6 mm): a shifted equilibrium, not a trap elsewhere",
+     quote: "Fig. 4. Motion of the arm towards target position.", note: "Measured (16 points: 4 placements within d0 of the target shape x N = 4, 8, 16, 32): no point ends on the target; every joint-to-target maximum lies in 3.4-55.6 mm (angles 0.005-0.070 rad off p_T). The repulsion does not vanish at p_T when the point lies within d0 of the target shape, so p_T is not the equilibrium of Pi_att + Pi_rep (eq 36): the arm settles where the PD's pull balances eq 23's push. The paper's obstacle is not given; its Fig 4 reaches the target, so it lay beyond d0 of the target shape."}

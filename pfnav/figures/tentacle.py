@@ -1,10 +1,13 @@
 """Figures of the tentacle paper, drawn from a ``tentacle_motion`` run's files (never re-simulated).
 
 - ``tentacle_arm_3d`` (Figs 1, 4): the arm shapes of ``shapes.csv`` at several logged times, initial to
-  final, with the target shape and the obstacle point (and its d0 sphere) of the run's repulsion term.
+  final, with the target shape, the obstacle point with a sphere of the arm's radius D/2 (and a wireframe
+  of d0), the shape at the closest approach, and a panel of the whole arm's distance to the point vs t.
 - ``tentacle_phase`` (Figs 2, 5): e'(t) against e(t) from ``arm.csv``.
 - ``tentacle_coordinates`` (Figs 3, 6): a. theta_k, q_k; b. their derivatives (``timeseries.csv``);
-  c. their accelerations (``accelerations.csv``).
+  c. their accelerations (``accelerations.csv``), on two linear axes: the fast start and the rest.
+- ``tentacle_hanging_chain``: the passive hanging arm's oscillation and its fitted frequencies.
+- ``tentacle_energy``: a passive swing's kinetic, potential and total energy, and the total's drift.
 """
 
 from __future__ import annotations
@@ -60,8 +63,12 @@ class TentacleArm3DSpec(FigureSpec):
         times = np.unique(t)
         tip_rows = np.flatnonzero(np.r_[t[1:] != t[:-1], True])  # the last joint of every logged time
         chosen = _shape_times(times, np.column_stack([x, y, z])[tip_rows], self.shapes, self.until)
-        fig = plt.figure(figsize=(7.5, 6.5))
-        ax = fig.add_subplot(projection="3d")
+        arm = ctx.table("arm.csv")
+        arm_t, distance = _columns(arm, "t", "obstacle_distance")
+        obstacle = _obstacle_point(ctx.config)
+        with_distance = obstacle is not None and np.all(np.isfinite(distance))
+        fig = plt.figure(figsize=(13, 6.2) if with_distance else (7.5, 6.5))
+        ax = fig.add_subplot(1, 2 if with_distance else 1, 1, projection="3d")
         ax.set_proj_type("ortho")
         floor = min(z.min(), 0.0) - 0.05  # the shapes' shadows (projections on a horizontal plane)
         colours = plt.cm.viridis(np.linspace(0.0, 0.9, len(chosen)))
@@ -75,13 +82,24 @@ class TentacleArm3DSpec(FigureSpec):
         target = ctx.table("target_shape.csv")
         tx, ty, tz = _columns(target, "x", "y", "z")
         ax.plot(tx, ty, tz, "k--", lw=1.2, label="target shape $\\Gamma_T$")
-        repulsion = _repulsion(ctx.config)
-        if repulsion is not None:
-            centre, d0 = np.asarray(repulsion["point"], float), float(repulsion["d0"])
-            ax.scatter(*centre, color="k", marker="x", s=60, label=f"obstacle point, $d_0$ = {d0:g} m")
+        radius = float(ctx.config.get("plant", {}).get("diameter", 0.0)) / 2
+        if obstacle is not None:
+            centre, d0 = obstacle
+            ax.scatter(*centre, color="k", marker="x", s=60, label="obstacle point")
             u, v = np.mgrid[0 : 2 * np.pi : 24j, 0 : np.pi : 12j]
-            ax.plot_wireframe(centre[0] + d0 * np.cos(u) * np.sin(v), centre[1] + d0 * np.sin(u) * np.sin(v),
-                              centre[2] + d0 * np.cos(v), color="0.6", lw=0.4)
+            sphere = np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)
+            if radius > 0:  # the arm's centreline must stay outside: its surface then clears the point
+                ax.plot_surface(*(c + radius * s for c, s in zip(centre, sphere, strict=True)), color="C1",
+                                alpha=0.35, lw=0)
+            if d0 is not None:
+                ax.plot_wireframe(*(c + d0 * s for c, s in zip(centre, sphere, strict=True)), color="0.75", lw=0.3)
+            if with_distance:  # the closest approach: its shape and the shortest segment to the point
+                k = int(np.argmin(distance))
+                rows = t == arm_t[k]
+                ax.plot(x[rows], y[rows], z[rows], "-", color="C1", lw=3.0,
+                        label=f"closest approach (t = {arm_t[k]:.3g} s, {1e3 * distance[k]:.1f} mm)")
+                near = _closest_on_polyline(np.column_stack([x[rows], y[rows], z[rows]]), centre)
+                ax.plot(*np.column_stack([centre, near]), color="C1", lw=1.0, ls=":")
         ax.set(xlabel="X [m]", ylabel="Y [m]", zlabel="Z [m]")
         lows = [min(x.min(), tx.min()), min(y.min(), ty.min()), floor]
         highs = [max(x.max(), tx.max()), max(y.max(), ty.max()), max(z.max(), tz.max())]
@@ -91,9 +109,42 @@ class TentacleArm3DSpec(FigureSpec):
             setter(mid - span / 2, mid + span / 2)
         ax.set_box_aspect((1, 1, 1))
         ax.view_init(elev=self.elevation, azim=self.azimuth)
-        ax.legend(loc="upper left", fontsize=8)
-        ax.set_title(f"shapes at t = {', '.join(f'{v:.2g}' for v in chosen)} s", fontsize=8)
+        ax.legend(loc="upper left", fontsize=7)
+        note = f"; orange sphere: the arm's radius D/2 = {1e3 * radius:.0f} mm" if obstacle and radius > 0 else ""
+        ax.set_title(f"shapes at t = {', '.join(f'{v:.2g}' for v in chosen)} s{note}", fontsize=8)
+        if with_distance:
+            panel = fig.add_subplot(1, 2, 2)
+            until = self.until if self.until is not None else arm_t[-1]
+            shown = arm_t <= until
+            panel.plot(arm_t[shown], 1e3 * distance[shown], color="C0", label="arm (centreline) to obstacle point")
+            if radius > 0:
+                panel.axhline(1e3 * radius, color="C1", lw=1.2, label=f"D/2 = {1e3 * radius:.0f} mm (arm surface)")
+            if obstacle[1] is not None:
+                panel.axhline(1e3 * obstacle[1], color="0.5", lw=0.8, ls="--", label=f"$d_0$ = {obstacle[1]:g} m")
+            k = int(np.argmin(distance))
+            panel.plot(arm_t[k], 1e3 * distance[k], "o", color="C1", label=f"closest: {1e3 * distance[k]:.1f} mm")
+            panel.set(xlabel="t [s]", ylabel="distance [mm]", title="distance of the whole arm to the obstacle point",
+                      ylim=(0, None))
+            panel.grid(alpha=0.3)
+            panel.legend(fontsize=8)
+        fig.tight_layout()
         return fig
+
+
+def _obstacle_point(config: dict) -> tuple[np.ndarray, float | None] | None:
+    """The obstacle point (and d0) of the run: its repulsion term's, else the analysis's measured point."""
+    repulsion = _repulsion(config)
+    if repulsion is not None:
+        return np.asarray(repulsion["point"], float), float(repulsion["d0"])
+    point = (config.get("analysis") or {}).get("obstacle_point")
+    return (np.asarray(point, float), None) if point is not None else None
+
+
+def _closest_on_polyline(joints: np.ndarray, point: np.ndarray) -> np.ndarray:
+    start, direction = joints[:-1], np.diff(joints, axis=0)
+    fraction = np.clip(np.sum((point - start) * direction, axis=1) / np.sum(direction**2, axis=1), 0.0, 1.0)
+    candidates = start + fraction[:, None] * direction
+    return candidates[np.argmin(np.linalg.norm(candidates - point, axis=1))]
 
 
 @register("figure", "tentacle_phase")
@@ -122,25 +173,33 @@ class TentacleCoordinatesSpec(FigureSpec):
 
     type: Literal["tentacle_coordinates"] = "tentacle_coordinates"
     until: PositiveFloat | None = Field(None, description="last time shown [s]; default: the end")
-    acceleration_until: PositiveFloat | None = Field(None, description="last time of panel c [s]")
-    acceleration_linthresh: PositiveFloat | None = Field(
-        1.0, description="panel c on a symlog scale, linear below this [rad/s^2] (None: linear scale)")
+    acceleration_split: PositiveFloat = Field(
+        0.02, description="panel c on two linear axes: [0, split] (the fast start) and [split, until] [s]")
 
     def draw(self, ctx: FigureContext):
+        import matplotlib.pyplot as plt
+
         series = ctx.timeseries()
         acc = ctx.table("accelerations.csv")
         t = series["t"]
         names = [n for n in series if n.startswith(("theta_", "q_")) and "_dot_" not in n]
-        fig, axes = new_figure(3, 1, figsize=(8, 10))
+        fig = plt.figure(figsize=(9, 11))
+        grid = fig.add_gridspec(3, 2)
         t_acc = _columns(acc, "t")[0]
+        end = self.until if self.until is not None else t[-1]
+        accel = lambda n: _columns(acc, n.replace("_", "_ddot_", 1))[0]  # noqa: E731
         panels = (
-            ("a. generalized coordinates [rad]", t, lambda n: series[n], self.until),
-            ("b. their derivatives [rad/s]", t, lambda n: series[n.replace("_", "_dot_", 1)], self.until),
-            ("c. accelerations [rad/s$^2$]", t_acc,
-             lambda n: _columns(acc, n.replace("_", "_ddot_", 1))[0], self.acceleration_until or self.until),
+            (grid[0, :], "a. generalized coordinates [rad]", t, lambda n: series[n], 0.0, end),
+            (grid[1, :], "b. their derivatives [rad/s]", t, lambda n: series[n.replace("_", "_dot_", 1)], 0.0, end),
+            (grid[2, 0], f"c. accelerations [rad/s$^2$], t <= {self.acceleration_split:g} s", t_acc, accel, 0.0,
+             self.acceleration_split),
+            (grid[2, 1], f"c. (continued) t >= {self.acceleration_split:g} s", t_acc, accel,
+             self.acceleration_split, end),
         )
-        for ax, (title, time, values, until) in zip(axes, panels, strict=True):
-            shown = time <= (until if until is not None else time[-1])
+        axes = []
+        for cell, title, time, values, start, stop in panels:
+            ax = fig.add_subplot(cell)
+            shown = (time >= start) & (time <= stop)
             for k, name in enumerate(names):
                 style = "-" if name.startswith("theta") else "--"
                 colour = f"C{k % (len(names) // 2)}"
@@ -148,13 +207,72 @@ class TentacleCoordinatesSpec(FigureSpec):
                 ax.plot(time[shown], values(name)[shown], style, color=colour, lw=1.3, label=label)
             ax.set(title=title, xlabel="t [s]")
             ax.grid(alpha=0.3)
-        if self.acceleration_linthresh is not None:  # the start's spike (~1e4) and the slow tail (~1) both show
-            axes[2].set_yscale("symlog", linthresh=self.acceleration_linthresh)
-        axes[0].legend(ncol=2, fontsize=8)
+            axes.append(ax)
+        axes[0].legend(ncol=2 if len(names) <= 16 else 4, fontsize=7)
         n = len(names) // 2
         gap = max(float(np.max(np.abs(series[f"theta_{k}"] - series[f"q_{k}"]))) for k in range(1, n + 1))
         if gap < 0.01:  # say so, or the reader looks for the hidden dashed curves
-            axes[0].set_title(f"{panels[0][0]}  ($\\theta_k$ and $q_k$ coincide within {gap:.1g} rad)")
+            axes[0].set_title(f"{panels[0][1]}  ($\\theta_k$ and $q_k$ coincide within {gap:.1g} rad)")
+        fig.tight_layout()
+        return fig
+
+
+@register("figure", "tentacle_hanging_chain")
+class TentacleHangingChainPlotSpec(FigureSpec):
+    """The passive hanging arm: its simulated oscillation and the frequencies (tentacle_hanging_chain)."""
+
+    type: Literal["tentacle_hanging_chain"] = "tentacle_hanging_chain"
+
+    def draw(self, ctx: FigureContext):
+        t, tip = _columns(ctx.table("deflection.csv"), "t", "tip_angle")
+        modes, simulated, continuum, linearised = _columns(
+            ctx.table("frequencies.csv"), "mode", "simulated_rad_s", "continuum_rad_s", "linearised_rad_s")
+        fig, (top, bottom) = new_figure(2, 1, figsize=(8, 8))
+        top.plot(t, 1e3 * tip, lw=1.0)
+        top.set(xlabel="t [s]", ylabel="tip rod's angle out of the vertical [mrad]",
+                title=f"passive hanging arm, N = {ctx.metrics().get('segments')}: simulated small oscillation")
+        top.grid(alpha=0.3)
+        width = 0.25
+        bottom.bar(modes - width, simulated, width, label="fitted to the simulation")
+        bottom.bar(modes, linearised, width, label="N-rod linearisation eig(C$^{-1}$K)")
+        bottom.bar(modes + width, continuum, width, label="hanging chain $(j_{0,n}/2)\\sqrt{g/L}$")
+        for m, value, lin, cont in zip(modes, simulated, linearised, continuum, strict=True):
+            bottom.text(m - width, value, f"{value:.4f}\n{value / lin - 1:+.1e} lin\n{value / cont - 1:+.1e} cont",
+                        ha="center", va="bottom", fontsize=7)
+        bottom.set(xlabel="mode n", ylabel="angular frequency [rad/s]", xticks=modes,
+                   ylim=(0, 1.3 * max(simulated.max(), continuum.max())))
+        bottom.legend(fontsize=8, loc="upper left")
+        bottom.grid(alpha=0.3, axis="y")
+        fig.tight_layout()
+        return fig
+
+
+@register("figure", "tentacle_energy")
+class TentacleEnergyPlotSpec(FigureSpec):
+    """A passive swing: kinetic, potential and total energy and the total's relative drift (tentacle_passive_energy)."""
+
+    type: Literal["tentacle_energy"] = "tentacle_energy"
+
+    def draw(self, ctx: FigureContext):
+        t, kinetic, potential, total = _columns(ctx.table("energy.csv"), "t", "kinetic", "potential", "total")
+        metrics = ctx.metrics()
+        available = metrics["energy_available_j"]
+        fig, (top, bottom) = new_figure(2, 1, figsize=(8, 7.5))
+        for values, label in ((kinetic, "kinetic"), (potential - potential.min(), "potential (minus its minimum)"),
+                              (total - potential.min(), "total (same offset)")):
+            top.plot(t, 1e3 * values, label=label)
+        top.set(xlabel="t [s]", ylabel="energy [mJ]",
+                title=f"passive swing, N = {metrics.get('segments')} (every angle up to "
+                      f"{metrics['max_angle_swing_rad']:.2g} rad from its start)")
+        top.legend(fontsize=8)
+        top.grid(alpha=0.3)
+        bottom.plot(t, (total - total[0]) / available, color="C2")
+        bottom.axhline(1e-6, color="C3", ls="--", lw=0.8, label="claimed bound $\\pm 10^{-6}$")
+        bottom.axhline(-1e-6, color="C3", ls="--", lw=0.8)
+        bottom.set(xlabel="t [s]", ylabel="(E(t) - E(0)) / (E(0) - E$_{hanging}$)",
+                   title=f"relative energy drift: max {metrics['energy_relative_drift']:.2g}")
+        bottom.legend(fontsize=8)
+        bottom.grid(alpha=0.3)
         fig.tight_layout()
         return fig
 
