@@ -122,3 +122,41 @@ def test_free_fall_tip_converges_as_n_doubles():
     assert second < 0.5 * first
     np.testing.assert_allclose(tips[2][2], -9.81 * 0.1**2 / 2, atol=1e-6)
     np.testing.assert_allclose(tips[2][0], 0.0, atol=1e-15)
+
+
+@pytest.mark.parametrize("n", [4, 8])
+@pytest.mark.parametrize("direction", [(0.0, 0.0, -1.0), (0.3, -1.0, 0.2)])
+def test_analytic_jacobian_matches_finite_differences(n, direction):
+    """derivative_jacobian (for the implicit solver) against central differences of derivative."""
+    arm = TentacleArmSpec(segments=n, gravity_direction=direction).build()
+    state = _state(n)
+    control = RNG.normal(size=(3, 2 * n)) * 0.01
+    exact_x, exact_u = arm.derivative_jacobian(0.0, state, control)
+    numeric_x, numeric_u = arm._finite_difference_jacobian(0.0, state, control, eps=1e-6)
+    assert exact_x.shape == (3, 4 * n, 4 * n) and exact_u.shape == (3, 4 * n, 2 * n)
+    np.testing.assert_allclose(exact_x, numeric_x, atol=1e-7 * np.abs(numeric_x).max())
+    np.testing.assert_allclose(exact_u, numeric_u, atol=1e-7 * np.abs(numeric_u).max())
+
+
+def test_gravity_along_any_direction_is_the_gradient_of_the_potential():
+    arm = TentacleArmSpec(segments=6, gravity_direction=(0.2, -0.9, 0.4)).build()
+    state = _state(6)
+    np.testing.assert_allclose(arm.gravity_torque(state), _fd(arm.potential_energy, state, range(12)), atol=1e-9)
+    np.testing.assert_allclose(arm.gravity_torque_jacobian(state)[:, :, 0],
+                               _fd(lambda x: arm.gravity_torque(x)[:, 0], state, range(12)), atol=1e-8)
+
+
+@pytest.mark.parametrize("ablation", ["no_velocity_terms", "diagonal_mass", "mass_x10"])
+def test_each_ablation_breaks_exactly_its_ingredient(ablation):
+    """The power tests' switches: c = 0; M's off-diagonal entries dropped; M times 10."""
+    intact = _arm(4)
+    broken = TentacleArmSpec(segments=4, ablation=ablation).build()
+    state = _state(4)
+    if ablation == "no_velocity_terms":
+        assert np.all(broken.velocity_terms(state) == 0) and np.any(intact.velocity_terms(state) != 0)
+        np.testing.assert_array_equal(broken.mass_matrix(state), intact.mass_matrix(state))
+    elif ablation == "diagonal_mass":
+        mass = intact.mass_matrix(state)
+        np.testing.assert_array_equal(broken.mass_matrix(state), mass * np.eye(8))
+    else:
+        np.testing.assert_allclose(broken.mass_matrix(state), 10 * intact.mass_matrix(state), rtol=1e-15)

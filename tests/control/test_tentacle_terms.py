@@ -112,3 +112,23 @@ def test_tip_only_repulsion_ignores_an_obstacle_near_the_middle():
     near_tip = dict(point=(0.03, 0.8, 0.0), eta=0.02, d0=0.1)
     tip = TentacleRepulsionSpec(**near_tip, acts_on="tip").build(None, world)(0.0, state)
     assert np.all(tip[0, :4] < 0)  # every theta_k moves the tip: all pushed toward -x
+
+
+def test_every_term_has_its_exact_state_jacobian():
+    """state_jacobian (used by the implicit solver) against central differences, near the obstacle point."""
+    world = _world(n=8, batch=1)
+    rng = np.random.default_rng(4)
+    specs = [TentacleGravityCompensationSpec(), TentacleShapePDSpec(),
+             TentacleRepulsionSpec(point=(0.095, 0.785, 0.085), eta=0.02, d0=0.1)]
+    for spec in specs:
+        term = spec.build([spec], world)
+        for _ in range(3):  # tip near the point: the repulsion acts on part of the arm
+            state = np.concatenate([0.12 + 0.05 * rng.normal(size=16), 0.3 * rng.normal(size=16)])[None]
+            exact = term.state_jacobian(0.0, state)
+            eps = 1e-7
+            numeric = np.stack([(term(0.0, state + eps * np.eye(32)[j]) - term(0.0, state - eps * np.eye(32)[j]))
+                                / (2 * eps) for j in range(32)], axis=2)
+            scale = max(np.abs(numeric).max(), 1e-12)
+            np.testing.assert_allclose(exact, numeric, atol=1e-6 * scale)
+        if isinstance(spec, TentacleRepulsionSpec):
+            assert np.abs(numeric).max() > 1.0  # the repulsion did act

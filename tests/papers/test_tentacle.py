@@ -1,11 +1,16 @@
 """tentacle: every config's claims hold on freshly computed data, every figure is drawn, and the derived
-files (arm.csv, shapes.csv, accelerations.csv) agree with the logged states."""
+files (arm.csv, shapes.csv, accelerations.csv) agree with the logged states.
+
+The two test-2 sweeps (test2_sweep*.yaml, 28 runs up to N = 32) are left to `pfnav check tentacle`
+(their cost would exceed this file's budget); one sweep point per file runs here through the same
+point_metrics path."""
 
 import numpy as np
 import pytest
 
 from pfnav.output import read_csv
 from pfnav.runner import run_config
+from tests.conftest import CONFIGS
 
 
 @pytest.fixture(scope="module")
@@ -14,7 +19,8 @@ def outcomes(tmp_path_factory):
     from tests.conftest import CONFIGS
 
     out = tmp_path_factory.mktemp("tentacle")
-    runs = [run_config(f, out=out, workers=1, progress=False) for f in _configs_for("tentacle", CONFIGS)]
+    configs = [f for f in _configs_for("tentacle", CONFIGS) if "sweep" not in f.name]
+    runs = [run_config(f, out=out, workers=1, progress=False) for f in configs]
     return {o.name.split("/")[-1]: o for o in runs}
 
 
@@ -22,12 +28,15 @@ def test_every_claim_passes(outcomes):
     failed = [(name, c.claim, c.measured, c.expected) for name, o in outcomes.items() for c in o.failed_claims]
     assert not failed
     assert all(o.claims for o in outcomes.values()), "every tentacle config states claims"
-    assert {"test1", "test2", "test1_constant_target", "convergence"} <= set(outcomes)
+    expected = {"test1", "test2", "test1_constant_target", "convergence", "hanging_chain", "passive_energy"}
+    assert expected <= set(outcomes)
+    assert all(c.kind in ("paper", "check", "finding") for o in outcomes.values() for c in o.claims)
 
 
 def test_every_figure_is_drawn(outcomes):
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {f"fig{k}.png" for k in range(1, 7)} | {"convergence.png"} <= drawn
+    extra = {"convergence.png", "hanging_chain.png", "passive_energy.png"}
+    assert {f"fig{k}.png" for k in range(1, 7)} | extra <= drawn
 
 
 def test_whole_arm_error_is_eq_32_from_the_logged_states(outcomes):
@@ -99,3 +108,55 @@ def test_a_tentacle_term_on_another_plant_is_one_spec_error(write_yaml, tmp_path
                       "analysis: {type: tentacle_motion}\n")
     with pytest.raises(SpecError, match="acts on a tentacle_arm plant"):
         run_config(path, out=tmp_path / "out", progress=False, draw=False)
+
+
+def test_an_unstable_fixed_step_is_reported_failed_with_the_reason(tmp_path):
+    """RK4 at dt = 5e-4 is beyond the stiff arm's stability limit (~3e-4): the state stays finite (angles
+    grow to O(10) rad) but the step-doubling check fails the run; the claims then fail too."""
+    outcome = run_config(CONFIGS / "tentacle" / "test2.yaml",
+                         ["sim.integrator=rk4", "sim.dt=5e-4", "sim.record_dt=5e-4", "sim.t_final=0.1"],
+                         out=tmp_path, progress=False, draw=False)
+    assert outcome.metrics["status"] == "failed"
+    assert "does not resolve the dynamics" in outcome.metrics["error"]
+    assert outcome.metrics["final_time"] < 0.05
+    assert outcome.failed_claims
+
+
+def test_the_analytic_jacobian_leaves_the_motion_unchanged(monkeypatch):
+    """LSODA with the analytic Jacobian (jac=) against LSODA's own finite-difference Jacobian: the Jacobian
+    only steers the Newton iterations, so the motion agrees to the tolerances."""
+    from pfnav.sim.simulate import simulate
+    from pfnav.sim.system import System, build_system
+    from pfnav.spec.load import load_spec
+
+    spec = load_spec(CONFIGS / "tentacle" / "test2.yaml", ["sim.t_final=0.3"])
+    exact = simulate(build_system([spec]), spec.sim)
+    monkeypatch.setattr(System, "has_jacobian", property(lambda self: False))
+    numeric = simulate(build_system([spec]), spec.sim)
+    assert exact.status == numeric.status == ["ok"]
+    np.testing.assert_allclose(exact.task_position, numeric.task_position, atol=1e-7)
+
+
+def test_the_passive_checks_hold_at_n_32(tmp_path):
+    """The held-out runs: hanging_chain and passive_energy with --set plant.segments=32."""
+    for name in ("hanging_chain", "passive_energy"):
+        outcome = run_config(CONFIGS / "tentacle" / f"{name}.yaml", ["plant.segments=32"], out=tmp_path,
+                             progress=False, draw=False)
+        assert outcome.metrics["segments"] == 32
+        assert not outcome.failed_claims, [(c.claim, c.measured) for c in outcome.failed_claims]
+    metrics = outcome.metrics
+    assert metrics["energy_relative_drift"] < 1e-6
+
+
+def test_a_sweep_point_gets_the_whole_arm_metrics(tmp_path):
+    """The sweep engine merges tentacle_motion's point_metrics (arm.*) into every point (a 1-point sweep)."""
+    import json
+
+    outcome = run_config(CONFIGS / "tentacle" / "test2_sweep.yaml",
+                         ["sweep.grid={}", "sweep.zip={controller.terms[2].point: [[0.095, 0.785, 0.085]]}",
+                          "sim.t_final=0.2"], out=tmp_path, progress=False, draw=False)
+    (point,) = outcome.points
+    assert point["status"] == "ok"
+    assert point["arm"]["obstacle_min_distance"] > 0.025 and point["arm"]["segments"] == 4
+    stored = json.loads((outcome.run_dir / "runs" / "0" / "metrics.json").read_text())
+    assert stored["arm"]["obstacle_min_distance"] == point["arm"]["obstacle_min_distance"]
