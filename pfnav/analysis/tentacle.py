@@ -7,7 +7,9 @@ states (never re-simulated):
   the obstacle point (exact point-to-polyline distance: the segments are straight).
 - ``shapes.csv``: the joint positions r(0), r(h), .., r(l) at every logged time (Figs 1/4);
   ``target_shape.csv``: those of the target shape p_T.
-- ``accelerations.csv``: p'' at every logged time, M(p)^-1 (u - c - g) from the logged state and control.
+- ``accelerations.csv``: p'' at every logged time, M(p)^-1 (u - c - g) from the logged state and control;
+  ``accelerations_start.csv``: the same over the first ``start_detail`` seconds, from a second simulation
+  sampled 500 times (the stiff start's spike decays within ~1 ms, faster than the record grid).
 The integrals are midpoint sums over the segments (exact for the piecewise-constant discretised angles).
 
 ``tentacle_convergence`` runs the same spec with N = 4, 8, 16, .. segments and measures how the tip
@@ -20,7 +22,7 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, PositiveFloat
 
 from pfnav.analysis.base import AnalysisSpec
 from pfnav.output import write_csv
@@ -79,6 +81,9 @@ class TentacleMotionSpec(AnalysisSpec):
     shape_term: str = Field("shape", description="the tentacle_shape_pd term that defines p_T")
     obstacle_point: tuple[float, float, float] | None = Field(
         None, description="point whose distance to the arm is measured; default: the tentacle_repulsion term's")
+    start_detail: PositiveFloat | None = Field(
+        0.005, description="also simulate [0, start_detail] s sampled 500 times (accelerations_start.csv): the "
+        "stiff start's acceleration spike, faster than the record grid")
 
     def _obstacle(self, spec):
         if self.obstacle_point is not None:
@@ -162,6 +167,12 @@ class TentacleMotionSpec(AnalysisSpec):
         names = [n.replace("_dot_", "_ddot_") for n in plant.state_names[m:]]
         write_csv(run_dir / "accelerations.csv", ["t", *names], np.column_stack([t, q["accelerations"]]))
         metrics["arm"] = self.arm_metrics(plant, q)
+        if self.start_detail is not None:
+            step = self.start_detail / 500
+            start_sim = spec.sim.model_copy(update={"t_final": self.start_detail, "dt": step, "record_dt": step})
+            start = simulate(system, start_sim)
+            accelerations = plant.accelerations(start.states[:, 0], start.total_control[:, 0])
+            write_csv(run_dir / "accelerations_start.csv", ["t", *names], np.column_stack([start.t, accelerations]))
         return metrics
 
 

@@ -17,7 +17,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, PositiveFloat, PositiveInt
 
-from pfnav.figures.base import FigureContext, FigureSpec, new_figure
+from pfnav.figures.base import FigureContext, FigureSpec, MissingInput, new_figure
 from pfnav.registry import register
 
 
@@ -174,7 +174,8 @@ class TentacleCoordinatesSpec(FigureSpec):
     type: Literal["tentacle_coordinates"] = "tentacle_coordinates"
     until: PositiveFloat | None = Field(None, description="last time shown [s]; default: the end")
     acceleration_split: PositiveFloat = Field(
-        0.02, description="panel c on two linear axes: [0, split] (the fast start) and [split, until] [s]")
+        0.005, description="panel c on two linear axes: [0, split] (the fast start, from accelerations_start.csv "
+        "when present) and [split, until] [s]")
 
     def draw(self, ctx: FigureContext):
         import matplotlib.pyplot as plt
@@ -188,11 +189,17 @@ class TentacleCoordinatesSpec(FigureSpec):
         t_acc = _columns(acc, "t")[0]
         end = self.until if self.until is not None else t[-1]
         accel = lambda n: _columns(acc, n.replace("_", "_ddot_", 1))[0]  # noqa: E731
+        try:  # the start resolved by the analysis's fine second run
+            early = ctx.table("accelerations_start.csv")
+        except (FileNotFoundError, MissingInput):
+            early = acc
+        t_start = _columns(early, "t")[0]
+        accel_start = lambda n: _columns(early, n.replace("_", "_ddot_", 1))[0]  # noqa: E731
         panels = (
             (grid[0, :], "a. generalized coordinates [rad]", t, lambda n: series[n], 0.0, end),
             (grid[1, :], "b. their derivatives [rad/s]", t, lambda n: series[n.replace("_", "_dot_", 1)], 0.0, end),
-            (grid[2, 0], f"c. accelerations [rad/s$^2$], t <= {self.acceleration_split:g} s", t_acc, accel, 0.0,
-             self.acceleration_split),
+            (grid[2, 0], f"c. accelerations [rad/s$^2$], t <= {self.acceleration_split:g} s", t_start, accel_start,
+             0.0, self.acceleration_split),
             (grid[2, 1], f"c. (continued) t >= {self.acceleration_split:g} s", t_acc, accel,
              self.acceleration_split, end),
         )
@@ -262,14 +269,13 @@ class TentacleEnergyPlotSpec(FigureSpec):
                               (total - potential.min(), "total (same offset)")):
             top.plot(t, 1e3 * values, label=label)
         top.set(xlabel="t [s]", ylabel="energy [mJ]",
-                title=f"passive swing, N = {metrics.get('segments')} (every angle up to "
-                      f"{metrics['max_angle_swing_rad']:.2g} rad from its start)")
+                title=f"passive swing, N = {metrics.get('segments')} (angles move by up to "
+                      f"{metrics['max_angle_swing_rad']:.2g} rad)")
         top.legend(fontsize=8)
         top.grid(alpha=0.3)
-        bottom.plot(t, (total - total[0]) / available, color="C2")
-        bottom.axhline(1e-6, color="C3", ls="--", lw=0.8, label="claimed bound $\\pm 10^{-6}$")
-        bottom.axhline(-1e-6, color="C3", ls="--", lw=0.8)
-        bottom.set(xlabel="t [s]", ylabel="(E(t) - E(0)) / (E(0) - E$_{hanging}$)",
+        bottom.semilogy(t, np.maximum(np.abs(total - total[0]) / available, 1e-17), color="C2")
+        bottom.axhline(1e-6, color="C3", ls="--", lw=0.8, label="claimed bound $10^{-6}$")
+        bottom.set(xlabel="t [s]", ylabel="|E(t) - E(0)| / (E(0) - E$_{hanging}$)",
                    title=f"relative energy drift: max {metrics['energy_relative_drift']:.2g}")
         bottom.legend(fontsize=8)
         bottom.grid(alpha=0.3)
