@@ -24,7 +24,12 @@ sweep:
       - [0.0523, 0.5948, 0.0425]
   save_timeseries: false
 sim:
-  batch_size: 1
+  batch_size: 1   # one point per LSODA run: a batch would share one step size (and N differs anyway)
+  # looser than test2.yaml's 1e-8 / 1e-10 to halve the cost: on test2.yaml's point the closest approach
+  # changes by 4e-9 m and the final joint error by 2e-10 m (N = 4 and 32), far below the claims' 25 mm
+  # and 0.1 mm
+  rtol: 1.0e-6
+  atol: 1.0e-8
 figures: []
 expect:
   # Rates over the 16 points (4 placements x 4 N). The paper's statements hold for every placement, so the

@@ -193,7 +193,8 @@ class Repulsion(Term):
         gradient = repulsive_force_gradient(points, self.obstacle, self.eta, self.d0)
         point_jac = plant.point_jacobians(state, s)  # (B, P, 3, 2N)
         pulled = np.einsum("bpde,bpen->bpdn", gradient, point_jac).reshape(len(state), -1, 2 * n)
-        jac[:, :, : 2 * n] = np.swapaxes(point_jac.reshape(len(state), -1, 2 * n), 1, 2) @ pulled  # sum_i J^T H J
+        # sum_i J^T H J (einsum, not BLAS: a threaded gemm stalls when sweep workers share the cores)
+        jac[:, :, : 2 * n] = np.einsum("bpm,bpn->bmn", point_jac.reshape(len(state), -1, 2 * n), pulled)
         theta, q = plant.split(state)[:2]
         w_force = np.einsum("pk,bpd->bkd", plant.weights(s), force)  # sum_i w_k(s_i) f_i
         jac[:, :, : 2 * n] += _block_diagonal(*(np.einsum("bkd,bkd->bk", unit_derivative(theta, q, i, j), w_force)

@@ -213,10 +213,12 @@ class TentacleArm(Plant):
         n = self.segments
         return np.concatenate([state[:, 2 * n :], self.accelerations(state, control)], axis=1)
 
-    def derivative_jacobian(self, t, state, control) -> tuple[np.ndarray, np.ndarray]:
-        """(d derivative / d state (B, 4N, 4N), d derivative / d control (B, 4N, 2N)) at fixed control."""
+    def derivative_jacobian(self, t, state, control, control_jacobian) -> np.ndarray:
+        """d derivative / d state (B, 4N, 4N) when the control depends on the state with
+        ``control_jacobian`` = du/dx (B, 2N, 4N): M^-1 (du/dx - dg/dx - dR/dx) in the velocity rows."""
         if self.ablation is not None:
-            return self._finite_difference_jacobian(t, state, control)
+            jac_x, jac_u = self._finite_difference_jacobian(t, state, control)
+            return jac_x + np.einsum("bim,bmj->bij", jac_u, control_jacobian)
         n, m = self.segments, 2 * self.segments
         theta, q, dth, dq = self.split(state)
         mass = self.mass_matrix(state)
@@ -239,12 +241,9 @@ class TentacleArm(Plant):
         dr_dp = self.C2 * np.einsum("bjd,bmd->bjm", v, delta)
         dr_dp += _block_diagonal(*(np.einsum("bkd,bkd->bk", u[i, j], c_beta)
                                    for i, j in ((2, 0), (1, 1), (1, 1), (0, 2))))
-        rhs = np.concatenate([-self.gravity_torque_jacobian(state) - dr_dp, -dr_dv, np.eye(m)[None].repeat(
-            len(state), 0)], axis=2)
-        solved = np.linalg.solve(mass, rhs)  # M^-1 [dA/dp, dA/dv, dA/du]
+        rhs = control_jacobian - np.concatenate([self.gravity_torque_jacobian(state) + dr_dp, dr_dv], axis=2)
         top = np.concatenate([np.zeros((len(state), m, m)), np.eye(m)[None].repeat(len(state), 0)], axis=2)
-        return np.concatenate([top, solved[:, :, : 2 * m]], axis=1), np.concatenate(
-            [np.zeros((len(state), m, m)), solved[:, :, 2 * m :]], axis=1)
+        return np.concatenate([top, np.linalg.solve(mass, rhs)], axis=1)  # M dA = du - dg - dR
 
     def _finite_difference_jacobian(self, t, state, control, eps: float = 1e-7):
         """Batched central differences of :meth:`derivative` (the ablated arm; one call for all columns)."""

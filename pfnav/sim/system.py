@@ -41,18 +41,17 @@ class System:
 
     @property
     def has_jacobian(self) -> bool:
-        """Whether the plant gives d(derivative)/d(state, control) (``derivative_jacobian``) for solve_ivp."""
+        """Whether the plant gives ``derivative_jacobian(t, state, control, du_dx)`` (for solve_ivp's jac=)."""
         return hasattr(self.plant, "derivative_jacobian")
 
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
-        """d(derivative)/d(state), (B, n, n): the plant's partials plus d/du times each term's
+        """d(derivative)/d(state), (B, n, n): the plant's, given du/dx = the sum of each term's
         ``state_jacobian(t, state)`` (B, m, n); a term without one is differentiated numerically."""
-        plant_x, plant_u = self.plant.derivative_jacobian(t, state, self.control(t, state))
         control_x = np.zeros((state.shape[0], self.plant.n_controls, state.shape[1]))
         for term in self.terms:
             exact = getattr(term, "state_jacobian", None)
             control_x += exact(t, state) if exact is not None else _term_jacobian(term, t, state)
-        return plant_x + plant_u @ control_x
+        return self.plant.derivative_jacobian(t, state, self.control(t, state), control_x)
 
 
 def _term_jacobian(term: Term, t: float, state: np.ndarray, eps: float = 1e-7) -> np.ndarray:

@@ -131,11 +131,12 @@ def test_analytic_jacobian_matches_finite_differences(n, direction):
     arm = TentacleArmSpec(segments=n, gravity_direction=direction).build()
     state = _state(n)
     control = RNG.normal(size=(3, 2 * n)) * 0.01
-    exact_x, exact_u = arm.derivative_jacobian(0.0, state, control)
+    control_jacobian = RNG.normal(size=(3, 2 * n, 4 * n))  # du/dx of some state-dependent control
+    exact = arm.derivative_jacobian(0.0, state, control, control_jacobian)
     numeric_x, numeric_u = arm._finite_difference_jacobian(0.0, state, control, eps=1e-6)
-    assert exact_x.shape == (3, 4 * n, 4 * n) and exact_u.shape == (3, 4 * n, 2 * n)
-    np.testing.assert_allclose(exact_x, numeric_x, atol=1e-7 * np.abs(numeric_x).max())
-    np.testing.assert_allclose(exact_u, numeric_u, atol=1e-7 * np.abs(numeric_u).max())
+    numeric = numeric_x + np.einsum("bim,bmj->bij", numeric_u, control_jacobian)
+    assert exact.shape == (3, 4 * n, 4 * n)
+    np.testing.assert_allclose(exact, numeric, atol=1e-7 * np.abs(numeric).max())
 
 
 def test_gravity_along_any_direction_is_the_gradient_of_the_potential():
