@@ -55,13 +55,14 @@ class System:
 
 
 def _term_jacobian(term: Term, t: float, state: np.ndarray, eps: float = 1e-7) -> np.ndarray:
-    """Central differences of one term, all columns in one batched call, (B, m, n)."""
-    batch, n = state.shape
-    steps = eps * np.maximum(1.0, np.abs(state))  # (B, n)
-    shift = steps[:, :, None] * np.eye(n)[None]  # (B, n, n): row j perturbs state j
-    both = np.concatenate([state[:, None] + shift, state[:, None] - shift], axis=1).reshape(-1, n)
-    values = term(t, both).reshape(batch, 2, n, -1)
-    return np.swapaxes((values[:, 0] - values[:, 1]) / (2 * steps[:, :, None]), 1, 2)
+    """Central differences of one term, one state column at a time (the batch keeps its per-point
+    parameters), (B, m, n)."""
+    columns = []
+    for j in range(state.shape[1]):
+        step = np.zeros_like(state)
+        step[:, j] = eps * np.maximum(1.0, np.abs(state[:, j]))
+        columns.append((term(t, state + step) - term(t, state - step)) / (2 * step[:, j : j + 1]))
+    return np.stack(columns, axis=2)
 
 
 def build_system(specs: Sequence, point_indices: Sequence[int] | None = None) -> System:

@@ -132,3 +132,18 @@ def test_every_term_has_its_exact_state_jacobian():
             np.testing.assert_allclose(exact, numeric, atol=1e-6 * scale)
         if isinstance(spec, TentacleRepulsionSpec):
             assert np.abs(numeric).max() > 1.0  # the repulsion did act
+
+
+def test_the_system_jacobian_differentiates_a_term_without_state_jacobian_numerically(monkeypatch):
+    """System.jacobian: exact term Jacobians, or (a term without one) central differences: same result."""
+    from pfnav.control.tentacle import Repulsion
+    from pfnav.sim.system import build_system
+    from pfnav.spec.load import load_spec
+    from tests.conftest import CONFIGS
+
+    spec = load_spec(CONFIGS / "tentacle" / "test2.yaml", [])
+    state = np.concatenate([np.full(8, 0.12), np.full(8, 0.1)])[None]  # the tip near the obstacle point
+    exact = build_system([spec]).jacobian(0.0, state)
+    monkeypatch.delattr(Repulsion, "state_jacobian")
+    numeric = build_system([spec]).jacobian(0.0, state)
+    np.testing.assert_allclose(numeric, exact, atol=1e-6 * np.abs(exact).max())
