@@ -153,7 +153,7 @@ def test_a_sweep_point_gets_the_whole_arm_metrics(tmp_path):
     import json
 
     outcome = run_config(CONFIGS / "tentacle" / "test2_sweep.yaml",
-                         ["sweep.grid={}", "sweep.zip={controller.terms[2].point: [[0.095, 0.785, 0.085]]}",
+                         ["sweep.grid={}", "sweep.zip={'controller.terms[2].point': [[0.095, 0.785, 0.085]]}",
                           "sim.t_final=0.2"], out=tmp_path, progress=False, draw=False)
     (point,) = outcome.points
     assert point["status"] == "ok"
