@@ -30,7 +30,8 @@ sim:
   # and 0.1 mm
   rtol: 1.0e-6
   atol: 1.0e-8
-figures: []
+figures:
+  - {type: tentacle_sweep, id: fig4_sweep, caption: "Not in the paper: test 2 over 4 obstacle placements on the free path (beyond d0 of the target) and N = 4..32"}
 expect:
   # Rates over the 16 points (4 placements x 4 N). The paper's statements hold for every placement, so the
   # passing rate must be 1 (min_rate: 1.0); thresholds as test2.yaml.

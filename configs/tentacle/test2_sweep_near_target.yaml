@@ -17,6 +17,8 @@ sweep:
       - [0.079, 0.5877, 0.0699]
       - [0.0245, 0.3987, 0.0145]
   save_timeseries: false
+figures:
+  - {type: tentacle_sweep, id: fig4_sweep_near_target, caption: "Not in the paper: test 2 with the obstacle within d0 of the target shape, N = 4..32: the arm stays clear but settles off the target"}
 expect:
   - {kind: check, metric: arm.target_shape_obstacle_distance, op: le, value: 0.1, over: all,
      claim: "Construction: every placement of this sweep lies within d0 = 0.1 m of the target shape",

@@ -301,3 +301,39 @@ class TentacleConvergencePlotSpec(FigureSpec):
         ax.grid(alpha=0.3, which="both")
         ax.legend(fontsize=8)
         return fig
+
+
+@register("figure", "tentacle_sweep")
+class TentacleSweepPlotSpec(FigureSpec):
+    """Test 2 over obstacle placements x N (a test2_sweep run): the whole arm's closest approach and its
+    final distance from the target shape, per point (sweep.csv)."""
+
+    type: Literal["tentacle_sweep"] = "tentacle_sweep"
+
+    def draw(self, ctx: FigureContext):
+        rows = ctx.table("sweep.csv")
+        placement_key = next(k for k in rows[0] if k.endswith(".point"))
+        placements = list(dict.fromkeys(row[placement_key] for row in rows))
+        segments = sorted({int(row["plant.segments"]) for row in rows})
+        radius = float(ctx.config.get("plant", {}).get("diameter", 0.0)) / 2
+        fig, (top, bottom) = new_figure(2, 1, figsize=(9, 7.5))
+        width = 0.8 / len(segments)
+        for k, n in enumerate(segments):
+            mine = [next(r for r in rows if r[placement_key] == p and int(r["plant.segments"]) == n)
+                    for p in placements]
+            x = np.arange(len(placements)) + (k - (len(segments) - 1) / 2) * width
+            top.bar(x, [1e3 * float(r["arm.obstacle_min_distance"]) for r in mine], width, label=f"N = {n}")
+            bottom.bar(x, [1e3 * float(r["arm.final_max_joint_to_target"]) for r in mine], width, label=f"N = {n}")
+        top.axhline(1e3 * radius, color="C3", lw=1.2, label=f"D/2 = {1e3 * radius:.0f} mm")
+        top.set(ylabel="closest approach of the arm [mm]", title="whole arm to the obstacle point, per placement")
+        bottom.axhline(0.1, color="C3", lw=1.2, ls="--", label="0.1 mm (test 1's threshold)")
+        bottom.set_yscale("log")
+        bottom.set(ylabel="final max |joint - $\\Gamma_T$| [mm]", title="final distance from the target shape")
+        labels = [p.replace(" ", "") for p in placements]
+        for ax in (top, bottom):
+            ax.set_xticks(np.arange(len(placements)), labels, fontsize=7)
+            ax.grid(alpha=0.3, axis="y")
+            ax.legend(fontsize=7, ncol=3)
+        bottom.set_xlabel("obstacle point (xR, yR, zR) [m]")
+        fig.tight_layout()
+        return fig
