@@ -37,9 +37,11 @@ analysis:
 sim:
   # The paper's gains on this light arm (0.056 kg) make a stiff system: the slow mode decays at
   # ~k1/k2 = 7.9 /s (overdamped), the fastest at ~k2 h / (smallest eigenvalue of M) ~ 8000 /s for N = 4
-  # (more for larger N), so fixed-step RK4 would need dt <= 3e-4. LSODA (scipy, switching to a stiff
-  # method) is used instead; RK4 at dt = 2e-4 agrees with it to 3e-9 m in the tip and 4e-5 in the states
-  # over 0-0.4 s, tests/papers/test_tentacle.py checks it.
+  # (1.6e5 /s at N = 32), so fixed-step RK4 would need dt <= 3e-4 (RK4 at 5e-4 is reported failed by the
+  # step-doubling check, not `ok`). LSODA (scipy, switching to a stiff method) is used instead, with the
+  # arm's analytic Jacobian (plant and terms: pfnav/plants/tentacle_arm.py), so that N = 32 costs ~4-6x
+  # N = 4 (python -m pfnav.bench_tentacle); RK4 at dt = 2e-4 agrees with it to 3e-9 m in the tip and 4e-5
+  # in the states over 0-0.4 s, tests/papers/test_tentacle.py checks it.
   # t_final = 2 s: e has decayed by e^-7.9t to ~1e-7 of its initial value.
   integrator: solve_ivp
   method: LSODA

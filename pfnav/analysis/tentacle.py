@@ -12,6 +12,9 @@ states (never re-simulated):
   sampled 500 times (the stiff start's spike decays within ~1 ms, faster than the record grid).
 The integrals are midpoint sums over the segments (exact for the piecewise-constant discretised angles).
 
+In a sweep (test2_sweep*.yaml) the engine calls ``point_metrics`` for every point: the same ``arm``
+metrics from each point's logged states (no CSV files per point).
+
 ``tentacle_convergence`` runs the same spec with N = 4, 8, 16, .. segments and measures how the tip
 trajectory and e(t) change as N doubles (``convergence.csv``).
 """
