@@ -50,8 +50,11 @@ expect:
   # off the string), so only mode 1 is compared with the continuum. (b) Linearisation: the same model, so
   # only the fit (6.7 periods, tight tolerances) and the amplitude (6e-6) separate them: 1e-3.
   - {kind: check, metric: lowest_vs_continuum_relative, op: le, value: 0.01, figure: hanging_chain,
-     claim: "The passive arm's lowest simulated frequency is the hanging chain's (j_01/2) sqrt(g/L) = 4.21 rad/s within 1 %"}
+     claim: "The passive arm's lowest simulated frequency is the hanging chain's (j_01/2) sqrt(g/L) = 4.21 rad/s within 1 %",
+     note: "not in the paper: physics of the continuum the paper models; sees the mass matrix (diagonal M: +103 %, 10 M: -68 %)"}
   - {kind: check, metric: lowest_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
-     claim: "The lowest simulated frequency agrees with the N-rod linearisation eig(C^-1 K) within 1e-3"}
+     claim: "The lowest simulated frequency agrees with the N-rod linearisation eig(C^-1 K) within 1e-3",
+     note: "not in the paper: the simulated nonlinear model against its own linearisation, built independently"}
   - {kind: check, metric: max_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
-     claim: "The three lowest simulated frequencies agree with the N-rod linearisation within 1e-3"}
+     claim: "The three lowest simulated frequencies agree with the N-rod linearisation within 1e-3",
+     note: "not in the paper: as above, for modes 1-3"}

@@ -40,6 +40,8 @@ expect:
   # 1e-6 of the energy above the hanging rest over 2 s (the issue's tolerance): the integrator's rtol is
   # 1e-11, so the drift of a conservative model stays far below it; a missing or wrong term is O(1).
   - {kind: check, metric: energy_relative_drift, op: le, value: 1.0e-6, figure: passive_energy,
-     claim: "A large passive swing conserves the total energy: max |E(t) - E(0)| <= 1e-6 of E(0) - E_hanging over 2 s"}
+     claim: "A large passive swing conserves the total energy: max |E(t) - E(0)| <= 1e-6 of E(0) - E_hanging over 2 s",
+     note: "not in the paper: Lagrange's equations conserve energy; sees c(p, p') (dropped: drift 0.019 in 0.2 s) and M"}
   - {kind: check, metric: max_angle_swing_rad, op: ge, value: 1.0, figure: passive_energy,
-     claim: "The swing is large: some angle moves by more than 1 rad (not a small oscillation)"}
+     claim: "The swing is large: some angle moves by more than 1 rad (not a small oscillation)",
+     note: "the scene's construction: velocities large enough for the Coriolis terms to matter"}
