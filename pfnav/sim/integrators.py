@@ -41,14 +41,15 @@ def solve_ivp_batch(f: Derivative, x0: np.ndarray, t_eval: np.ndarray, method: s
     def flat(t, y):
         return f(t, y.reshape(shape)).ravel()
 
-    jac = None
-    if jacobian is not None and method in ("LSODA", "BDF", "Radau"):
+    options = {}
+    if jacobian is not None and method in ("LSODA", "BDF", "Radau"):  # the explicit methods take no jac
         def jac(t, y):
             blocks = jacobian(t, y.reshape(shape))
             return blocks[0] if len(blocks) == 1 else block_diag(*blocks)
 
+        options["jac"] = jac
     solution = solve_ivp(flat, (t_eval[0], t_eval[-1]), x0.ravel(), method=method, t_eval=t_eval, rtol=rtol, atol=atol,
-                         jac=jac)
+                         **options)
     states = solution.y.T.reshape(-1, *shape)
     if states.shape[0] < len(t_eval):  # failed part-way: pad with the last state
         pad = np.repeat(states[-1:] if len(states) else x0[None], len(t_eval) - states.shape[0], axis=0)
