@@ -16,12 +16,10 @@ description: "Test 2 over 4 obstacle placements on the free path (beyond d0 of t
 sweep:
   grid:
     plant.segments: [4, 8, 16, 32]
-  zip:
-    controller.terms[2].point:
-      - [0.0636, 0.7935, 0.0539]
-      - [0.095, 0.785, 0.085]
-      - [0.1354, 0.7703, 0.1289]
-      - [0.0523, 0.5948, 0.0425]
+  zip:  # the obstacle point's coordinates (sweep values are numbers), in lock-step
+    controller.terms[2].point[0]: [0.0636, 0.095, 0.1354, 0.0523]
+    controller.terms[2].point[1]: [0.7935, 0.785, 0.7703, 0.5948]
+    controller.terms[2].point[2]: [0.0539, 0.085, 0.1289, 0.0425]
   save_timeseries: false
 sim:
   batch_size: 1   # one point per LSODA run: a batch would share one step size (and N differs anyway)

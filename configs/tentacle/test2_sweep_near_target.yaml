@@ -10,12 +10,10 @@ description: "Test 2 with obstacle placements within d0 of the target shape x N 
 sweep:
   grid:
     plant.segments: [4, 8, 16, 32]
-  zip:
-    controller.terms[2].point:
-      - [0.1909, 0.737, 0.1924]
-      - [0.2199, 0.7108, 0.2301]
-      - [0.079, 0.5877, 0.0699]
-      - [0.0245, 0.3987, 0.0145]
+  zip:  # the obstacle point's coordinates, in lock-step
+    controller.terms[2].point[0]: [0.1909, 0.2199, 0.079, 0.0245]
+    controller.terms[2].point[1]: [0.737, 0.7108, 0.5877, 0.3987]
+    controller.terms[2].point[2]: [0.1924, 0.2301, 0.0699, 0.0145]
   save_timeseries: false
 figures:
   - {type: tentacle_sweep, id: fig4_sweep_near_target, caption: "Not in the paper: test 2 with the obstacle within d0 of the target shape, N = 4..32: the arm stays clear but settles off the target"}

@@ -12,8 +12,7 @@ states (never re-simulated):
   sampled 500 times (the stiff start's spike decays within ~1 ms, faster than the record grid).
 The integrals are midpoint sums over the segments (exact for the piecewise-constant discretised angles).
 
-In a sweep (test2_sweep*.yaml) the engine calls ``point_metrics`` for every point: the same ``arm``
-metrics from each point's logged states (no CSV files per point).
+In a sweep (test2_sweep*.yaml) the engine executes the analysis for every point.
 
 ``tentacle_convergence`` runs the same spec with N = 4, 8, 16, .. segments and measures how the tip
 trajectory and e(t) change as N doubles (``convergence.csv``).
@@ -136,13 +135,6 @@ class TentacleMotionSpec(AnalysisSpec):
                        target_shape_obstacle_distance=float(polyline_distance(target_joints[None],
                                                                               q["obstacle"])[0]))
         return arm
-
-    def point_metrics(self, spec, system, result, b: int) -> dict:
-        """``{"arm": ...}`` of batch row ``b``: the sweep engine merges it into each point's metrics."""
-        rows = result.rows(b)
-        q = self.arm_quantities(spec, system.plant, result.t[rows], result.states[rows, b],
-                                result.total_control[rows, b])
-        return {"arm": self.arm_metrics(system.plant, q)}
 
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics

@@ -149,12 +149,11 @@ def test_the_passive_checks_hold_at_n_32(tmp_path):
 
 
 def test_a_sweep_point_gets_the_whole_arm_metrics(tmp_path):
-    """The sweep engine merges tentacle_motion's point_metrics (arm.*) into every point (a 1-point sweep)."""
+    """A sweep point of test 2 gets tentacle_motion's whole-arm metrics (arm.*): a 1-point sweep."""
     import json
 
     outcome = run_config(CONFIGS / "tentacle" / "test2_sweep.yaml",
-                         ["sweep.grid={}", "sweep.zip={'controller.terms[2].point': [[0.095, 0.785, 0.085]]}",
-                          "sim.t_final=0.2"], out=tmp_path, progress=False, draw=False)
+                         ["sweep.grid={}", "sweep.zip={'controller.terms[2].point[0]': [0.095]}", "sim.t_final=0.2"], out=tmp_path, progress=False, draw=False)
     (point,) = outcome.points
     assert point["status"] == "ok"
     assert point["arm"]["obstacle_min_distance"] > 0.025 and point["arm"]["segments"] == 4
