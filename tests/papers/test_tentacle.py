@@ -149,13 +149,14 @@ def test_the_passive_checks_hold_at_n_32(tmp_path):
 
 
 def test_a_sweep_point_gets_the_whole_arm_metrics(tmp_path):
-    """A sweep point of test 2 gets tentacle_motion's whole-arm metrics (arm.*): a 1-point sweep."""
-    import json
-
+    """A sweep point of test 2 gets tentacle_motion's whole-arm metrics (arm.*): a 1-point sweep at
+    test2.yaml's obstacle point (x only set; y, z as test2.yaml's)."""
     outcome = run_config(CONFIGS / "tentacle" / "test2_sweep.yaml",
-                         ["sweep.grid={}", "sweep.zip={'controller.terms[2].point[0]': [0.095]}", "sim.t_final=0.2"], out=tmp_path, progress=False, draw=False)
+                         ["sweep.grid={}", "sweep.zip={'controller.terms[2].point[0]': [0.095]}", "sim.t_final=0.2"],
+                         out=tmp_path, progress=False, draw=False)
     (point,) = outcome.points
     assert point["status"] == "ok"
-    assert point["arm"]["obstacle_min_distance"] > 0.025 and point["arm"]["segments"] == 4
-    stored = json.loads((outcome.run_dir / "runs" / "0" / "metrics.json").read_text())
-    assert stored["arm"]["obstacle_min_distance"] == point["arm"]["obstacle_min_distance"]
+    assert point["arm"]["obstacle_min_distance"] > 0.025
+    np.testing.assert_allclose(point["arm"]["target_shape_obstacle_distance"], 0.2028, atol=1e-4)
+    header = (outcome.run_dir / "sweep.csv").read_text().splitlines()[0]
+    assert "arm.obstacle_min_distance" in header
