@@ -100,7 +100,7 @@ def build_plan(spec, data: dict, source: str, columns: dict[str, np.ndarray], n:
             set_path(copy.deepcopy(base), path, _python(columns[path][0]))
         except (ValueError, KeyError, IndexError) as exc:
             raise SpecError(source, f"field `sweep`: path {path!r} does not resolve: {exc}") from None
-    array_paths = [p for p in paths if _array_candidate(p, columns[p], paths)]
+    array_paths = [p for p in paths if _array_candidate(p, columns[p], paths) and _batch_field(spec, p)]
     structural = [p for p in paths if p not in array_paths]
     plan = SweepPlan(n, columns, array_paths)
     if structural:
@@ -165,6 +165,13 @@ def _array_candidate(path: str, column: np.ndarray, paths: list[str]) -> bool:
         return not any(q != path and (q == f"{prefix}.type" or prefix.startswith(q + ".") or
                                       prefix.startswith(q + "[") or q == prefix) for q in paths)
     return bool(_INITIAL.match(path) or _GOAL.match(path))
+
+
+def _batch_field(spec, path: str) -> bool:
+    """A component path is an array path only if it names a batch field (others, e.g. a tentacle arm's
+    ``plant.segments``, which sets the state's size, are structural), as the module docstring says."""
+    target = _component(spec, path)
+    return target is None or target[2] in type(target[0]).batch_fields
 
 
 def _python(value: Any) -> Any:
