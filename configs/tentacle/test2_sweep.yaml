@@ -21,6 +21,8 @@ sweep:
     controller.terms[2].point[1]: [0.7935, 0.785, 0.7703, 0.5948]
     controller.terms[2].point[2]: [0.0539, 0.085, 0.1289, 0.0425]
   save_timeseries: false
+analysis:
+  start_detail: 0   # no Fig 6c tables per point (no time series are kept)
 sim:
   batch_size: 1   # one point per LSODA run: a batch would share one step size (and N differs anyway)
   # looser than test2.yaml's 1e-8 / 1e-10 to halve the cost: on test2.yaml's point the closest approach

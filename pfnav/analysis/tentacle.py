@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from pydantic import Field, PositiveFloat
+from pydantic import Field, NonNegativeFloat
 
 from pfnav.analysis.base import AnalysisSpec
 from pfnav.output import write_csv
@@ -83,9 +83,9 @@ class TentacleMotionSpec(AnalysisSpec):
     shape_term: str = Field("shape", description="the tentacle_shape_pd term that defines p_T")
     obstacle_point: tuple[float, float, float] | None = Field(
         None, description="point whose distance to the arm is measured; default: the tentacle_repulsion term's")
-    start_detail: PositiveFloat | None = Field(
+    start_detail: NonNegativeFloat = Field(
         0.005, description="also simulate [0, start_detail] s sampled 500 times (accelerations_start.csv): the "
-        "stiff start's acceleration spike, faster than the record grid")
+        "stiff start's acceleration spike, faster than the record grid; 0: not")
 
     def _obstacle(self, spec):
         if self.obstacle_point is not None:
@@ -162,7 +162,7 @@ class TentacleMotionSpec(AnalysisSpec):
         names = [n.replace("_dot_", "_ddot_") for n in plant.state_names[m:]]
         write_csv(run_dir / "accelerations.csv", ["t", *names], np.column_stack([t, q["accelerations"]]))
         metrics["arm"] = self.arm_metrics(plant, q)
-        if self.start_detail is not None:
+        if self.start_detail > 0:
             step = self.start_detail / 500
             start_sim = spec.sim.model_copy(update={"t_final": self.start_detail, "dt": step, "record_dt": step})
             start = simulate(system, start_sim)
