@@ -312,7 +312,10 @@ class TentacleSweepPlotSpec(FigureSpec):
 
     def draw(self, ctx: FigureContext):
         rows = ctx.table("sweep.csv")
-        placement_key = next(k for k in rows[0] if k.endswith(".point"))
+        keys = sorted(k for k in rows[0] if ".point[" in k)  # the swept coordinates of the obstacle point
+        for row in rows:
+            row["placement"] = "(" + ", ".join(f"{float(row[k]):g}" for k in keys) + ")"
+        placement_key = "placement"
         placements = list(dict.fromkeys(row[placement_key] for row in rows))
         segments = sorted({int(row["plant.segments"]) for row in rows})
         radius = float(ctx.config.get("plant", {}).get("diameter", 0.0)) / 2
@@ -329,7 +332,7 @@ class TentacleSweepPlotSpec(FigureSpec):
         bottom.axhline(0.1, color="C3", lw=1.2, ls="--", label="0.1 mm (test 1's threshold)")
         bottom.set_yscale("log")
         bottom.set(ylabel="final max |joint - $\\Gamma_T$| [mm]", title="final distance from the target shape")
-        labels = [p.replace(" ", "") for p in placements]
+        labels = placements
         for ax in (top, bottom):
             ax.set_xticks(np.arange(len(placements)), labels, fontsize=7)
             ax.grid(alpha=0.3, axis="y")
