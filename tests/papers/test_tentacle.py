@@ -153,10 +153,11 @@ def test_a_sweep_point_gets_the_whole_arm_metrics(tmp_path):
     test2.yaml's obstacle point (x only set; y, z as test2.yaml's)."""
     outcome = run_config(CONFIGS / "tentacle" / "test2_sweep.yaml",
                          ["sweep.grid={}", "sweep.zip={'controller.terms[2].point[0]': [0.095]}", "sim.t_final=0.2"],
-                         out=tmp_path, progress=False, draw=False)
+                         out=tmp_path, progress=False)
     (point,) = outcome.points
     assert point["status"] == "ok"
     assert point["arm"]["obstacle_min_distance"] > 0.025
     np.testing.assert_allclose(point["arm"]["target_shape_obstacle_distance"], 0.2028, atol=1e-4)
     header = (outcome.run_dir / "sweep.csv").read_text().splitlines()[0]
     assert "arm.obstacle_min_distance" in header
+    assert [p.name for p in outcome.figures] == ["fig4_sweep.png"]
