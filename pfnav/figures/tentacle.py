@@ -315,6 +315,7 @@ class TentacleSweepPlotSpec(FigureSpec):
         keys = sorted(k for k in rows[0] if ".point[" in k)  # the swept coordinates of the obstacle point
         for row in rows:
             row["placement"] = "(" + ", ".join(f"{float(row[k]):g}" for k in keys) + ")"
+            row.setdefault("plant.segments", ctx.config.get("plant", {}).get("segments"))  # not swept: the config's
         placement_key = "placement"
         placements = list(dict.fromkeys(row[placement_key] for row in rows))
         segments = sorted({int(row["plant.segments"]) for row in rows})
