@@ -1,7 +1,11 @@
 """Integrate a batched system: fixed-step RK4 (default) or solve_ivp, with per-point terminal events.
 
 A point stops early when it reaches the goal (``sim.stop_at_goal``) or when its state becomes non-finite;
-the latter is recorded as a failed point, never raised, and the other points go on.
+the latter is recorded as a failed point, never raised, and the other points go on. RK4 also fails a point
+whose step does not resolve its dynamics (an unstable step, e.g. a stiff arm at too large a dt, which can
+stay finite): every ``DOUBLING_EVERY`` steps one step of 2 dt is compared with the two steps of dt just
+taken (step doubling); a mismatch above ``DOUBLING_LIMIT`` of the state's size fails the point.
+solve_ivp gets the system's Jacobian (``jac=``) when the plant provides one (``System.has_jacobian``).
 
 Metrics are accumulated during the integration (:class:`~pfnav.analysis.metrics.MetricStream`); samples
 are stored only for the rows asked for (``keep``), so a sweep without time series holds no (T, B) array.
@@ -14,9 +18,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pfnav.sim.integrators import rk4_step, solve_ivp_batch
+from pfnav.sim.integrators import rk4_step, solve_ivp_batch, step_doubling_mismatch
 from pfnav.sim.result import Result
 from pfnav.sim.system import System
+
+DOUBLING_EVERY = 16  # steps between step-doubling checks (+1/16 of the cost)
+DOUBLING_LIMIT = 0.25  # mismatch / max(1, |state|): far above a resolved step's O(dt^5), reached fast when unstable
 
 
 def record_times(sim) -> tuple[np.ndarray, int, int]:
@@ -106,8 +113,9 @@ def run_batch(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
 
     with np.errstate(all="ignore"):  # non-finite states are detected per point, below
         if sim.integrator == "solve_ivp":
+            jacobian = system.jacobian if system.has_jacobian else None
             states, ok, message = solve_ivp_batch(system.derivative, state, t_samples, sim.method, sim.rtol,
-                                                  sim.atol)
+                                                  sim.atol, jacobian)
             if not ok or not np.all(np.isfinite(states)):
                 status, errors = ["failed"] * batch, [f"solve_ivp: {message}"] * batch
             for i, x in enumerate(states):
@@ -135,6 +143,7 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
     all_active = True  # fast path: no point has stopped, no masking needed
     total = sample(0, state)
     last_sample = 0
+    two_back = state  # the state two steps before `proposed` (step doubling)
     for step in range(1, n_steps + 1):
         t = (step - 1) * sim.dt
         k1 = system.plant.derivative(t, state, total) if total is not None else None
@@ -149,6 +158,20 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
                 active &= finite
                 all_active = False
                 stream.stop(stopped, final_time)
+        if step % DOUBLING_EVERY == 0:
+            mismatch = step_doubling_mismatch(system.derivative, t - sim.dt, two_back, proposed, sim.dt)
+            unresolved = active & ~(mismatch <= DOUBLING_LIMIT)
+            if unresolved.any():
+                for b in np.flatnonzero(unresolved):
+                    status[b], errors[b] = "failed", (
+                        f"RK4 step dt = {sim.dt:g} does not resolve the dynamics (unstable) at t = {t + sim.dt:.6g}: "
+                        f"one step of 2 dt and two of dt differ by {mismatch[b]:.3g} x max(1, |state|) (limit "
+                        f"{DOUBLING_LIMIT}); reduce sim.dt or use solve_ivp")
+                final_time[unresolved] = t
+                active &= ~unresolved
+                all_active = False
+                stream.stop(unresolved, final_time)
+        two_back = state
         state = proposed if all_active else np.where(active[:, None], proposed, state)
         if sim.stop_at_goal:
             arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)

@@ -46,6 +46,31 @@ class System:
     def derivative(self, t: float, state: np.ndarray) -> np.ndarray:
         return self.plant.derivative(t, state, self.control(t, state))
 
+    @property
+    def has_jacobian(self) -> bool:
+        """Whether the plant gives ``derivative_jacobian(t, state, control, du_dx)`` (for solve_ivp's jac=)."""
+        return hasattr(self.plant, "derivative_jacobian")
+
+    def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
+        """d(derivative)/d(state), (B, n, n): the plant's, given du/dx = the sum of each term's
+        ``state_jacobian(t, state)`` (B, m, n); a term without one is differentiated numerically."""
+        control_x = np.zeros((state.shape[0], self.plant.n_controls, state.shape[1]))
+        for term in self.terms:
+            exact = getattr(term, "state_jacobian", None)
+            control_x += exact(t, state) if exact is not None else _term_jacobian(term, t, state)
+        return self.plant.derivative_jacobian(t, state, self.control(t, state), control_x)
+
+
+def _term_jacobian(term: Term, t: float, state: np.ndarray, eps: float = 1e-7) -> np.ndarray:
+    """Central differences of one term, one state column at a time (the batch keeps its per-point
+    parameters), (B, m, n)."""
+    columns = []
+    for j in range(state.shape[1]):
+        step = np.zeros_like(state)
+        step[:, j] = eps * np.maximum(1.0, np.abs(state[:, j]))
+        columns.append((term(t, state + step) - term(t, state - step)) / (2 * step[:, j : j + 1]))
+    return np.stack(columns, axis=2)
+
 
 def build_system(specs: Sequence | SpecBatch, point_indices: Sequence[int] | None = None) -> System:
     """The batched system for ``specs``: a list of specs (one per batch row, identical structure), or a
