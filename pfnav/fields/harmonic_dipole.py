@@ -15,6 +15,10 @@ Where R~ = R + h/(r beta) (not saturated) it depends on r, and -grad U gains the
 Theorem 1 (eq 26, printed garbled; this is the derivative of eq 18 through R~(r), beta held fixed):
     E2(r) = h (D ln(R~/r) + R~ + D) / (r^2 beta (R~ + D)^2)    along (p - o)/r.
 ``radius_gradient=False`` drops E2 (the plain dipole with the current R~).
+
+The radius law has three branches: R~ = R (V_r >= 0), R~ = R + h/(r beta) ("grown") and R~ = Rbar
+(saturated); E jumps between them. ``branch=(approaching, grown)`` evaluates E on given branches (e.g. those
+at time t, to differentiate phi_d along the motion without differencing across a switch).
 """
 
 from __future__ import annotations
@@ -43,17 +47,23 @@ def in_collision_cone(r, v_r, v_theta, R):
     return (v_r < 0) & (v_theta**2 * (r**2 - R**2) <= R**2 * v_r**2)
 
 
-def security_radius(r, v_r, v_theta, R, R_max, h):
-    """``(R~, beta, grown)``: eqs 19-20; ``grown`` marks where R~ = R + h/(r beta) < Rbar (E2 applies).
+def security_radius(r, v_r, v_theta, R, R_max, h, branch=None):
+    """``(R~, beta, approaching, grown)``: eqs 19-20; ``approaching`` is V_r < 0, ``grown`` marks where
+    R~ = R + h/(r beta) < Rbar (E2 applies). With ``branch = (approaching, grown)`` given, those branches are
+    used instead of the ones (r, V_r, V_theta) select (the radius formula of each branch continued).
 
     beta = 0 (heading straight at each other) makes h/(r beta) infinite, so R~ = Rbar."""
     speed = np.hypot(v_theta, v_r)
     beta = np.divide(np.abs(v_theta), speed, out=np.ones_like(speed), where=speed > 0)
     with np.errstate(divide="ignore"):
         raised = R + h / (r * beta)
-    approaching = v_r < 0
-    radius = np.where(approaching, np.minimum(R_max, raised), R)
-    return radius, beta, approaching & (raised < R_max)
+    if branch is None:
+        approaching = v_r < 0
+        grown = approaching & (raised < R_max)
+    else:
+        approaching, grown = (np.broadcast_to(b, r.shape) for b in branch)
+    radius = np.where(grown, raised, np.where(approaching, R_max, R))
+    return radius, beta, approaching, grown
 
 
 def dipole_field(position, goal, centre, radius, D):
@@ -71,16 +81,18 @@ def radius_gradient_term(r, radius, D, beta, h):
 
 
 def time_varying_field(position, robot_velocity, goal, centre, obstacle_velocity, R, R_max, h,
-                       radius_gradient=True, collision_cone_on=True):
+                       radius_gradient=True, collision_cone_on=True, branch=None):
     """E (eq 18 with eqs 19-20) of one obstacle and its diagnostics.
 
     Returns ``E (..., 2)`` and a dict of ``(...)`` arrays: r (= delta1), V_r, V_theta, beta, radius (R~),
-    d = r - R~ (the distance used by the multi-obstacle algorithm)."""
+    d = r - R~ (the distance used by the multi-obstacle algorithm), and the radius branch (approaching,
+    grown; see :func:`security_radius`, which ``branch`` is passed to)."""
     r, v_r, v_theta = collision_cone(position, robot_velocity, centre, obstacle_velocity)
     if collision_cone_on:
-        radius, beta, grown = security_radius(r, v_r, v_theta, R, R_max, h)
+        radius, beta, approaching, grown = security_radius(r, v_r, v_theta, R, R_max, h, branch)
     else:
-        radius, beta, grown = np.full_like(r, R), np.ones_like(r), np.zeros(r.shape, dtype=bool)
+        radius, beta = np.full_like(r, R), np.ones_like(r)
+        approaching = grown = np.zeros(r.shape, dtype=bool)
     diff = np.asarray(centre) - goal
     D = np.sqrt(_dot(diff, diff)) * np.ones_like(r)
     E = dipole_field(position, goal, centre, radius, D)
@@ -88,4 +100,5 @@ def time_varying_field(position, robot_velocity, goal, centre, obstacle_velocity
         with np.errstate(all="ignore"):
             e2 = np.where(grown, radius_gradient_term(r, radius, D, beta, h), 0.0)
         E = E + (e2 / np.maximum(r, 1e-300))[..., None] * (position - centre)
-    return E, {"r": r, "V_r": v_r, "V_theta": v_theta, "beta": beta, "radius": radius, "d": r - radius}
+    return E, {"r": r, "V_r": v_r, "V_theta": v_theta, "beta": beta, "radius": radius, "d": r - radius,
+               "approaching": approaching, "grown": grown}

@@ -4,6 +4,9 @@ With d_j = delta1(j) - R~(j) (distance to obstacle j's security circle) and a to
 Delta d_k = d_k - d_min; mu_k = 0 if Delta d_k > Delta_d-bar, else 1 - Delta d_k / Delta_d-bar;
 E_chosen = sum_k mu_k E_k / sum_k mu_k. Delta_d-bar = 0 keeps only the nearest obstacle (eq 28).
 The paper sorts the obstacles first; the weights do not depend on the order, so no sort is needed.
+``nearest`` (an index per point) measures Delta d_k from that obstacle instead of the current nearest one:
+the weights of a given ordering continued (used to differentiate the blended field without differencing
+across a change of the nearest obstacle).
 """
 
 from __future__ import annotations
@@ -11,15 +14,28 @@ from __future__ import annotations
 import numpy as np
 
 
-def blend_weights(d: np.ndarray, tolerance: float) -> np.ndarray:
+def nearest_obstacle(d: np.ndarray) -> np.ndarray:
+    """Index ``(...)`` of the obstacle with the smallest d (the first of equals)."""
+    return np.argmin(d, axis=-1)
+
+
+def blend_weights(d: np.ndarray, tolerance: float, nearest: np.ndarray | None = None) -> np.ndarray:
     """mu ``(..., n)`` from the security-circle distances d ``(..., n)``; the nearest has mu = 1."""
-    delta = d - np.min(d, axis=-1, keepdims=True)
+    if nearest is None:
+        reference = np.min(d, axis=-1, keepdims=True)
+    else:
+        reference = np.take_along_axis(d, np.broadcast_to(nearest, d.shape[:-1])[..., None], axis=-1)
+    delta = d - reference
     if tolerance <= 0:
-        return (delta <= 0).astype(float)
+        if nearest is None:
+            return (delta <= 0).astype(float)
+        index = np.arange(d.shape[-1])
+        return (index == np.broadcast_to(nearest, d.shape[:-1])[..., None]).astype(float)
     return np.where(delta > tolerance, 0.0, 1.0 - delta / tolerance)
 
 
-def blend(fields: np.ndarray, d: np.ndarray, tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+def blend(fields: np.ndarray, d: np.ndarray, tolerance: float,
+          nearest: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``(E_chosen (..., 2), mu (..., n))`` from per-obstacle fields ``(..., n, 2)``."""
-    mu = blend_weights(d, tolerance)
+    mu = blend_weights(d, tolerance, nearest)
     return np.sum(mu[..., None] * fields, axis=-2) / np.sum(mu, axis=-1)[..., None], mu

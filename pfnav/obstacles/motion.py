@@ -1,10 +1,12 @@
-"""Obstacle motion laws: a displacement that is a pure function of time, ``offset(t) -> (2,)``."""
+"""Obstacle motion laws: a displacement that is a pure function of time, ``offset(t) -> (2,)``, and its
+rate ``velocity(t) -> (2,)`` (analytic where the law gives it; a central difference otherwise)."""
 
 from __future__ import annotations
 
 from typing import Literal
 
 import numpy as np
+from pydantic import PositiveFloat, model_validator
 
 from pfnav.registry import ComponentSpec, register
 
@@ -29,6 +31,9 @@ class StaticSpec(MotionSpec):
     def offset(self, t):
         return np.zeros(2)
 
+    def velocity(self, t, step: float = 1e-6):
+        return np.zeros(2)
+
 
 @register("motion", "linear")
 class LinearSpec(MotionSpec):
@@ -39,6 +44,9 @@ class LinearSpec(MotionSpec):
 
     def offset(self, t):
         return np.asarray(self.velocity_xy) * t
+
+    def velocity(self, t, step: float = 1e-6):
+        return np.asarray(self.velocity_xy, dtype=float)
 
 
 @register("motion", "circular")
@@ -55,3 +63,59 @@ class CircularSpec(MotionSpec):
         angle = self.angular_speed * t
         c, s = np.cos(angle), np.sin(angle)
         return np.array([c * start[0] - s * start[1], s * start[0] + c * start[1]]) - start
+
+    def velocity(self, t, step: float = 1e-6):
+        start = np.asarray(self.reference) - self.pivot
+        angle = self.angular_speed * t
+        c, s = np.cos(angle), np.sin(angle)
+        return self.angular_speed * np.array([-s * start[0] - c * start[1], c * start[0] - s * start[1]])
+
+
+@register("motion", "waypoints")
+class WaypointsSpec(MotionSpec):
+    """Piecewise-linear path through ``waypoints`` at constant ``speed``: the shape's reference point (placed
+    at the first waypoint at t = 0) moves waypoint to waypoint; at the last it stops, or with ``loop`` goes
+    back to the first and round again. Positions come from ``np.interp`` on the cumulative arc length."""
+
+    type: Literal["waypoints"] = "waypoints"
+    waypoints: list[tuple[float, float]]
+    speed: PositiveFloat
+    loop: bool = False
+
+    @classmethod
+    def example(cls):
+        return cls(waypoints=[(0.0, 0.0), (3.0, 0.0), (3.0, 4.0)], speed=1.0, loop=True)
+
+    @model_validator(mode="after")
+    def _path(self):
+        if len(self.waypoints) < 2:
+            raise ValueError(f"waypoints: need at least 2 points, got {len(self.waypoints)}")
+        if np.any(np.linalg.norm(np.diff(self._points(), axis=0), axis=1) == 0):
+            raise ValueError("waypoints: two consecutive waypoints coincide (a zero-length segment)")
+        return self
+
+    def _points(self) -> np.ndarray:
+        points = np.asarray(self.waypoints, dtype=float)
+        return np.vstack([points, points[:1]]) if self.loop else points
+
+    def _arc(self) -> tuple[np.ndarray, np.ndarray]:
+        points = self._points()
+        return points, np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+
+    def _distance(self, t: float, arc: np.ndarray) -> float:
+        travelled = self.speed * max(float(t), 0.0)
+        return travelled % arc[-1] if self.loop else min(travelled, arc[-1])
+
+    def offset(self, t):
+        points, arc = self._arc()
+        s = self._distance(t, arc)
+        return np.array([np.interp(s, arc, points[:, 0]), np.interp(s, arc, points[:, 1])]) - points[0]
+
+    def velocity(self, t, step: float = 1e-6):
+        points, arc = self._arc()
+        s = self._distance(t, arc)
+        if t < 0 or (not self.loop and s >= arc[-1]):
+            return np.zeros(2)
+        segment = min(int(np.searchsorted(arc, s, side="right")) - 1, len(points) - 2)
+        direction = points[segment + 1] - points[segment]
+        return self.speed * direction / np.linalg.norm(direction)

@@ -68,13 +68,19 @@ def test_security_radius_cases():
     r = np.array([5.0, 5.0, 5.0, 0.2, 0.1])
     vr = np.array([0.3, -0.6, -1.0, -0.6, -0.6])  # receding, then approaching
     vt = np.array([0.4, 0.8, 0.0, 0.8, 0.8])
-    radius, beta, grown = security_radius(r, vr, vt, R, R_max, h)
+    radius, beta, approaching, grown = security_radius(r, vr, vt, R, R_max, h)
+    np.testing.assert_array_equal(approaching, vr < 0)
     assert radius[0] == R and not grown[0]  # V_r >= 0: R~ = R (eq 20)
     assert beta[1] == pytest.approx(0.8) and radius[1] == pytest.approx(1.0 + 2.0 / (5.0 * 0.8)) and grown[1]
     assert radius[2] == R_max and not grown[2]  # beta = 0: heading at each other, saturates at Rbar
     assert radius[3] == pytest.approx(1.0 + 2.0 / (0.2 * 0.8)) and grown[3]  # 13.5 < Rbar
     assert radius[4] == R_max and not grown[4]  # 1 + 2/(0.1 * 0.8) = 26 > Rbar: saturated
     assert np.all((radius >= R) & (radius <= R_max))
+    # A frozen branch continues each branch's formula: "grown" at a point where V_r > 0 still gives R + h/(r beta).
+    frozen, *_ = security_radius(r, vr, vt, R, R_max, h, branch=(np.ones(5, bool), np.ones(5, bool)))
+    assert frozen[0] == pytest.approx(1.0 + 2.0 / (5.0 * 0.8)) and frozen[1] == radius[1]
+    receding, *_ = security_radius(r, vr, vt, R, R_max, h, branch=(np.zeros(5, bool), np.zeros(5, bool)))
+    np.testing.assert_array_equal(receding, R)
 
 
 def test_time_varying_field_radial_component_positive_inside_circle():
@@ -97,3 +103,11 @@ def test_blend_picks_the_nearest_and_weights_linearly():
     chosen, mu = blend(fields, d, 1.0)
     np.testing.assert_allclose(chosen[0], [0.0, 0.5 / 1.5])
     np.testing.assert_allclose(chosen[1], [1.0 / 1.6, -0.6 / 1.6])
+
+
+def test_blend_with_a_frozen_nearest_obstacle_continues_its_weights():
+    d = np.array([[3.0, 1.0, 1.5]])
+    # obstacle 2 measured from obstacle 1's d (the ordering of an earlier instant): mu = 1 - 0.5/1
+    np.testing.assert_allclose(blend_weights(d, 1.0, nearest=np.array([1])), [[0, 1, 0.5]])
+    np.testing.assert_allclose(blend_weights(d, 1.0, nearest=np.array([2])), [[0, 1.5, 1.0]])
+    np.testing.assert_allclose(blend_weights(d, 0.0, nearest=np.array([2])), [[0, 0, 1]])
