@@ -13,17 +13,14 @@
 paper: harmonic_smc
 plant:
   type: unicycle_dynamic
-  # Robustness: the simulated robot is NOT the nominal one. m = 11 kg (upper bound m+) and J = 9 kg m^2
-  # (lower bound J-); the controller knows neither (its gains are the paper's). Note: with m = 11 the
-  # translational reaching condition is marginal: the torque bound gives |vC'| >= (tau_t~ - N_t+)/m+ =
-  # 2/11 = 0.18 m/s^2 < a0 = 0.2 = |vd'| on the ramp and on the goal approach, so s_t lags there by a few
-  # cm/s (measured: |s_t| <= 0.022 m/s after 1 s, largest on the ramp and the final approach);
-  # tau_t~ >= m+ a0 + N_t+ = 2.7 N would remove it.
-  mass: 11.0
-  inertia: 9.0
-  # Disturbances N(t) = 0.5 sin(w t): w not given. w_t = 1 rad/s (period 6.3 s) and w_r = 2 rad/s (3.1 s):
-  # slow compared with the sliding dynamics (c = 1 /s and the ~1 rad/s^2 turning authority), and several
-  # periods within the ~45 s run, so the robot meets every phase of both.
+  # m, J: the paper's nominal 10 kg, 10 kg m^2 for the figures; the bounds (4), m, J in [9, 11], are covered
+  # by monte_carlo.yaml (m, J drawn uniformly in [9, 11]) and mass_inertia_sweep.yaml (the corners).
+  mass: 10.0
+  inertia: 10.0
+  # Disturbances N(t) = 0.5 sin(w t + phase): w not given. w_t = 1 rad/s (period 6.3 s) and w_r = 2 rad/s
+  # (3.1 s): slow compared with the sliding dynamics (c = 1 /s and the ~1 rad/s^2 turning authority), and
+  # several periods within the run, so the robot meets every phase of both; monte_carlo.yaml draws
+  # frequencies in [0.2, 5] rad/s and phases in [0, 2 pi).
   Nt_amplitude: 0.5
   Nt_frequency: 1.0
   Nr_amplitude: 0.5
@@ -31,8 +28,7 @@ plant:
 initial: {x: -12.0, y: 2.0, phi: 0.0, vC: 0.0, omega: 0.0}
 controller:
   goal: [0.0, 0.0]
-  # "Reaches the goal and stops": the run ends when the robot is within 2 cm of the goal with |vC| < 0.1 m/s
-  # (vd = sqrt(2 a0 zeta) = 0.09 m/s at 2 cm: the reference itself goes to 0 at the goal).
+  # "Reaches the goal": within 2 cm of it (the goal tolerance of `reached`).
   goal_tolerance: 0.02
   terms:
     - type: harmonic_smc
@@ -45,46 +41,53 @@ controller:
       R: 1.0
       R_max: 20.0
       h: 2.0
-      # Delta_d-bar: not given. 0 m = only the obstacle with the nearest security circle (eq 28). Chosen by
-      # an exploratory scan (an earlier obstacle-1 start and obstacle-2 headings 10-30 deg, most of which
-      # cross the safe zone): Delta_d-bar = 0 and 0.1 m had no collision at any of 7 headings, 1 m
-      # collided at 17 deg, 2 m at 20 deg (blending two dipoles of comparable weight can lead between the
-      # two obstacles). The chattering that the paper fears from hard switching did not show up: the
-      # radii change slowly compared with the heading loop.
-      delta_d: 0.0
+      # Delta_d-bar of section VI: not given. 1 m: the blend must smooth over the changes of d_j that happen
+      # within one response time of the heading loop (1/c = 1 s at v0 = 1 m/s: 1 m), so that the nearest
+      # obstacle cannot flip back and forth faster than the robot can turn; and 1 m = R, the scale of a
+      # security circle. The paper: Delta_d-bar = 0 "degenerates into" the hard switching it rejects.
+      delta_d: 1.0
       # The paper's eq 26 (printed garbled) is the gradient of eq 18 through R~(r) = R + h/(r beta): kept
       # (radius_gradient: true), beta held fixed in the gradient as in the proof of Theorem 1.
       radius_gradient: true
       boundary_layer: 0.0     # the paper's sign() law (eqs 12-13), no boundary layer
+      # Terminal mode (not in the paper; see pfnav/control/harmonic_smc.py): inside 0.5 m of the goal (a fifth
+      # of the 2.5 m safe zone, eq 27) the reference becomes a braking one the robot can follow, a_T =
+      # 0.1 m/s^2 < (tau_t~ - N_t+)/m+ = 2/11 = 0.18 m/s^2, heading along the line to the goal (reversing if
+      # the goal is behind), heading held within 1 cm. The printed law (terminal: false) never stops:
+      # printed_law_at_goal.yaml records it.
+      terminal: true
+      terminal_radius: 0.5
+      terminal_accel: 0.1
+      hold_radius: 0.01
 obstacles:
-  # Sizes: not given. The security radius R = 1 m is "the obstacle radius plus the radius of a circle
-  # around the robot" (section IV): obstacle 1 a disc of radius 0.5 m, obstacle 2 a 1.0 x 0.6 m rectangle
-  # (half-diagonal 0.58 m), leaving a robot radius of 0.4-0.5 m inside R. The robot is the point (x, y)
-  # in the simulation; the no-collision claims ask for a 0.3 m margin to the obstacle boundary.
+  # Sizes: not given. Section IV: "the radius R of the security circle of the obstacle can be the sum of the
+  # obstacle radius and the radius of a circle around the robot". With R = 1 m: the robot a disc of radius
+  # 0.5 m (its footprint), obstacle 1 a disc of radius 0.5 m, obstacle 2 a 0.8 x 0.6 m rectangle (its
+  # circumscribed radius 0.5 m). The footprint enters as obstacle growth (shape `grown`, by 0.5 m): the
+  # simulator's distances, `collided` and `min_clearance` are then between the robot's disc and the obstacle.
   - name: obstacle1
-    # Circles the goal at 6 m. Angular speed 0.1 rad/s counter-clockwise (0.6 m/s, slower than the robot's
-    # v0 and obstacle 2), start angle 118 deg: it then crosses the robot's straight path to the goal
-    # (at 170.5 deg) just when a robot that ignored it would be there; threat_no_field.yaml shows that
-    # robot colliding.
-    shape: {type: circle, center: [-2.8168293767153454, 5.297685557153561], radius: 0.5}
-    motion: {type: circular, pivot: [0.0, 0.0], angular_speed: 0.1, reference: [-2.8168293767153454, 5.297685557153561]}
+    # Circles the goal at 6 m; angular speed and start angle not given. 0.1 rad/s counter-clockwise (0.6 m/s:
+    # slower than the robot's v0 and obstacle 2's 0.75 m/s). Start angle 105 deg: Fig 6's distance axis
+    # for obstacle 1 ends at 15 m, so the largest robot-obstacle 1 distance lies in (10, 15] m: the start
+    # (-12, 2) is 10-15 m from the obstacle iff the start angle is 55-106 deg from the robot's bearing
+    # (170.5 deg) -- here 65.5 deg: 10.9 m; and it then crosses the robot's straight path to the goal.
+    shape: {type: grown, by: 0.5, shape: {type: circle, center: [-1.5529142706151244, 5.795554957734409], radius: 0.5}}
+    motion: {type: circular, pivot: [0.0, 0.0], angular_speed: 0.1, reference: [-1.5529142706151244, 5.795554957734409]}
   - name: obstacle2
-    # Starts centred at (-14, -4); heading not given: 35 deg above +x, (0.6144, 0.4302) m/s. Its line then
-    # passes 4.8 m from the goal, outside the safe zone (eq 27, 2.5 m; the paper assumes obstacles never
-    # enter it): headings between 4 and 28 deg cross the safe zone (at 20 deg the obstacle passes 1.03 m
-    # from the goal and the robot is chased around it for 45 s). Slower than the robot and starting behind
-    # it, obstacle 2 cannot catch a robot on the direct path (threat_no_field.yaml); it comes into play
-    # through the detour around obstacle 1, which leads the robot toward it (the field of section VI picks
-    # obstacle 2 for part of the run and its radius grows). heading_sweep.yaml runs other headings.
-    shape: {type: rectangle, xmin: -14.5, xmax: -13.5, ymin: -4.3, ymax: -3.7}
-    motion: {type: linear, velocity_xy: [0.6143640332167438, 0.43018232726328454]}
+    # Starts centred at (-14, -4) at 0.75 m/s; heading not given. Fig 6's distance axis for obstacle 2 ends
+    # at 30 m and Fig 6 runs to 40 s with the robot at the goal by then: the distance at 40 s, |(-14, -4) +
+    # 30 u|, is the largest and lies in (20, 30] m iff the heading is in [-60, -19.5] or [51.3, 92] deg.
+    # 60 deg: obstacle 2 crosses the robot's start line behind it and then runs up the left of obstacle 1's
+    # orbit; its line passes 10.1 m from the goal (outside the safe zone, eq 27).
+    shape: {type: grown, by: 0.5, shape: {type: rectangle, xmin: -14.4, xmax: -13.6, ymin: -4.3, ymax: -3.7}}
+    motion: {type: linear, velocity_xy: [0.375, 0.649519052838329]}
 sim:
-  t_final: 80.0
+  # Fig 4-8 run to 40 s; 50 s leaves the robot 10 s at rest at the goal.
+  t_final: 50.0
   # dt: the sign() law switches at most once per step; with RK4 at 5 ms the chattering of vC is
-  # ~ tau_t~/m dt = 1e-3 m/s and of s_r ~ tau_r~/J dt = 6e-3 rad/s. Checked at 2.5 ms: every claim holds,
-  # the scenario's clearances 1.654 / 0.516 m (5 ms: 1.654 / 0.542 m), arrival 34.9 s (35.4 s); 5 ms keeps
-  # the paper check near 30 s.
+  # ~ tau_t~/m dt = 1e-3 m/s and of s_r ~ tau_r~/J dt = 5e-3 rad/s.
   dt: 0.005
   record_dt: 0.05
-  stop_at_goal: true
-  goal_speed_tolerance: 0.1
+  # The controller stops the robot (terminal mode): the simulator's stop rule is off, so every claim is
+  # about the robot the controller leaves at rest.
+  stop_at_goal: false

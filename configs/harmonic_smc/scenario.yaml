@@ -5,17 +5,17 @@ description: "Dynamic unicycle, SMC along a collision-cone harmonic field: two m
 analysis:
   type: smc_reference
   term: smc
-  # Sliding variables "steered to zero": measured after a 1 s reaching phase. eps_t = 0.05 m/s: s_t
-  # may lag by a few cm/s where the torque bound is marginal (m = 11, see _scene.yaml). s_r spikes
-  # where R~ switches (V_r changes sign, R~ saturates; the paper says so of sr): the claim is on the
-  # fraction of time with |s_r| <= eps_r = 0.05 rad/s and on the median.
+  # Sliding variables "steered to zero": measured after a 1 s reaching phase, in the bands eps_t = 0.05 m/s
+  # and eps_r = 0.05 rad/s (ten times the sign law's chattering at dt = 5 ms). s_r jumps where the field
+  # switches (the paper says so of sr): the claim is that it returns within the reaching-time bound after
+  # each switching event, and stays in the band otherwise.
   settle_time: 1.0
   eps_t: 0.05
   eps_r: 0.05
-  # The "final" window: the last 5 s before the goal but the last 0.25 s (the arrival: at the goal phi_d
-  # is undefined and the sampled s_r, s_t jump on the very last samples).
+  # The sliding metrics cover the paper's law: from settle_time to the terminal mode. The "final" window:
+  # its last 5 s.
   final_window: 5.0
-  final_exclude: 0.25
+  final_exclude: 0.0
 figures:
   - type: smc_trajectory
     id: fig4
@@ -71,52 +71,78 @@ figures:
         ylabel: "$s_t$ [m/s]"
         curves: [{column: s_t, label: "$s_t$", width: 0.8}]
       - title: Sliding manifold s_r
-        ylabel: "$s_r$ [rad/s]"
-        ylim: [-6.0, 6.0]     # the one-sample spikes where phi_d jumps are annotated, not drawn to scale
+        ylabel: "$s_r$ [rad/s] (symlog)"
+        # Unclipped, on a symmetric-log axis (linear within +-0.05 rad/s, the band of the claims, shaded): the
+        # jumps of s_r where the field switches show at full height.
+        yscale: symlog
+        linthresh: 0.05
         curves: [{column: s_r, label: "$s_r$", width: 0.8}]
 expect:
-  # Every number below is measured from this run's timeseries.csv / reference.csv (metrics.json).
-  - {metric: reached, op: eq, value: true, figure: fig4,
-     claim: "Fig 4: the robot correctly avoids the obstacles and reaches the goal point (within 2 cm)"}
-  - {metric: final_time, op: le, value: 60.0, figure: fig4,
-     claim: "the robot reaches the goal in finite time (measured 35.4 s; t_final is 80 s)"}
-  - {metric: final_speed, op: le, value: 0.1, figure: fig5,
-     claim: "... and then it stops: |vC| < 0.1 m/s at the goal, where vd = sqrt(2 a0 zeta) -> 0"}
-  - {metric: collided, op: eq, value: false, figure: fig6, claim: "the robot never enters an obstacle"}
-  - {metric: obstacle_min_distance.obstacle1, op: ge, value: 0.3, figure: fig6,
-     claim: "Fig 6: the robot point keeps >= 0.3 m (a robot body radius) from obstacle 1's boundary"}
-  - {metric: obstacle_min_distance.obstacle2, op: ge, value: 0.3, figure: fig6,
-     claim: "Fig 6: the robot point keeps >= 0.3 m (a robot body radius) from obstacle 2's boundary"}
-  - {metric: security_radius_min.obstacle1, op: ge, value: 1.0, figure: fig7, claim: "Fig 7: R1 >= R = 1 m"}
-  - {metric: security_radius_max.obstacle1, op: le, value: 20.0, figure: fig7, claim: "Fig 7: R1 <= Rbar = 20 m"}
-  - {metric: security_radius_min.obstacle2, op: ge, value: 1.0, figure: fig7, claim: "Fig 7: R2 >= R = 1 m"}
-  - {metric: security_radius_max.obstacle2, op: le, value: 20.0, figure: fig7, claim: "Fig 7: R2 <= Rbar = 20 m"}
-  - {metric: security_radius_max.obstacle2, op: gt, value: 1.0, figure: fig7,
-     claim: "Fig 7: the collision cone raises obstacle 2's radius above R (it does threaten the robot)"}
-  - {metric: safe_zone.radius_eq27, op: approx, value: 2.5, rel: 1.0e-12, figure: fig5,
-     claim: "eq 27: the safe zone has a radius v0^2/(2 a0) = 2.5 m"}
+  # Every number below is measured from this run's timeseries.csv / reference.csv (metrics.json). The
+  # simulator's stop rule is off (_scene.yaml): the run goes on to 50 s whatever the robot does.
+  - {kind: paper, metric: reached, op: eq, value: true, figure: fig4,
+     quote: "As it is apparent, the robot correctly avoids the obstacles and reaches the goal point.",
+     claim: "Fig 4: the robot is within 2 cm of the goal at the end of the run (50 s, no stop rule)"}
+  - {kind: paper, metric: arrival.arrival_time, op: le, value: 40.0, figure: fig4,
+     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
+     claim: "it reaches the goal (within 2 cm, for good) within the 40 s that Figs 5-8 plot"}
+  - {kind: paper, metric: arrival.final_speed, op: le, value: 0.01, figure: fig5,
+     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
+     note: "The stop is the terminal mode's (pfnav/control/harmonic_smc.py), not the printed law's: printed_law_at_goal.yaml records that the printed law does not stop. 0.01 m/s: ten times the sign law's chattering tau_t~/m dt = 1e-3 m/s.",
+     claim: "... and then it stops: |vC| <= 0.01 m/s at 50 s, the robot left at the goal by the controller"}
+  - {kind: paper, metric: arrival.final_turn_rate, op: le, value: 0.05, figure: fig5,
+     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
+     note: "0.05 rad/s: ten times the sign law's chattering tau_r~/J dt = 5e-3 rad/s.",
+     claim: "... and does not turn on the spot: |omega| <= 0.05 rad/s at 50 s"}
+  - {kind: paper, metric: collided, op: eq, value: false, figure: fig6,
+     quote: "As it is apparent, the robot correctly avoids the obstacles and reaches the goal point.",
+     claim: "Figs 4, 6: the robot's disc (radius 0.5 m) never touches either obstacle"}
+  - {kind: check, metric: centre_max_distance.obstacle1, op: le, value: 15.0, figure: fig6,
+     note: "The scene's free choices read off Fig 6's axes (obstacle 1's start angle): a consistency check of the choice, not a reproduction.",
+     claim: "Fig 6: the distance to obstacle 1 stays within the figure's 15 m axis"}
+  - {kind: check, metric: centre_max_distance.obstacle2, op: le, value: 30.0, figure: fig6,
+     note: "The scene's free choices read off Fig 6's axes (obstacle 2's heading): a consistency check of the choice.",
+     claim: "Fig 6: the distance to obstacle 2 stays within the figure's 30 m axis"}
+  - {kind: check, metric: centre_max_distance.obstacle2, op: gt, value: 20.0, figure: fig6,
+     note: "As above: the axis would end at 20 m if the distance stayed below.",
+     claim: "Fig 6: ... and exceeds its 20 m tick"}
+  - {kind: paper, metric: security_radius_max.obstacle1, op: gt, value: 1.0, figure: fig7,
+     quote: "Fig. 7 represents the time evolution of the two variable security radii, R1 and R2, around the obstacles.",
+     claim: "Fig 7: the collision cone raises obstacle 1's radius above R = 1 m (it threatens the robot)"}
+  - {kind: paper, metric: security_radius_max.obstacle2, op: gt, value: 1.0, figure: fig7,
+     quote: "Fig. 7 represents the time evolution of the two variable security radii, R1 and R2, around the obstacles.",
+     claim: "Fig 7: ... and obstacle 2's"}
+  - {kind: check, metric: security_radius_min.obstacle1, op: ge, value: 1.0, figure: fig7,
+     note: "Eqs 19-20 clip R~ to [R, Rbar]: true by construction, kept as a guard on the logging.",
+     claim: "Fig 7: R1 >= R = 1 m"}
+  - {kind: check, metric: security_radius_max.obstacle2, op: le, value: 20.0, figure: fig7,
+     note: "Eqs 19-20 clip R~ to [R, Rbar]: true by construction.",
+     claim: "Fig 7: R2 <= Rbar = 20 m"}
   # From the logged vd and zeta: after the ramp, vd < v0 only inside zeta < 2.5 m, and vd = v0 only outside;
   # both edges within one sample (0.05 s at 1 m/s = 0.05 m) of 2.5 m.
-  - {metric: safe_zone.zeta_max_below_cruise, op: le, value: 2.5, figure: fig5,
-     claim: "Fig 5: vd drops below v0 only inside the safe zone (zeta <= 2.5 m)"}
-  - {metric: safe_zone.zeta_max_below_cruise, op: approx, value: 2.5, abs: 0.06, figure: fig5,
-     claim: "Fig 5: ... and as soon as zeta < 2.5 m (within one 0.05 m sample)"}
-  - {metric: safe_zone.zeta_min_at_cruise, op: approx, value: 2.5, abs: 0.06, figure: fig5,
+  - {kind: check, metric: safe_zone.zeta_max_below_cruise, op: approx, value: 2.5, abs: 0.06, figure: fig5,
+     note: "Eq 27 is arithmetic on eq 8 (v0^2/(2 a0) = 2.5 m); this checks that the logged vd is eq 8's.",
+     claim: "Fig 5: vd drops below v0 as soon as zeta < 2.5 m (within one 0.05 m sample) and only there"}
+  - {kind: check, metric: safe_zone.zeta_min_at_cruise, op: approx, value: 2.5, abs: 0.06, figure: fig5,
+     note: "As above: eq 8 in the log.",
      claim: "Fig 5: vd = v0 everywhere outside the safe zone down to zeta = 2.5 m (within one sample)"}
-  - {metric: obstacle_goal_min_distance.obstacle1, op: ge, value: 2.5,
-     claim: "section V assumption: obstacle 1's centre never enters the safe zone"}
-  - {metric: obstacle_goal_min_distance.obstacle2, op: ge, value: 2.5,
+  - {kind: check, metric: obstacle_goal_min_distance.obstacle2, op: ge, value: 2.5,
+     note: "Section V assumes no obstacle enters the safe zone; obstacle 2's heading is chosen so (obstacle 1's 6 m orbit cannot enter it, so it is not claimed).",
      claim: "section V assumption: obstacle 2's centre never enters the safe zone"}
-  # Fig 8. s_t: within 0.05 m/s for >= 95 % of the time after the first second, never beyond 0.1 m/s (the
-  # paper's Fig 8 axis); the lag comes from m = 11 (see _scene.yaml).
-  - {metric: sliding.s_t_fraction_within, op: ge, value: 0.95, figure: fig8,
+  # Fig 8, judged on the paper's law (before the terminal mode, from 16.4 s here).
+  - {kind: paper, metric: sliding.s_t_fraction_within, op: ge, value: 0.95, figure: fig8,
+     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
      claim: "Fig 8: s_t is steered to zero: |s_t| <= 0.05 m/s for >= 95 % of the time after 1 s"}
-  - {metric: sliding.s_t_max_abs, op: le, value: 0.1, figure: fig8,
-     claim: "Fig 8: |s_t| <= 0.1 m/s after 1 s"}
-  # s_r: NOT near zero all the time here. Each time the field switches (R~ jumps, the nearest obstacle
-  # changes, the robot finds itself inside a grown security circle) phi_d jumps by up to pi and the
-  # robot, turning at <= tau_r~/J ~ 1.1 rad/s^2 while moving at v0, needs seconds to regain s_r = 0
-  # (sliding.s_r_fraction_within = 0.71, s_r_longest_excursion = 4.3 s in metrics.json). What holds: s_r is
-  # steered back to zero after the last switch and stays there to the goal.
-  - {metric: sliding.s_r_max_abs_final, op: le, value: 0.05, figure: fig8,
-     claim: "Fig 8: s_r is steered to zero: |s_r| <= 0.05 rad/s over the last 5 s before arrival"}
+  - {kind: paper, metric: sliding.s_t_max_abs, op: le, value: 0.1, figure: fig8,
+     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
+     claim: "Fig 8: |s_t| <= 0.1 m/s (the figure's axis) after 1 s"}
+  - {kind: paper, metric: sliding.reaching_late, op: eq, value: 0, figure: fig8,
+     quote: "The sliding variable sr tends to diverge instantaneously, but, as soon as the considered time instant has passed, the control variable tau_r is again capable of steering sr to zero.",
+     note: "Switching events: the nearest obstacle changes, an obstacle enters or leaves the blend, a radius branch changes (V_r changes sign, R~ saturates). Bound J+ |s_r(t_e+)| / (tau_r~ - N_r+) with J+ = 11, N_r+ = 0.5 (eqs 4-5, 13), two samples of slack.",
+     claim: "Fig 8: after every switching event s_r is back in |s_r| <= 0.05 rad/s within the reaching-time bound of eqs 11-13"}
+  - {kind: paper, metric: sliding.between_events_fraction_within, op: ge, value: 0.95, figure: fig8,
+     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
+     claim: "Fig 8: outside the reaching phases after switching events, |s_r| <= 0.05 rad/s >= 95 % of the time"}
+  - {kind: paper, metric: sliding.s_r_max_abs_final, op: le, value: 0.05, figure: fig8,
+     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
+     claim: "Fig 8: |s_r| <= 0.05 rad/s over the last 5 s of the approach (before the terminal mode)"}

@@ -49,6 +49,77 @@ def sliding_metrics(t, s_t, s_r, settle_time: float, eps_t: float, eps_r: float,
             "s_r_fraction_within": float(np.mean(sr <= eps_r))}
 
 
+def switching_events(t, nearest, branches: dict, weights: dict) -> np.ndarray:
+    """Sample indices where the field switches (the events after which the paper lets s_r diverge): the
+    nearest obstacle of section VI changes; an obstacle enters or leaves the blend (mu_j crosses 0: mu is
+    continuous but its rate jumps, so phi_d' and s_r jump); or the radius branch (R / grown / Rbar, eqs
+    19-20; a change R <-> grown is V_r changing sign) of an obstacle that weighs in the blend (mu > 0 on
+    either sample) changes. Sample 0 (the start, at rest, off the reference) counts as an event."""
+    changed = np.zeros(len(t), dtype=bool)
+    changed[0] = True
+    if nearest is not None:
+        changed[1:] |= nearest[1:] != nearest[:-1]
+    for name, branch in branches.items():
+        mu = weights[name]
+        changed[1:] |= (branch[1:] != branch[:-1]) & ((mu[1:] > 0) | (mu[:-1] > 0))
+        changed[1:] |= (mu[1:] > 0) != (mu[:-1] > 0)
+    return np.flatnonzero(changed)
+
+
+def reaching_metrics(t, s_r, events: np.ndarray, eps_r: float, inertia_max: float, tau_r: float,
+                     Nr_max: float, end: float) -> dict:
+    """After each switching event, the time s_r takes to return to |s_r| <= eps_r against the reaching-time
+    bound of eqs 11-13, and whether it stays there between events.
+
+    With s_r' = c phi_e' + (tau_r - N_r)/J - phi_d'' and tau_r = -tau_r~ sign(s_r), the torque alone drives
+    |s_r| down at >= (tau_r~ - N_r+)/J+ (eqs 3-5, 13); where the reference terms c phi_e' - phi_d'' are
+    small (the paper's "bounded ... tau_r~ large enough") |s_r| reaches 0 within
+    T = J+ |s_r(t_e+)| / (tau_r~ - N_r+), |s_r(t_e+)| the largest |s_r| on the two samples from the event.
+    Events closer together than their bound are merged (the later one restarts the clock). s_r is known at
+    the samples only: the switch happened within the sample before t_e and the return within the sample
+    before it is seen, so a return counts as within the bound up to two samples late. ``end``: the time
+    the analysis stops (the terminal mode)."""
+    rate = (tau_r - Nr_max) / inertia_max
+    slack = 2 * (t[1] - t[0])
+    inside = np.abs(s_r) <= eps_r
+    window = np.zeros(len(t), dtype=bool)  # samples within some event's bound
+    reach, bounds, late = [], [], 0
+    for k in events:
+        if t[k] >= end:
+            break
+        jump = float(np.max(np.abs(s_r[k:k + 2])))
+        bound = jump / rate
+        later = np.flatnonzero(inside[k:] & (t[k:] < end))
+        back = float(t[k + later[0]] - t[k]) if len(later) else float("inf")
+        window |= (t >= t[k]) & (t <= t[k] + bound + 1e-9)
+        nxt = events[events > k]
+        if len(nxt) and t[nxt[0]] < t[k] + min(back, bound):
+            continue  # the next event comes first: it restarts the clock
+        reach.append(back)
+        bounds.append(bound)
+        late += back > bound + slack
+    rest = (~window) & (t < end)
+    return {"events": int(np.sum(t[events] < end)), "reaching_checked": len(reach), "reaching_late": int(late),
+            "reaching_within_bound": float(np.mean(np.array(reach) <= np.array(bounds) + slack))
+            if reach else None,
+            "reaching_time_max": float(max(reach)) if reach else None,
+            "reaching_bound_rate": rate,
+            "between_events_fraction_within": float(np.mean(inside[rest])) if rest.any() else None,
+            "between_events_max_abs": float(np.max(np.abs(s_r[rest]))) if rest.any() else None}
+
+
+def arrival_metrics(t, zeta, speed, omega, terminal, tolerance: float) -> dict:
+    """When the robot reaches the goal for good (zeta <= tolerance from then on), and how it ends."""
+    outside = np.flatnonzero(zeta > tolerance)
+    arrival = None if len(outside) and outside[-1] == len(t) - 1 else float(t[outside[-1] + 1] if len(outside)
+                                                                              else t[0])
+    entered = np.flatnonzero(terminal > 0)
+    return {"arrival_time": arrival, "terminal_entry_time": float(t[entered[0]]) if len(entered) else None,
+            "final_goal_distance": float(zeta[-1]), "final_speed": float(abs(speed[-1])),
+            "final_turn_rate": float(abs(omega[-1])),
+            "time_at_goal": float(t[-1] - arrival) if arrival is not None else 0.0}
+
+
 def safe_zone_metrics(t, zeta, vd, a0: float, v0: float) -> dict:
     """Eq 27 from the logged reference: after the ramp (t >= v0/a0), vd < v0 exactly where zeta < v0^2/(2 a0).
 
@@ -73,6 +144,8 @@ class SMCReferenceSpec(AnalysisSpec):
     eps_r: PositiveFloat = Field(0.05, description="|s_r| band [rad/s]")
     final_window: PositiveFloat = Field(5.0, description="the last seconds of the run for the *_final metrics")
     final_exclude: NonNegativeFloat = Field(0.25, description="... but the last seconds (arrival at the goal)")
+    inertia_max: PositiveFloat = Field(11.0, description="J+ of the bounds (4) [kg m^2], for the reaching bound")
+    Nr_max: NonNegativeFloat = Field(0.5, description="N_r+ of the bounds (5) [N m], for the reaching bound")
 
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics
@@ -96,12 +169,25 @@ class SMCReferenceSpec(AnalysisSpec):
         columns = ["t", *table]
         write_csv(run_dir / "reference.csv", columns, np.column_stack([t, *table.values()]))
         s = term.spec
-        metrics["sliding"] = sliding_metrics(t, table["s_t"], table["s_r"], self.settle_time, self.eps_t, self.eps_r,
-                                             self.final_window, self.final_exclude)
+        # The paper's law is judged before the terminal mode (not the paper's) takes over.
+        entered = np.flatnonzero(table["terminal"] > 0)
+        end = float(t[entered[0]]) if len(entered) else float(t[-1]) + 1.0
+        law = t < end
+        metrics["sliding"] = sliding_metrics(t[law], table["s_t"][law], table["s_r"][law], self.settle_time,
+                                             self.eps_t, self.eps_r, self.final_window, self.final_exclude)
+        names = term.obstacle_names
+        events = switching_events(t, table.get("nearest"), {n: table[f"branch_{n}"] for n in names},
+                                  {n: table[f"mu_{n}"] for n in names}) if names else np.array([0])
+        metrics["sliding"].update(reaching_metrics(t, table["s_r"], events, self.eps_r, self.inertia_max, s.tau_r,
+                                                   self.Nr_max, end))
+        metrics["arrival"] = arrival_metrics(t, table["zeta"], states[:, system.plant.state_names.index("vC")],
+                                             states[:, system.plant.state_names.index("omega")], table["terminal"],
+                                             system.goal_tolerance)
         metrics["safe_zone"] = safe_zone_metrics(t, table["zeta"], table["vd"], s.a0, s.v0)
         metrics["security_radius_min"] = {n: float(table[f"radius_{n}"].min()) for n in term.obstacle_names}
         metrics["security_radius_max"] = {n: float(table[f"radius_{n}"].max()) for n in term.obstacle_names}
         metrics["centre_min_distance"] = {n: float(table[f"r_{n}"].min()) for n in term.obstacle_names}
+        metrics["centre_max_distance"] = {n: float(table[f"r_{n}"].max()) for n in term.obstacle_names}
         goal = system.goal[0]
         metrics["obstacle_goal_min_distance"] = {
             n: float(min(np.linalg.norm(term.obstacle_states(tk)[0][j] - goal) for tk in t))

@@ -6,11 +6,26 @@ the obstacles by the algorithm of section VI (:mod:`pfnav.fields.obstacle_blend`
     s_t = vC - vd                       (eq 10)
     s_r = c phi_e + phi_e',  phi_e = phi - phi_d, wrapped to [-pi, pi)   (eq 11)
     tau_t = -tau_t~ sign(s_t),  tau_r = -tau_r~ sign(s_r)              (eqs 12-13)
-phi_e' = omega - phi_d', with phi_d' the rate of phi_d along the motion: a central difference over +-fd_step
-in time, moving the robot along its velocity and the obstacles along their motion laws, with the robot's
-velocity in the collision cone held fixed (its rate would need the control itself) and the obstacles'
-velocities those at t. Where R~ switches (V_r
-changes sign, R~ saturates at Rbar) phi_d jumps and s_r spikes, as the paper says of sr.
+phi_e' = omega - phi_d', with phi_d' the rate of phi_d along the motion *on the current branch of the
+field*: a central difference over +-fd_step in time, moving the robot along its velocity and the obstacles
+along their motion laws, with the radius branches (R~ = R / grown / Rbar, eqs 19-20) and the nearest obstacle
+of section VI held at their values at t (the robot's velocity in the collision cone is held fixed: its rate
+would need the control itself). Where a branch switches (V_r changes sign, R~ saturates, the nearest
+obstacle changes) phi_d jumps; phi_d' has no spike there (a difference across the jump would give one of
+~jump / 2e-4 s), so s_r jumps by c times the jump of phi_e and the sign law steers it back (the paper:
+"the sliding variable sr tends to diverge instantaneously, but ... tau_r is again capable of steering sr
+to zero").
+
+Terminal mode (``terminal: true``; not in the paper, which says the robot "reaches the goal point in finite
+time and then it stops"): the printed law does not stop a unicycle at a point (eq 8's approach term alone
+leaves the heading loop chasing a goal direction that turns ever faster; with ``terminal: false`` it keeps
+circling the goal). Inside ``terminal_radius`` of the goal (well inside the safe zone of eq 27, where no
+obstacle may be) the term keeps eqs 10-13 with a reference that lets the robot stop:
+    phi_d = the direction of the line robot-goal nearest the heading (forward or reversing),
+    vd = sign(e) sqrt(2 a_T |e|), e = (p_G - p) . (cos phi, sin phi) the distance to the goal along the heading,
+    a_T = terminal_accel < (tau_t~ - N_t+)/m+ so that the braking reference is one the torque can follow,
+and within ``hold_radius`` (where the goal direction is undefined) phi_d' = 0 and phi_e = 0 (hold the
+heading). So at the goal vd = 0, s_t = vC and s_r = omega: the sign law holds the robot at rest there.
 
 The controller knows only the obstacles' centres (the shape's reference point: a circle's or rectangle's
 centre, a polygon's vertex mean) and their velocities, as in the paper (x_O, y_O, v_Ox, v_Oy of Fig 3).
@@ -27,7 +42,7 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 from pfnav.control.base import Term, TermSpec
 from pfnav.control.gradient_reference import desired_heading, speed_profiles, wrap_angle
 from pfnav.fields.harmonic_dipole import time_varying_field
-from pfnav.fields.obstacle_blend import blend
+from pfnav.fields.obstacle_blend import blend, nearest_obstacle
 from pfnav.registry import register
 
 
@@ -59,11 +74,19 @@ class HarmonicSMCSpec(TermSpec):
     obstacles: list[str] | None = Field(None, description="obstacles in the field (default: all)")
     boundary_layer: NonNegativeFloat = Field(0.0, description="0: sign(s) (paper); > 0: saturation width")
     fd_step: PositiveFloat = Field(1e-4, description="time step [s] of the central difference for phi_d'")
+    terminal: bool = Field(True, description="terminal mode near the goal (not in the paper: the printed law "
+                           "does not stop); False: the printed law everywhere")
+    terminal_radius: PositiveFloat = Field(0.5, description="goal distance [m] inside which the terminal mode acts")
+    terminal_accel: PositiveFloat = Field(0.1, description="a_T [m/s^2] of the terminal braking reference")
+    hold_radius: PositiveFloat = Field(0.01, description="goal distance [m] inside which the heading is held")
 
     @model_validator(mode="after")
     def _radii(self):
         if self.R_max <= self.R:
             raise ValueError(f"harmonic_smc: R_max (Rbar = {self.R_max}) must exceed R ({self.R})")
+        if self.hold_radius >= self.terminal_radius:
+            raise ValueError(f"harmonic_smc: hold_radius ({self.hold_radius}) must be below terminal_radius "
+                             f"({self.terminal_radius})")
         return self
 
     @classmethod
@@ -104,20 +127,23 @@ class HarmonicSMC(Term):
         velocities = np.array([o.motion.velocity(t) for o in self.obstacles])
         return self.obstacle_centres(t).reshape(-1, 2), velocities.reshape(-1, 2)
 
-    def field(self, times, position, robot_velocity):
-        """Blended E ``(K, B, 2)`` at K times ``times`` for positions ``(K, B, 2)``, and diagnostics (K, B, n)."""
+    def field(self, times, position, robot_velocity, branch=None):
+        """Blended E ``(K, B, 2)`` at K times ``times`` for positions ``(K, B, 2)``, its diagnostics
+        ``(K, B, n)`` and the branch it was evaluated on (the radius branches and the nearest obstacle, from
+        the first time unless ``branch`` is given)."""
         s = self.spec
         if not self.obstacles:
             to_goal = position - self.goal
-            return -to_goal / np.sum(to_goal**2, axis=-1, keepdims=True), {}
-        # Centres at every time; the obstacle velocity of the first time (the +-fd_step shifts are 1e-4 s).
+            return -to_goal / np.sum(to_goal**2, axis=-1, keepdims=True), {}, None
         centres = np.stack([self.obstacle_centres(t) for t in times])[:, None]  # (K, 1, n, 2)
         velocities = np.array([o.motion.velocity(times[0]) for o in self.obstacles]).reshape(1, 1, -1, 2)
         E, info = time_varying_field(position[:, :, None], robot_velocity[:, :, None], self.goal[None, :, None],
-                                     centres, velocities, s.R, s.R_max, s.h, s.radius_gradient, s.collision_cone)
-        chosen, mu = blend(E, info["d"], s.delta_d)
+                                     centres, velocities, s.R, s.R_max, s.h, s.radius_gradient, s.collision_cone,
+                                     branch=None if branch is None else branch[:2])
+        nearest = nearest_obstacle(info["d"][:1]) if branch is None else branch[2]
+        chosen, mu = blend(E, info["d"], s.delta_d, nearest)
         info["mu"] = mu
-        return chosen, info
+        return chosen, info, (info["approaching"][:1], info["grown"][:1], nearest)
 
     def evaluate(self, t: float, state: np.ndarray) -> dict:
         """Everything the law computes at (t, state): references, sliding variables, controls, field data."""
@@ -125,18 +151,23 @@ class HarmonicSMC(Term):
         eps = s.fd_step
         position = self.plant.task_position(state)
         velocity = self.plant.task_velocity(state)
-        times = (t, t - eps, t + eps)
-        stacked = np.stack([position, position - eps * velocity, position + eps * velocity])
-        E, info = self.field(times, stacked, np.broadcast_to(velocity, stacked.shape))
-        phi_d_all = desired_heading(E)
-        phi_d = phi_d_all[0]
-        phi_d_rate = wrap_angle(phi_d_all[2] - phi_d_all[1]) / (2 * eps)
+        E, info, branch = self.field((t,), position[None], velocity[None])
+        shifted = np.stack([position - eps * velocity, position + eps * velocity])
+        E_shifted, _, _ = self.field((t - eps, t + eps), shifted, np.broadcast_to(velocity, shifted.shape), branch)
+        phi_d = desired_heading(E[0])
+        before, after = desired_heading(E_shifted)
+        phi_d_rate = wrap_angle(after - before) / (2 * eps)
         phi = state[:, self.index["phi"]]
         omega = state[:, self.index["omega"]]
         v = state[:, self.index["vC"]]
         zeta = np.linalg.norm(position - self.goal, axis=1)
         ramp, cruise, approach = speed_profiles(t, zeta, s.a0, s.v0)
         vd = np.minimum(np.minimum(ramp, cruise), approach)  # eq 8
+        terminal = np.zeros(zeta.shape, dtype=bool)
+        if s.terminal:
+            terminal = zeta < s.terminal_radius
+            phi_d, phi_d_rate, vd = self._terminal_reference(terminal, zeta, position, velocity, phi, phi_d,
+                                                             phi_d_rate, vd)
         phi_e = wrap_angle(phi - phi_d)
         s_t = v - vd  # eq 10
         s_r = s.c * phi_e + (omega - phi_d_rate)  # eq 11
@@ -144,11 +175,36 @@ class HarmonicSMC(Term):
         tau_r = -s.tau_r * self._switch(s_r)  # eq 13
         out = {"zeta": zeta, "v_ramp": ramp, "v_cruise": cruise, "v_approach": approach, "vd": vd,
                "phi_d": phi_d, "phi_d_rate": phi_d_rate, "phi_e": phi_e, "s_t": s_t, "s_r": s_r,
-               "tau_t": tau_t, "tau_r": tau_r}
+               "tau_t": tau_t, "tau_r": tau_r, "terminal": terminal.astype(float)}
+        if branch is not None:
+            out["nearest"] = branch[2][0].astype(float)
         for key, values in info.items():
+            if key in ("approaching", "grown"):
+                continue
             for j, name in enumerate(self.obstacle_names):
                 out[f"{key}_{name}"] = values[0, :, j]
+        if branch is not None:  # the radius branch of each obstacle: 0 R~ = R, 1 grown, 2 saturated at Rbar
+            approaching, grown = info["approaching"][0], info["grown"][0]
+            for j, name in enumerate(self.obstacle_names):
+                out[f"branch_{name}"] = np.where(grown[:, j], 1.0, np.where(approaching[:, j], 2.0, 0.0))
         return out
+
+    def _terminal_reference(self, terminal, zeta, position, velocity, phi, phi_d, phi_d_rate, vd):
+        """The terminal mode's (phi_d, phi_d', vd) where ``terminal`` (see the module docstring)."""
+        s = self.spec
+        to_goal = self.goal - position
+        goal_direction = np.arctan2(to_goal[:, 1], to_goal[:, 0])
+        along = to_goal[:, 0] * np.cos(phi) + to_goal[:, 1] * np.sin(phi)  # e: distance to the goal along phi
+        forward = along >= 0
+        line = np.where(forward, goal_direction, wrap_angle(goal_direction + np.pi))
+        with np.errstate(all="ignore"):  # d/dt atan2(p_G - p) = ((p_G - p) x (-p')) / zeta^2
+            line_rate = (to_goal[:, 1] * velocity[:, 0] - to_goal[:, 0] * velocity[:, 1]) / zeta**2
+        hold = zeta < s.hold_radius
+        line = np.where(hold, phi, line)
+        line_rate = np.where(hold, 0.0, line_rate)
+        braking = np.sign(along) * np.sqrt(2 * s.terminal_accel * np.abs(along))
+        return (np.where(terminal, line, phi_d), np.where(terminal, line_rate, phi_d_rate),
+                np.where(terminal, braking, vd))
 
     def _switch(self, s: np.ndarray) -> np.ndarray:
         width = self.spec.boundary_layer

@@ -27,7 +27,9 @@ def _obstacles(config: dict):
 
 
 def _outline(shape, offset) -> np.ndarray:
-    """Closed outline ``(k, 2)`` of a shape translated by ``offset``."""
+    """Closed outline ``(k, 2)`` of a shape translated by ``offset`` (a grown shape: its inner obstacle)."""
+    if shape.type == "grown":
+        return _outline(shape.shape, offset)
     if shape.type == "circle":
         a = np.linspace(0, 2 * np.pi, 60)
         return np.column_stack([shape.center[0] + shape.radius * np.cos(a),
@@ -36,6 +38,25 @@ def _outline(shape, offset) -> np.ndarray:
         return np.array([[shape.xmin, shape.ymin], [shape.xmax, shape.ymin], [shape.xmax, shape.ymax],
                          [shape.xmin, shape.ymax], [shape.xmin, shape.ymin]]) + offset
     return np.vstack([shape.vertices, shape.vertices[:1]]) + offset
+
+
+def grown_outline(shape, offset) -> np.ndarray | None:
+    """The outline the robot's centre must stay outside of (a grown shape's), or None for a plain shape."""
+    if shape.type != "grown":
+        return None
+    inner = _outline(shape.shape, 0.0)
+    if shape.shape.type == "circle":
+        centre = np.asarray(shape.shape.center)
+        unit = (inner - centre) / shape.shape.radius
+        return centre + unit * (shape.shape.radius + shape.by) + offset
+    # Minkowski sum with a disc: the inner outline's points pushed out along rounded corners.
+    a = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    disc = shape.by * np.column_stack([np.cos(a), np.sin(a)])
+    cloud = (inner[:, None, :] + disc[None]).reshape(-1, 2)
+    from scipy.spatial import ConvexHull
+
+    hull = cloud[ConvexHull(cloud).vertices]
+    return np.vstack([hull, hull[:1]]) + offset
 
 
 def _triangle(x, y, phi, size) -> np.ndarray:
@@ -81,6 +102,9 @@ class SMCTrajectorySpec(FigureSpec):
                 poly = _outline(shape, offset)
                 ax.fill(poly[:, 0], poly[:, 1], color=colours[j % 4], alpha=0.35 + 0.5 * k / max(1, len(times) - 1),
                         zorder=3)
+                grown = grown_outline(shape, offset)
+                if grown is not None:
+                    ax.plot(grown[:, 0], grown[:, 1], "-", color=colours[j % 4], lw=0.5, zorder=3)
                 centre = shape_ref(shape) + offset
                 ax.annotate(f"$t_{k}$", centre, xytext=(4, -10), textcoords="offset points", fontsize=7,
                             color=colours[j % 4])
@@ -93,6 +117,8 @@ class SMCTrajectorySpec(FigureSpec):
         for j, (name, shape, _) in enumerate(obstacles):
             ax.fill([], [], color=colours[j % 4], alpha=0.6, label=f"{name} ({shape.type})")
         ax.plot([], [], "--", color="0.4", lw=0.6, label=r"security circle $\tilde R$ at $t_k$")
+        if any(shape.type == "grown" for _, shape, _ in obstacles):
+            ax.plot([], [], "-", color="0.4", lw=0.5, label="obstacle grown by the robot's footprint")
         ax.set(xlim=self.extent[:2], ylim=self.extent[2:], xlabel="x [m]", ylabel="y [m]", title="Robot trajectory")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
@@ -123,6 +149,8 @@ class Panel(BaseModel):
     ylabel: str = ""
     hlines: dict[str, float] = Field(default_factory=dict, description="label -> level (dotted guide lines)")
     ylim: tuple[float, float] | None = None
+    yscale: Literal["linear", "symlog"] = "linear"
+    linthresh: float = Field(0.1, description="symlog: linear within +-linthresh, logarithmic beyond")
 
 
 @register("figure", "table_panels")
@@ -146,6 +174,9 @@ class TablePanelsSpec(FigureSpec):
             for label, level in panel.hlines.items():
                 ax.axhline(level, color="0.4", ls=":", lw=1.0)
                 ax.annotate(label, (data["t"][-1], level), fontsize=8, ha="right", va="bottom", color="0.3")
+            if panel.yscale == "symlog":
+                ax.set_yscale("symlog", linthresh=panel.linthresh)
+                ax.axhspan(-panel.linthresh, panel.linthresh, color="0.9", zorder=0)
             if panel.ylim:
                 ax.set_ylim(*panel.ylim)
                 self._note_clipped(ax, data, panel)
