@@ -80,7 +80,7 @@ obstacles:
     # 60 deg: obstacle 2 crosses the robot's start line behind it and then runs up the left of obstacle 1's
     # orbit; its line passes 10.1 m from the goal (outside the safe zone, eq 27).
     shape: {type: grown, by: 0.5, shape: {type: rectangle, xmin: -14.4, xmax: -13.6, ymin: -4.3, ymax: -3.7}}
-    motion: {type: linear, velocity_xy: [0.375, 0.649519052838329]}
+    motion: {type: linear, speed: 0.75, heading: 1.0471975511965976}  # 60 deg
 sim:
   # Fig 4-8 run to 40 s; 50 s leaves the robot 10 s at rest at the goal.
   t_final: 50.0

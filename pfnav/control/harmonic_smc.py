@@ -139,7 +139,7 @@ class HarmonicSMC(Term):
         velocities = np.array([o.motion.velocity(times[0]) for o in self.obstacles]).reshape(1, 1, -1, 2)
         E, info = time_varying_field(position[:, :, None], robot_velocity[:, :, None], self.goal[None, :, None],
                                      centres, velocities, s.R, s.R_max, s.h, s.radius_gradient, s.collision_cone,
-                                     branch=None if branch is None else branch[:2])
+                                     branch="first" if branch is None else branch[:2])
         nearest = nearest_obstacle(info["d"][:1]) if branch is None else branch[2]
         chosen, mu = blend(E, info["d"], s.delta_d, nearest)
         info["mu"] = mu
@@ -151,11 +151,10 @@ class HarmonicSMC(Term):
         eps = s.fd_step
         position = self.plant.task_position(state)
         velocity = self.plant.task_velocity(state)
-        E, info, branch = self.field((t,), position[None], velocity[None])
-        shifted = np.stack([position - eps * velocity, position + eps * velocity])
-        E_shifted, _, _ = self.field((t - eps, t + eps), shifted, np.broadcast_to(velocity, shifted.shape), branch)
-        phi_d = desired_heading(E[0])
-        before, after = desired_heading(E_shifted)
+        # One pass over (t, t - eps, t + eps), every branch taken from t.
+        stacked = np.stack([position, position - eps * velocity, position + eps * velocity])
+        E, info, branch = self.field((t, t - eps, t + eps), stacked, np.broadcast_to(velocity, stacked.shape))
+        phi_d, before, after = desired_heading(E)
         phi_d_rate = wrap_angle(after - before) / (2 * eps)
         phi = state[:, self.index["phi"]]
         omega = state[:, self.index["omega"]]

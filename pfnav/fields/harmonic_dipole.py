@@ -50,16 +50,19 @@ def in_collision_cone(r, v_r, v_theta, R):
 def security_radius(r, v_r, v_theta, R, R_max, h, branch=None):
     """``(R~, beta, approaching, grown)``: eqs 19-20; ``approaching`` is V_r < 0, ``grown`` marks where
     R~ = R + h/(r beta) < Rbar (E2 applies). With ``branch = (approaching, grown)`` given, those branches are
-    used instead of the ones (r, V_r, V_theta) select (the radius formula of each branch continued).
+    used instead of the ones (r, V_r, V_theta) select (the radius formula of each branch continued);
+    ``branch="first"``: the branches selected at index 0 of the leading axis, used along all of it.
 
     beta = 0 (heading straight at each other) makes h/(r beta) infinite, so R~ = Rbar."""
     speed = np.hypot(v_theta, v_r)
     beta = np.divide(np.abs(v_theta), speed, out=np.ones_like(speed), where=speed > 0)
     with np.errstate(divide="ignore"):
         raised = R + h / (r * beta)
-    if branch is None:
+    if branch is None or isinstance(branch, str):
         approaching = v_r < 0
         grown = approaching & (raised < R_max)
+        if branch == "first":
+            approaching, grown = (np.broadcast_to(b[:1], r.shape) for b in (approaching, grown))
     else:
         approaching, grown = (np.broadcast_to(b, r.shape) for b in branch)
     radius = np.where(grown, raised, np.where(approaching, R_max, R))

@@ -37,36 +37,56 @@ class StaticSpec(MotionSpec):
 
 @register("motion", "linear")
 class LinearSpec(MotionSpec):
-    """Constant velocity: offset(t) = velocity * t."""
+    """Constant velocity: offset(t) = velocity * t, given as ``velocity_xy`` or as ``speed`` and ``heading``
+    (radians from +x; a sweep can then draw the direction alone)."""
 
     type: Literal["linear"] = "linear"
-    velocity_xy: tuple[float, float] = (0.0, 0.0)
+    velocity_xy: tuple[float, float] | None = None
+    speed: float | None = None
+    heading: float | None = None
+
+    @model_validator(mode="after")
+    def _one_velocity(self):
+        polar = (self.speed is not None, self.heading is not None)
+        if any(polar) and not all(polar):
+            raise ValueError("linear motion: give `speed` and `heading` together")
+        if all(polar) and self.velocity_xy is not None:
+            raise ValueError("linear motion: give `velocity_xy` or `speed` and `heading`, not both")
+        return self
+
+    @property
+    def velocity_vector(self) -> np.ndarray:
+        if self.speed is not None:
+            return self.speed * np.array([np.cos(self.heading), np.sin(self.heading)])
+        return np.asarray(self.velocity_xy or (0.0, 0.0), dtype=float)
 
     def offset(self, t):
-        return np.asarray(self.velocity_xy) * t
+        return self.velocity_vector * t
 
     def velocity(self, t, step: float = 1e-6):
-        return np.asarray(self.velocity_xy, dtype=float)
+        return self.velocity_vector
 
 
 @register("motion", "circular")
 class CircularSpec(MotionSpec):
-    """Rigid translation along a circle about ``pivot``: the shape's reference point orbits it."""
+    """Rigid translation along a circle about ``pivot``: the shape's reference point (placed at ``reference``)
+    orbits it at ``angular_speed`` (rad/s, counter-clockwise > 0), starting ``phase`` rad further round."""
 
     type: Literal["circular"] = "circular"
     pivot: tuple[float, float] = (0.0, 0.0)
     angular_speed: float = 0.0
-    reference: tuple[float, float] = (1.0, 0.0)  # the shape's reference point at t = 0
+    reference: tuple[float, float] = (1.0, 0.0)  # where the shape's reference point is placed
+    phase: float = 0.0  # the orbit angle at t = 0, from ``reference`` [rad]
 
     def offset(self, t):
         start = np.asarray(self.reference) - self.pivot
-        angle = self.angular_speed * t
+        angle = self.angular_speed * t + self.phase
         c, s = np.cos(angle), np.sin(angle)
         return np.array([c * start[0] - s * start[1], s * start[0] + c * start[1]]) - start
 
     def velocity(self, t, step: float = 1e-6):
         start = np.asarray(self.reference) - self.pivot
-        angle = self.angular_speed * t
+        angle = self.angular_speed * t + self.phase
         c, s = np.cos(angle), np.sin(angle)
         return self.angular_speed * np.array([-s * start[0] - c * start[1], c * start[0] - s * start[1]])
 

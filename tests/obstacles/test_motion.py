@@ -78,3 +78,17 @@ def test_bad_waypoints_are_one_clear_error(bad):
             "obstacles": [{"shape": {"type": "circle", "center": [5.0, 5.0]}, "motion": {"type": "waypoints", **bad}}]}
     with pytest.raises(SpecError, match="waypoints|speed"):
         validate_spec(data, "cfg.yaml")
+
+
+def test_linear_from_speed_and_heading_and_circular_phase():
+    polar = LinearSpec(speed=0.75, heading=np.pi / 3)
+    np.testing.assert_allclose(polar.velocity(0.0), [0.375, 0.75 * np.sqrt(3) / 2])
+    np.testing.assert_allclose(polar.offset(2.0), 2.0 * polar.velocity(0.0))
+    with pytest.raises(ValueError, match="not both"):
+        LinearSpec(velocity_xy=(1.0, 0.0), speed=1.0, heading=0.0)
+    with pytest.raises(ValueError, match="together"):
+        LinearSpec(speed=1.0)
+    # a quarter-turn phase starts the orbit a quarter further round: (6, 0) -> (0, 6) at t = 0
+    turned = CircularSpec(pivot=(0.0, 0.0), angular_speed=0.1, reference=(6.0, 0.0), phase=np.pi / 2)
+    np.testing.assert_allclose(np.array([6.0, 0.0]) + turned.offset(0.0), [0.0, 6.0], atol=1e-12)
+    np.testing.assert_allclose(turned.velocity(0.0), [-0.6, 0.0], atol=1e-12)

@@ -1,0 +1,64 @@
+# Robustness over everything the paper leaves open (issue 11): 200 seeded scenes drawn uniformly. The
+# paper's sentence: "The performances in simulation are satisfactory, putting into evidence the robustness
+# of the control system with respect to external disturbances and parameter variations, as well as the
+# ability of the reference trajectory to adapt to time-varying environments." Drawn per scene:
+# - obstacle 1 (6 m orbit about the goal): angular speed in [-0.15, 0.15] rad/s (both directions, up to
+#   0.9 m/s, below the robot's v0), start phase in [0, 2 pi) from _scene.yaml's start point;
+# - obstacle 2 (from (-14, -4) at 0.75 m/s): heading in [28, 364] deg, i.e. every heading but 4-28 deg,
+#   those whose line passes within 3 m of the goal (the safe zone of eq 27 plus the obstacle: the paper
+#   assumes no obstacle enters the safe zone);
+# - sizes: obstacle 1's radius in [0.25, 0.5] m, obstacle 2's sides from the edges x in [-14.4, -14.2] /
+#   [-13.8, -13.6], y in [-4.3, -4.15] / [-3.85, -3.7] (0.4-0.8 m by 0.3-0.6 m, centre within 0.1 m of
+#   (-14, -4)): every size whose circumscribed radius plus the robot's 0.5 m fits in R = 1 m (section IV);
+# - the plant: m, J in [9, 11] (the bounds (4)); N_t, N_r frequencies in [0.2, 5] rad/s and phases in
+#   [0, 2 pi) (amplitudes 0.5 as in the paper).
+# Integration: dt = 10 ms (the scenario's 5 ms checked against it in tests/papers/test_harmonic_smc.py);
+# each point stops once the controller has brought the robot to rest (|vC| < 1 cm/s) within 2 cm of the
+# goal; the arrival time is `settling_time` (the time from which the robot stays within 2 % of its start
+# distance, 0.24 m, of the goal), which the stop rule does not change (the robot stays once there).
+# Arrival-time median and 90th percentile: the engine has no percentile aggregation, so they are claimed as
+# rates on a threshold: median <= 40 s <=> >= 50 % of the scenes arrive by 40 s; 90th percentile <= 40 s
+# <=> >= 90 % do. The sliding-band fractions need the per-sample reference (smc_reference), which sweep
+# points do not log: they are claimed on the scenario and the m, J corners (mass_inertia_sweep.yaml).
+extends: _scene.yaml
+name: harmonic_smc/monte_carlo
+description: "200 random scenes over every free choice of the paper: reached / collided / arrival rates."
+sim:
+  t_final: 60.0
+  dt: 0.01
+  record_dt: 0.05
+  stop_at_goal: true
+  goal_speed_tolerance: 0.01
+sweep:
+  random:
+    n: 200
+    seed: 2007
+    parameters:
+      obstacles[0].motion.angular_speed: {low: -0.15, high: 0.15}
+      obstacles[0].motion.phase: {low: 0.0, high: 6.283185307179586}
+      obstacles[1].motion.heading: {low: 0.4886921905584123, high: 6.353015688369566}
+      obstacles[0].shape.shape.radius: {low: 0.25, high: 0.5}
+      obstacles[1].shape.shape.xmin: {low: -14.4, high: -14.2}
+      obstacles[1].shape.shape.xmax: {low: -13.8, high: -13.6}
+      obstacles[1].shape.shape.ymin: {low: -4.3, high: -4.15}
+      obstacles[1].shape.shape.ymax: {low: -3.85, high: -3.7}
+      plant.mass: {low: 9.0, high: 11.0}
+      plant.inertia: {low: 9.0, high: 11.0}
+      plant.Nt_frequency: {low: 0.2, high: 5.0}
+      plant.Nt_phase: {low: 0.0, high: 6.283185307179586}
+      plant.Nr_frequency: {low: 0.2, high: 5.0}
+      plant.Nr_phase: {low: 0.0, high: 6.283185307179586}
+  save_timeseries: false
+expect:
+  - {kind: paper, metric: reached, op: eq, value: true, over: rate, min_rate: 0.95,
+     quote: "The considered sliding mode controller can make the robot follow the prescribed trajectory, avoiding moving obstacles in its workspace, and reaching the goal point.",
+     claim: "over the open scene, the robot reaches the goal in >= 95 % of the scenes"}
+  - {kind: paper, metric: collided, op: eq, value: true, over: rate, max_rate: 0.05,
+     quote: "The considered sliding mode controller can make the robot follow the prescribed trajectory, avoiding moving obstacles in its workspace, and reaching the goal point.",
+     claim: "over the open scene, the robot's disc touches an obstacle in <= 5 % of the scenes"}
+  - {kind: paper, metric: settling_time, op: le, value: 40.0, over: rate, min_rate: 0.5,
+     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
+     claim: "median arrival time <= 40 s (the paper's plotted time): >= 50 % of the scenes within 0.24 m of the goal for good by 40 s"}
+  - {kind: paper, metric: settling_time, op: le, value: 40.0, over: rate, min_rate: 0.9,
+     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
+     claim: "90th percentile of the arrival time <= 40 s: >= 90 % of the scenes arrive by 40 s"}
