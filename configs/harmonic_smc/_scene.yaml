@@ -67,12 +67,14 @@ obstacles:
   # simulator's distances, `collided` and `min_clearance` are then between the robot's disc and the obstacle.
   - name: obstacle1
     # Circles the goal at 6 m; angular speed and start angle not given. 0.1 rad/s counter-clockwise (0.6 m/s:
-    # slower than the robot's v0 and obstacle 2's 0.75 m/s). Start angle 105 deg: Fig 6's distance axis
+    # slower than the robot's v0 and obstacle 2's 0.75 m/s). Start angle 115 deg: Fig 6's distance axis
     # for obstacle 1 ends at 15 m, so the largest robot-obstacle 1 distance lies in (10, 15] m: the start
     # (-12, 2) is 10-15 m from the obstacle iff the start angle is 55-106 deg from the robot's bearing
-    # (170.5 deg) -- here 65.5 deg: 10.9 m; and it then crosses the robot's straight path to the goal.
-    shape: {type: grown, by: 0.5, shape: {type: circle, center: [-1.5529142706151244, 5.795554957734409], radius: 0.5}}
-    motion: {type: circular, pivot: [0.0, 0.0], angular_speed: 0.1, reference: [-1.5529142706151244, 5.795554957734409]}
+    # (170.5 deg), i.e. 64.5-115.5 deg -- here 55.5 deg from it: 10.07 m. Of those, the largest start
+    # angle: the obstacle then crosses the robot's straight path to the goal when a robot that ignored it
+    # would be there (threat_no_field.yaml: that robot runs into it; at 108 deg it would miss by 0.09 m).
+    shape: {type: grown, by: 0.5, shape: {type: circle, center: [-2.535709570444196, 5.4378467222199], radius: 0.5}}
+    motion: {type: circular, pivot: [0.0, 0.0], angular_speed: 0.1, reference: [-2.535709570444196, 5.4378467222199]}
   - name: obstacle2
     # Starts centred at (-14, -4) at 0.75 m/s; heading not given. Fig 6's distance axis for obstacle 2 ends
     # at 30 m and Fig 6 runs to 40 s with the robot at the goal by then: the distance at 40 s, |(-14, -4) +
@@ -84,9 +86,10 @@ obstacles:
 sim:
   # Fig 4-8 run to 40 s; 50 s leaves the robot 10 s at rest at the goal.
   t_final: 50.0
-  # dt: the sign() law switches at most once per step; with RK4 at 5 ms the chattering of vC is
-  # ~ tau_t~/m dt = 1e-3 m/s and of s_r ~ tau_r~/J dt = 5e-3 rad/s.
-  dt: 0.005
+  # dt: the sign() law switches at most once per step; with RK4 at 10 ms the chattering of vC is
+  # ~ tau_t~/m dt = 2.5e-3 m/s and of s_r ~ tau_r~/J dt = 1e-2 rad/s, a fifth of the claims' bands. Checked
+  # at 5 ms: arrival 18.30 s (10 ms: 18.25 s), clearance 1.594 m (1.598 m), the same claims pass.
+  dt: 0.01
   record_dt: 0.05
   # The controller stops the robot (terminal mode): the simulator's stop rule is off, so every claim is
   # about the robot the controller leaves at rest.

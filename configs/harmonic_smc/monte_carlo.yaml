@@ -12,20 +12,22 @@
 #   (-14, -4)): every size whose circumscribed radius plus the robot's 0.5 m fits in R = 1 m (section IV);
 # - the plant: m, J in [9, 11] (the bounds (4)); N_t, N_r frequencies in [0.2, 5] rad/s and phases in
 #   [0, 2 pi) (amplitudes 0.5 as in the paper).
-# Integration: dt = 10 ms (the scenario's 5 ms checked against it in tests/papers/test_harmonic_smc.py);
+# Integration: dt = 20 ms, to keep 200 unbatched scenes affordable (the engine batches plant parameters but
+# not obstacle ones, so every scene is its own batch): the scenario at 20 ms against its 10 ms run is in
+# tests/papers/test_harmonic_smc.py (measured: arrival 18.24 vs 18.25 s, clearance 1.598 m both);
 # each point stops once the controller has brought the robot to rest (|vC| < 1 cm/s) within 2 cm of the
 # goal; the arrival time is `settling_time` (the time from which the robot stays within 2 % of its start
 # distance, 0.24 m, of the goal), which the stop rule does not change (the robot stays once there).
 # Arrival-time median and 90th percentile: the engine has no percentile aggregation, so they are claimed as
 # rates on a threshold: median <= 40 s <=> >= 50 % of the scenes arrive by 40 s; 90th percentile <= 40 s
 # <=> >= 90 % do. The sliding-band fractions need the per-sample reference (smc_reference), which sweep
-# points do not log: they are claimed on the scenario and the m, J corners (mass_inertia_sweep.yaml).
+# points do not log (the engine's per-point metrics are the generic ones): they are claimed on the scenario.
 extends: _scene.yaml
 name: harmonic_smc/monte_carlo
 description: "200 random scenes over every free choice of the paper: reached / collided / arrival rates."
 sim:
   t_final: 60.0
-  dt: 0.01
+  dt: 0.02
   record_dt: 0.05
   stop_at_goal: true
   goal_speed_tolerance: 0.01

@@ -42,14 +42,14 @@ expect:
     op: eq
     value: false
     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops."
-    note: "With the printed law (no terminal mode, no stop rule) the robot is 0.25 m from the goal at 50 s, moving at 0.32 m/s and turning at 1.8 rad/s: it circles the goal. The reproduction's stop is the terminal mode's (scenario.yaml)."
+    note: "With the printed law (no terminal mode, no stop rule) the robot is 0.39 m from the goal at 50 s, moving at 0.39 m/s and turning at 2.0 rad/s: it circles the goal. The reproduction's stop is the terminal mode's (scenario.yaml)."
     claim: "the printed law does not leave the robot at the goal"
   - kind: finding
     metric: arrival.final_speed
     op: gt
     value: 0.05
     quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops."
-    note: "The printed law keeps vd = sqrt(2 a0 zeta) > 0 off the goal and the robot moving (measured |vC| = 0.32 m/s at 50 s)."
+    note: "The printed law keeps vd = sqrt(2 a0 zeta) > 0 off the goal and the robot moving (measured |vC| = 0.39 m/s at 50 s)."
     claim: "the printed law does not stop the robot: |vC| > 0.05 m/s at 50 s"
   - kind: check
     metric: collided

@@ -27,7 +27,7 @@ figures:
     panels:
       - title: Velocity references
         ylabel: v [m/s]
-        ylim: [0.0, 8.0]
+        ylim: [-0.5, 8.0]     # vd < 0 in the terminal mode where the goal is behind (by the sign-law chatter)
         curves:
           - {column: v_ramp, label: "$a_0 t$", style: "--", width: 1.0}
           - {column: v_approach, label: "$\\sqrt{2 a_0 \\zeta}$", style: "-.", width: 1.0}
@@ -100,6 +100,9 @@ expect:
   - {kind: check, metric: centre_max_distance.obstacle1, op: le, value: 15.0, figure: fig6,
      note: "The scene's free choices read off Fig 6's axes (obstacle 1's start angle): a consistency check of the choice, not a reproduction.",
      claim: "Fig 6: the distance to obstacle 1 stays within the figure's 15 m axis"}
+  - {kind: check, metric: centre_max_distance.obstacle1, op: gt, value: 10.0, figure: fig6,
+     note: "As above: the axis would end at 10 m if the distance stayed below.",
+     claim: "Fig 6: ... and exceeds its 10 m tick"}
   - {kind: check, metric: centre_max_distance.obstacle2, op: le, value: 30.0, figure: fig6,
      note: "The scene's free choices read off Fig 6's axes (obstacle 2's heading): a consistency check of the choice.",
      claim: "Fig 6: the distance to obstacle 2 stays within the figure's 30 m axis"}
@@ -136,13 +139,28 @@ expect:
   - {kind: paper, metric: sliding.s_t_max_abs, op: le, value: 0.1, figure: fig8,
      quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
      claim: "Fig 8: |s_t| <= 0.1 m/s (the figure's axis) after 1 s"}
-  - {kind: paper, metric: sliding.reaching_late, op: eq, value: 0, figure: fig8,
+  # s_r after switching events (the nearest obstacle changes, an obstacle enters or leaves the blend, a
+  # radius branch changes: V_r changes sign, R~ saturates). The reaching-time bound from eqs 3-5, 11-13:
+  # J+ |s_r(t_e+)| / (tau_r~ - N_r+), J+ = 11, N_r+ = 0.5, two samples of slack (smc_reference.py).
+  - {kind: paper, metric: sliding.reaching_unreturned, op: eq, value: 0, figure: fig8,
      quote: "The sliding variable sr tends to diverge instantaneously, but, as soon as the considered time instant has passed, the control variable tau_r is again capable of steering sr to zero.",
-     note: "Switching events: the nearest obstacle changes, an obstacle enters or leaves the blend, a radius branch changes (V_r changes sign, R~ saturates). Bound J+ |s_r(t_e+)| / (tau_r~ - N_r+) with J+ = 11, N_r+ = 0.5 (eqs 4-5, 13), two samples of slack.",
-     claim: "Fig 8: after every switching event s_r is back in |s_r| <= 0.05 rad/s within the reaching-time bound of eqs 11-13"}
-  - {kind: paper, metric: sliding.between_events_fraction_within, op: ge, value: 0.95, figure: fig8,
-     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
-     claim: "Fig 8: outside the reaching phases after switching events, |s_r| <= 0.05 rad/s >= 95 % of the time"}
+     claim: "Fig 8: after every switching event s_r comes back to |s_r| <= 0.05 rad/s (before the terminal mode)"}
+  - kind: finding
+    metric: sliding.reaching_late
+    op: ge
+    value: 1
+    figure: fig8
+    quote: "The sliding variable sr tends to diverge instantaneously, but, as soon as the considered time instant has passed, the control variable tau_r is again capable of steering sr to zero."
+    note: "Not within the reaching-time bound after every event: 2 of 6 event groups come back late. In the encounter of 3.7-6.1 s (both obstacles near, 11 switching events in 2.4 s: the nearest obstacle flips, obstacle 2 enters and leaves the blend, R1 saturates) each event kicks s_r again before it is back, |s_r| climbs to 3.3 rad/s and returns after 2.45 s against a bound of 0.37 s for the first jump. The bound assumes the reference terms c phi_e' - phi_d'' negligible next to the torque; there they are not."
+    claim: "s_r is NOT back within the reaching-time bound after every switching event (>= 1 late)"
+  - kind: finding
+    metric: sliding.between_events_fraction_within
+    op: lt
+    value: 0.95
+    figure: fig8
+    quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller."
+    note: "Outside the reaching windows of the events |s_r| <= 0.05 rad/s only 93 % of the time (the claim asked >= 95 %): from 6.25 to 8.05 s, skirting obstacle 1 inside its grown circle, s_r leaves the band without a switching event and reaches 1.3 rad/s (phi_d turns faster than tau_r~/J lets the heading follow). Over the whole law phase |s_r| <= 0.05 rad/s 70 % of the time; the paper's own Fig 8 plots s_r on a -40..20 axis."
+    claim: "s_r is NOT in the band all the time between switching events (< 95 % of it)"
   - {kind: paper, metric: sliding.s_r_max_abs_final, op: le, value: 0.05, figure: fig8,
      quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
      claim: "Fig 8: |s_r| <= 0.05 rad/s over the last 5 s of the approach (before the terminal mode)"}

@@ -37,29 +37,42 @@ figures:
     id: theorems
     caption: "Not a paper figure: Theorems 1 and 2 for the eq-18 dipole. Gradient lines from a grid of starts end at the goal; inside the security circle the flow points away from the obstacle."
 expect:
-  - {metric: theorem1.static_D6.fraction_positive, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 1: Inside the security circle of radius R the gradient lines of (18) are directed away from the obstacle center.",
+     metric: theorem1.static_D6.fraction_positive, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 1 (static_D6): inside the security circle (R~ < D) the flow -grad U points away from the obstacle"}
-  - {metric: theorem2.static_D6.fraction_reached, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 2: All the gradient lines of (18) terminate in the goal point.",
+     metric: theorem2.static_D6.fraction_reached, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 2 (static_D6): every gradient line from the grid of starts ends at the goal"}
-  - {metric: theorem1.static_D2.fraction_positive, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 1: Inside the security circle of radius R the gradient lines of (18) are directed away from the obstacle center.",
+     metric: theorem1.static_D2.fraction_positive, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 1 (static_D2): inside the security circle (R~ < D) the flow -grad U points away from the obstacle"}
-  - {metric: theorem2.static_D2.fraction_reached, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 2: All the gradient lines of (18) terminate in the goal point.",
+     metric: theorem2.static_D2.fraction_reached, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 2 (static_D2): every gradient line from the grid of starts ends at the goal"}
-  - {metric: theorem1.rbar_D30.fraction_positive, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 1: Inside the security circle of radius R the gradient lines of (18) are directed away from the obstacle center.",
+     metric: theorem1.rbar_D30.fraction_positive, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 1 (rbar_D30): inside the security circle (R~ < D) the flow -grad U points away from the obstacle"}
-  - {metric: theorem2.rbar_D30.fraction_reached, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 2: All the gradient lines of (18) terminate in the goal point.",
+     metric: theorem2.rbar_D30.fraction_reached, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 2 (rbar_D30): every gradient line from the grid of starts ends at the goal"}
-  - {metric: theorem1.cone_beta03.fraction_positive, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 1: Inside the security circle of radius R the gradient lines of (18) are directed away from the obstacle center.",
+     metric: theorem1.cone_beta03.fraction_positive, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 1 (cone_beta03): inside the security circle (R~ < D) the flow -grad U points away from the obstacle"}
-  - {metric: theorem2.cone_beta03.fraction_reached, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 2: All the gradient lines of (18) terminate in the goal point.",
+     metric: theorem2.cone_beta03.fraction_reached, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 2 (cone_beta03): every gradient line from the grid of starts ends at the goal"}
-  - {metric: theorem1.cone_beta06.fraction_positive, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 1: Inside the security circle of radius R the gradient lines of (18) are directed away from the obstacle center.",
+     metric: theorem1.cone_beta06.fraction_positive, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 1 (cone_beta06): inside the security circle (R~ < D) the flow -grad U points away from the obstacle"}
-  - {metric: theorem2.cone_beta06.fraction_reached, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 2: All the gradient lines of (18) terminate in the goal point.",
+     metric: theorem2.cone_beta06.fraction_reached, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 2 (cone_beta06): every gradient line from the grid of starts ends at the goal"}
-  - {metric: theorem1.cone_beta1.fraction_positive, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 1: Inside the security circle of radius R the gradient lines of (18) are directed away from the obstacle center.",
+     metric: theorem1.cone_beta1.fraction_positive, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 1 (cone_beta1): inside the security circle (R~ < D) the flow -grad U points away from the obstacle"}
-  - {metric: theorem2.cone_beta1.fraction_reached, op: eq, value: 1.0, figure: theorems,
+  - {kind: paper, quote: "THEOREM 2: All the gradient lines of (18) terminate in the goal point.",
+     metric: theorem2.cone_beta1.fraction_reached, op: eq, value: 1.0, figure: theorems,
      claim: "Theorem 2 (cone_beta1): every gradient line from the grid of starts ends at the goal"}
-  - {metric: theorem2.rbar_D30.starts, op: ge, value: 50, figure: theorems,
+  - {kind: check, note: "The grid of starts is large enough to test Theorem 2 in the Rbar case.",
+     metric: theorem2.rbar_D30.starts, op: ge, value: 50, figure: theorems,
      claim: "(the Rbar case has >= 50 starts outside its 20 m circle)"}

@@ -17,9 +17,13 @@ controller:
       R: 1.0
       R_max: 20.0
       h: 2.0
-      delta_d: 0.0
+      delta_d: 1.0
       radius_gradient: true
       boundary_layer: 0.0
+      terminal: true
+      terminal_radius: 0.5
+      terminal_accel: 0.1
+      hold_radius: 0.01
       obstacles: []
 figures:
   - type: smc_trajectory
@@ -27,11 +31,9 @@ figures:
     caption: "Not in the paper: the scenario with a field that ignores the obstacles (straight to the goal); the robot runs into obstacle 1."
     security_circles: false
 expect:
-  - {metric: collided, op: eq, value: true, figure: threat_no_field,
+  - {kind: check, metric: collided, op: eq, value: true, figure: threat_no_field,
+     note: "Shows that the scene is a test: without avoidance the robot's disc runs into obstacle 1.",
      claim: "without avoidance the robot collides: the scenario's obstacles do threaten its path"}
-  - {metric: obstacle_min_distance.obstacle1, op: lt, value: 0.0, figure: threat_no_field,
-     claim: "without avoidance the robot enters obstacle 1 (it crosses the straight path at the right time)"}
-  # Obstacle 2 passes 2.4 m from this straight path (measured): it cannot catch a robot that goes straight
-  # to the goal at v0 (it is slower and starts behind); its threat is to the detour around obstacle 1.
-  - {metric: obstacle_min_distance.obstacle2, op: gt, value: 0.0, figure: threat_no_field,
-     claim: "(obstacle 2 alone would not hit the straight path: measured 2.4 m)"}
+  - {kind: check, metric: obstacle_min_distance.obstacle1, op: lt, value: 0.0, figure: threat_no_field,
+     note: "As above: obstacle 1 crosses the straight path when the robot is there.",
+     claim: "without avoidance the robot's disc enters obstacle 1"}

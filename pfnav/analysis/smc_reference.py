@@ -83,7 +83,7 @@ def reaching_metrics(t, s_r, events: np.ndarray, eps_r: float, inertia_max: floa
     slack = 2 * (t[1] - t[0])
     inside = np.abs(s_r) <= eps_r
     window = np.zeros(len(t), dtype=bool)  # samples within some event's bound
-    reach, bounds, late = [], [], 0
+    reach, bounds, late, unreturned = [], [], 0, 0
     for k in events:
         if t[k] >= end:
             break
@@ -95,11 +95,15 @@ def reaching_metrics(t, s_r, events: np.ndarray, eps_r: float, inertia_max: floa
         nxt = events[events > k]
         if len(nxt) and t[nxt[0]] < t[k] + min(back, bound):
             continue  # the next event comes first: it restarts the clock
+        if not np.isfinite(back):
+            unreturned += 1
+            continue
         reach.append(back)
         bounds.append(bound)
         late += back > bound + slack
     rest = (~window) & (t < end)
-    return {"events": int(np.sum(t[events] < end)), "reaching_checked": len(reach), "reaching_late": int(late),
+    return {"events": int(np.sum(t[events] < end)), "reaching_checked": len(reach) + unreturned,
+            "reaching_unreturned": unreturned, "reaching_late": int(late + unreturned),
             "reaching_within_bound": float(np.mean(np.array(reach) <= np.array(bounds) + slack))
             if reach else None,
             "reaching_time_max": float(max(reach)) if reach else None,

@@ -70,7 +70,8 @@ class SMCTrajectorySpec(FigureSpec):
     """Robot path in the plane with the robot (triangle) and the obstacles at instants t0..t_{n-1} (Fig 4)."""
 
     type: Literal["smc_trajectory"] = "smc_trajectory"
-    instants: list[float] | None = Field(None, description="times [s]; default: n evenly spaced over the run")
+    instants: list[float] | None = Field(None, description="times [s]; default: n evenly spaced from the start "
+                                         "to the arrival (within the goal tolerance), or over the run")
     n_instants: int = 8
     extent: tuple[float, float, float, float] = (-15.0, 10.0, -10.0, 10.0)
     robot_size: float = 0.5
@@ -80,10 +81,14 @@ class SMCTrajectorySpec(FigureSpec):
         series = ctx.timeseries()
         reference = ctx.table("reference.csv") if (ctx.run_dir / "reference.csv").exists() else []
         t = np.asarray(series["t"])
-        times = self.instants or list(np.linspace(t[0], t[-1], self.n_instants))
+        goal = ctx.config.get("controller", {}).get("goal") or [0.0, 0.0]
+        tolerance = ctx.config.get("controller", {}).get("goal_tolerance", 0.0)
+        at_goal = np.flatnonzero(np.hypot(np.asarray(series["x"]) - goal[0], np.asarray(series["y"]) - goal[1])
+                                 <= tolerance)
+        end = t[at_goal[0]] if len(at_goal) else t[-1]
+        times = self.instants or list(np.linspace(t[0], end, self.n_instants))
         fig, ax = new_figure(figsize=(9.0, 7.2))
         ax.plot(series["x"], series["y"], color="C0", lw=1.3, label="robot path")
-        goal = ctx.config.get("controller", {}).get("goal") or [0.0, 0.0]
         ax.plot(*goal, "k*", ms=12, label="goal")
         obstacles = _obstacles(ctx.config)
         colours = ["tab:red", "tab:green", "tab:purple", "tab:brown"]
@@ -115,7 +120,8 @@ class SMCTrajectorySpec(FigureSpec):
                     ax.plot(centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a), "--",
                             color=colours[j % 4], lw=0.5, alpha=0.6)
         for j, (name, shape, _) in enumerate(obstacles):
-            ax.fill([], [], color=colours[j % 4], alpha=0.6, label=f"{name} ({shape.type})")
+            kind = shape.shape.type if shape.type == "grown" else shape.type
+            ax.fill([], [], color=colours[j % 4], alpha=0.6, label=f"{name} ({kind})")
         ax.plot([], [], "--", color="0.4", lw=0.6, label=r"security circle $\tilde R$ at $t_k$")
         if any(shape.type == "grown" for _, shape, _ in obstacles):
             ax.plot([], [], "-", color="0.4", lw=0.5, label="obstacle grown by the robot's footprint")
