@@ -148,6 +148,24 @@ def list_components():
 
 
 @app.command()
+def animate(
+    run_dir: Annotated[Path, typer.Argument(help="A run directory (with config.yaml and timeseries.csv).")],
+    output: Annotated[Path | None, typer.Option("--output", help="A .gif (default RUN_DIR/figures/"
+                                                "animation.gif) or .mp4 (needs ffmpeg).")] = None,
+    fps: Annotated[int, typer.Option(help="Frames per second.")] = 15,
+    max_frames: Annotated[int, typer.Option(help="At most this many frames, evenly spaced.")] = 240,
+):
+    """Animate a planar-vehicle run: the robot (triangle), the moving obstacles and their security circles."""
+    from pfnav.figures.animate import AnimationError, animate_run
+
+    try:
+        path = animate_run(run_dir, output, fps=fps, max_frames=max_frames)
+    except AnimationError as exc:
+        _fail(str(exc))
+    typer.echo(f"wrote {path}")
+
+
+@app.command()
 def schema():
     """JSON Schema of the experiment spec (for YAML editors)."""
     import json

@@ -1,0 +1,43 @@
+"""`pfnav animate RUN_DIR` on a tiny harmonic_smc run: a GIF of the robot, the moving obstacles and their
+security circles; bad run directories are one clear error (exit 2)."""
+
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+from typer.testing import CliRunner
+
+from pfnav.cli import app
+from pfnav.figures.animate import frame_indices
+
+runner = CliRunner()
+SCENARIO = Path(__file__).resolve().parents[2] / "configs" / "harmonic_smc" / "scenario.yaml"
+
+
+def test_frame_indices_are_even_and_keep_both_ends():
+    np.testing.assert_array_equal(frame_indices(11, 3), [0, 5, 10])
+    np.testing.assert_array_equal(frame_indices(4, 100), [0, 1, 2, 3])
+
+
+def test_animate_a_tiny_run_to_a_gif(tmp_path):
+    out = tmp_path / "results"
+    ran = runner.invoke(app, ["run", str(SCENARIO), "--out", str(out), "--set", "sim.t_final=2.0",
+                              "--set", "sim.dt=0.02", "--set", "sim.record_dt=0.2", "--set", "expect=[]",
+                              "--set", "figures=[]"])
+    assert ran.exit_code == 0, ran.output
+    run_dir = out / "harmonic_smc" / "scenario"
+    gif = tmp_path / "scene.gif"
+    result = runner.invoke(app, ["animate", str(run_dir), "--output", str(gif), "--fps", "5"])
+    assert result.exit_code == 0, result.output
+    with Image.open(gif) as image:
+        assert image.n_frames == 11  # t = 0, 0.2, ..., 2.0 s
+        first = np.asarray(image.convert("RGB"), dtype=float)
+        image.seek(image.n_frames - 1)
+        last = np.asarray(image.convert("RGB"), dtype=float)
+    assert np.abs(first - last).mean() > 0.1  # the robot and the obstacles moved between the frames
+
+
+def test_animate_rejects_what_is_not_a_run(tmp_path):
+    result = runner.invoke(app, ["animate", str(tmp_path)])
+    assert result.exit_code == 2
+    assert "no config.yaml" in result.output and "Traceback" not in result.output
