@@ -97,24 +97,14 @@ expect:
   - {kind: paper, metric: collided, op: eq, value: false, figure: fig6,
      quote: "As it is apparent, the robot correctly avoids the obstacles and reaches the goal point.",
      claim: "Figs 4, 6: the robot's disc (radius 0.5 m) never touches either obstacle"}
-  - {kind: check, metric: centre_max_distance.obstacle1, op: le, value: 15.0, figure: fig6,
-     note: "The scene's free choices read off Fig 6's axes (obstacle 1's start angle): a consistency check of the choice, not a reproduction.",
-     claim: "Fig 6: the distance to obstacle 1 stays within the figure's 15 m axis"}
-  - {kind: check, metric: centre_max_distance.obstacle1, op: gt, value: 10.0, figure: fig6,
-     note: "As above: the axis would end at 10 m if the distance stayed below.",
-     claim: "Fig 6: ... and exceeds its 10 m tick"}
-  - {kind: check, metric: centre_max_distance.obstacle2, op: le, value: 30.0, figure: fig6,
-     note: "The scene's free choices read off Fig 6's axes (obstacle 2's heading): a consistency check of the choice.",
-     claim: "Fig 6: the distance to obstacle 2 stays within the figure's 30 m axis"}
-  - {kind: check, metric: centre_max_distance.obstacle2, op: gt, value: 20.0, figure: fig6,
-     note: "As above: the axis would end at 20 m if the distance stayed below.",
-     claim: "Fig 6: ... and exceeds its 20 m tick"}
+  # Fig 6's axes (15 m, 30 m) justify the scene's start angle and heading (_scene.yaml); the measured
+  # largest distances are in metrics.json (centre_max_distance: 10.07 m and 28.9 m), not claimed, so that a
+  # change of the scene is judged by the paper's statements alone.
   - {kind: paper, metric: security_radius_max.obstacle1, op: gt, value: 1.0, figure: fig7,
      quote: "Fig. 7 represents the time evolution of the two variable security radii, R1 and R2, around the obstacles.",
      claim: "Fig 7: the collision cone raises obstacle 1's radius above R = 1 m (it threatens the robot)"}
-  - {kind: paper, metric: security_radius_max.obstacle2, op: gt, value: 1.0, figure: fig7,
-     quote: "Fig. 7 represents the time evolution of the two variable security radii, R1 and R2, around the obstacles.",
-     claim: "Fig 7: ... and obstacle 2's"}
+  # (Obstacle 2's radius rises too here, to Rbar at 1 s (metrics.json, security_radius_max), but whether it
+  # does depends on its heading, which the paper does not give: not claimed.)
   - {kind: check, metric: security_radius_min.obstacle1, op: ge, value: 1.0, figure: fig7,
      note: "Eqs 19-20 clip R~ to [R, Rbar]: true by construction, kept as a guard on the logging.",
      claim: "Fig 7: R1 >= R = 1 m"}

@@ -1,0 +1,68 @@
+"""harmonic_smc power tests: break one ingredient of the method and a `paper` claim of the scenario fails.
+
+Every run is the scenario shortened to 30 s at a 20 ms step (the step the Monte-Carlo sweep uses, checked
+against 10 ms in test_harmonic_smc.py); the baseline shows that the shortened scenario passes every paper
+claim, so each failure below comes from the broken ingredient."""
+
+import pytest
+
+from tests.conftest import CONFIGS
+from tests.power import failing_paper_claims
+
+SCENARIO = CONFIGS / "harmonic_smc" / "scenario.yaml"
+SHORT = ["sim.t_final=30.0", "sim.dt=0.02", "figures=[]"]
+TERM = "controller.terms[0]"
+
+
+def _failing(tmp_path, *overrides):
+    return {c.metric for c in failing_paper_claims(SCENARIO, [*SHORT, *overrides], tmp_path)}
+
+
+def test_baseline_short_scenario_passes_every_paper_claim(tmp_path):
+    assert _failing(tmp_path) == set()
+
+
+def test_no_collision_cone_growth_is_caught(tmp_path):
+    """Ingredient: the collision-cone growth of the security radius (eqs 19-20), off (R~ = R).
+    Caught by: Fig 7's radius of obstacle 1 rising above R."""
+    assert "security_radius_max.obstacle1" in _failing(tmp_path, f"{TERM}.collision_cone=false")
+
+
+def test_field_without_the_obstacle_term_is_caught(tmp_path):
+    """Ingredient: the obstacles' part of the field (eq 18), dropped (straight to the goal).
+    Caught by: Figs 4/6 'the robot correctly avoids the obstacles' (collided)."""
+    assert "collided" in _failing(tmp_path, f"{TERM}.obstacles=[]")
+
+
+@pytest.mark.parametrize("gain", ["tau_r", "tau_t"])
+def test_sliding_gain_near_zero_is_caught(tmp_path, gain):
+    """Ingredient: the switching gain tau_r~ or tau_t~ of eqs 12-13, at 1e-3 of the paper's (a gain must be
+    > 0 in the spec). Caught by: the heading/speed tracking claims (Fig 8) and reaching the goal (Fig 4)."""
+    failing = _failing(tmp_path, f"{TERM}.{gain}=0.001")
+    assert failing & {"reached", "arrival.arrival_time", "collided", "sliding.s_t_max_abs",
+                      "sliding.s_t_fraction_within", "sliding.reaching_unreturned", "sliding.s_r_max_abs_final"}
+
+
+def test_mass_off_by_a_factor_is_caught(tmp_path):
+    """Ingredient: the plant within the bounds (4): m = 3 x 10 kg, so (tau_t~ - N_t+)/m = 0.067 m/s^2 < a0
+    and the speed cannot follow vd. Caught by: Fig 8's s_t steered to zero."""
+    assert _failing(tmp_path, "plant.mass=30.0") & {"sliding.s_t_max_abs", "sliding.s_t_fraction_within"}
+
+
+def test_no_terminal_mode_is_caught(tmp_path):
+    """Ingredient: the terminal mode that stops the robot (the printed law does not). Caught by: 'reaches the
+    goal point in finite time and then it stops' (reached, arrival, final speed)."""
+    assert _failing(tmp_path, f"{TERM}.terminal=false") & {"reached", "arrival.arrival_time", "arrival.final_speed"}
+
+
+@pytest.mark.parametrize("variation", [
+    ["plant.mass=9.0", "plant.inertia=11.0", "obstacles[1].motion.heading=0.8", "sim.stop_at_goal=true"],
+    ["plant.mass=11.0", "plant.inertia=9.0", "obstacles[1].motion.heading=-0.7"],
+])
+def test_held_out_variations_are_stopped_at_the_goal_by_the_controller(tmp_path, variation):
+    """m, J at other points of the bounds, another heading of obstacle 2, the stop rule on or off: the
+    controller brings the robot to rest at the goal. (Collisions over the open scene are a rate, in
+    monte_carlo.yaml: the first variation here, obstacle 2 at 46 deg running along the robot's detour,
+    clips obstacle 2 by 0.12 m -- at 20 ms and 10 ms; 0.06 m clear at 5 ms.)"""
+    failing = _failing(tmp_path, "sim.t_final=50.0", *variation)  # the scene's full horizon: detours take longer
+    assert not failing & {"reached", "arrival.arrival_time", "arrival.final_speed", "arrival.final_turn_rate"}
