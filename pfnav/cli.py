@@ -154,12 +154,13 @@ def animate(
                                                 "animation.gif) or .mp4 (needs ffmpeg).")] = None,
     fps: Annotated[int, typer.Option(help="Frames per second.")] = 15,
     max_frames: Annotated[int, typer.Option(help="At most this many frames, evenly spaced.")] = 240,
+    until: Annotated[float | None, typer.Option(help="Stop at this time [s] (default: the whole run).")] = None,
 ):
     """Animate a planar-vehicle run: the robot (triangle), the moving obstacles and their security circles."""
     from pfnav.figures.animate import AnimationError, animate_run
 
     try:
-        path = animate_run(run_dir, output, fps=fps, max_frames=max_frames)
+        path = animate_run(run_dir, output, fps=fps, max_frames=max_frames, until=until)
     except AnimationError as exc:
         _fail(str(exc))
     typer.echo(f"wrote {path}")

@@ -77,6 +77,9 @@ figures:
         yscale: symlog
         linthresh: 0.05
         curves: [{column: s_r, label: "$s_r$", width: 0.8}]
+  - type: run_animation
+    id: fig4_animation
+    caption: "Not a paper figure: Fig 4 as an animation, figures/fig4_animation.gif (the robot a triangle, the obstacles moving, their security circles R~ growing and shrinking); also `pfnav animate results/harmonic_smc/scenario`."
 expect:
   # Every number below is measured from this run's timeseries.csv / reference.csv (metrics.json). The
   # simulator's stop rule is off (_scene.yaml): the run goes on to 50 s whatever the robot does.

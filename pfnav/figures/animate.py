@@ -45,8 +45,9 @@ def frame_indices(n_samples: int, max_frames: int) -> np.ndarray:
 
 
 def animate_run(run_dir: str | Path, output: str | Path | None = None, fps: int = 15, max_frames: int = 240,
-                extent: tuple[float, float, float, float] | None = None) -> Path:
-    """Write the animation of ``run_dir`` to ``output`` (default RUN_DIR/figures/animation.gif); returns it."""
+                extent: tuple[float, float, float, float] | None = None, until: float | None = None) -> Path:
+    """Write the animation of ``run_dir`` to ``output`` (default RUN_DIR/figures/animation.gif), up to time
+    ``until`` (default: the whole run); returns the path."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -108,7 +109,8 @@ def animate_run(run_dir: str | Path, output: str | Path | None = None, fps: int 
         title.set_text(f"t = {t[k]:5.1f} s")
         return [trail, robot, *bodies, *rims, *circles, title]
 
-    frames = frame_indices(len(t), max_frames)
+    last = len(t) if until is None else max(1, int(np.searchsorted(t, until, side="right")))
+    frames = frame_indices(last, max_frames)
     movie = animation.FuncAnimation(fig, draw, frames=frames, blit=False)
     output.parent.mkdir(parents=True, exist_ok=True)
     if output.suffix == ".gif":

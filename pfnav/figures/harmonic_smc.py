@@ -240,3 +240,40 @@ class DipoleGradientLinesSpec(FigureSpec):
         fig.suptitle("Gradient lines of eq 18 (blue) end at the goal (star); points inside the security circle "
                      "(blue: E_r > 0, red: E_r <= 0)", fontsize=9)
         return fig
+
+
+@register("figure", "run_animation")
+class RunAnimationSpec(FigureSpec):
+    """The run as an animation (``pfnav animate``, up to 3 s after the arrival when the run logs one): writes
+    ``<id>.gif`` beside the figures; the PNG is a poster of three of its frames (the caption names the GIF)."""
+
+    type: Literal["run_animation"] = "run_animation"
+    fps: int = 15
+    max_frames: int = 160
+
+    def draw(self, ctx: FigureContext):
+        import shutil
+
+        from PIL import Image
+
+        from pfnav.figures.animate import animate_run
+        from pfnav.figures.base import paper_figures_dir
+
+        arrival = (ctx.metrics().get("arrival") or {}).get("arrival_time")
+        gif = animate_run(ctx.run_dir, ctx.run_dir / "figures" / f"{self.id}.gif", fps=self.fps,
+                          max_frames=self.max_frames, until=None if arrival is None else arrival + 3.0)
+        config = ctx.config
+        shared = paper_figures_dir(ctx.out, type("S", (), {"paper": config.get("paper"),
+                                                           "name": config.get("name", "")})) / gif.name
+        shared.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(gif, shared)
+        fig, axes = new_figure(1, 3, figsize=(13.0, 4.4))
+        with Image.open(gif) as image:
+            picks = np.linspace(0, image.n_frames - 1, 3).round().astype(int)
+            for ax, k in zip(axes, picks, strict=True):
+                image.seek(int(k))
+                ax.imshow(np.asarray(image.convert("RGB")))
+                ax.axis("off")
+        fig.suptitle(f"frames of {gif.name} (the animation beside this figure)", fontsize=9)
+        fig.tight_layout()
+        return fig
