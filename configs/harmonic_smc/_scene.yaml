@@ -7,9 +7,10 @@
 # v0 = 1 m/s; tau_t~ = 2.5 N, tau_r~ = 10 N m, c = 1; h = 2, R = 1 m, Rbar = 20 m for both obstacles;
 # m, J nominal 10 (bounds [9, 11]); N_t, N_r sinusoids of amplitude 0.5 N / 0.5 N m; obstacle 1 circles the
 # goal 6 m from it, obstacle 2 starts at (-14, -4) and moves at 0.75 m/s.
-# NOT given, chosen here (each with its reason, below): m and J of the simulated robot, the disturbance
-# frequencies, the obstacle sizes, obstacle 1's angular speed and start angle, obstacle 2's heading, the
-# blending tolerance Delta_d-bar, the integration step.
+# NOT given, chosen here (each with its reason, below): the disturbance frequencies, the obstacle sizes and
+# the robot's footprint, obstacle 1's angular speed and start angle, obstacle 2's heading (both read off
+# Fig 6's axes), the blending tolerance Delta_d-bar, the terminal mode (the printed law does not stop), the
+# integration step. monte_carlo.yaml draws every one of the scene's free choices (and m, J) over a range.
 paper: harmonic_smc
 plant:
   type: unicycle_dynamic
