@@ -24,13 +24,13 @@ def blend_weights(d: np.ndarray, tolerance: float, nearest: np.ndarray | None = 
     if nearest is None:
         reference = np.min(d, axis=-1, keepdims=True)
     else:
-        reference = np.take_along_axis(d, np.broadcast_to(nearest, d.shape[:-1])[..., None], axis=-1)
+        chosen = np.arange(d.shape[-1]) == np.asarray(nearest)[..., None]  # one-hot (..., n)
+        reference = np.sum(np.where(chosen, d, 0.0), axis=-1, keepdims=True)
     delta = d - reference
     if tolerance <= 0:
         if nearest is None:
             return (delta <= 0).astype(float)
-        index = np.arange(d.shape[-1])
-        return (index == np.broadcast_to(nearest, d.shape[:-1])[..., None]).astype(float)
+        return np.broadcast_to(chosen, d.shape).astype(float)
     return np.where(delta > tolerance, 0.0, 1.0 - delta / tolerance)
 
 
