@@ -77,3 +77,48 @@ def test_collision_cone_raises_the_radius_of_an_approaching_obstacle():
 def test_unknown_obstacle_name_is_rejected():
     with pytest.raises(ValueError, match="unknown obstacles"):
         _term([], obstacles=["nope"])
+
+
+def test_terminal_mode_brakes_along_the_line_to_the_goal():
+    term = _term()
+    # 0.3 m before the goal, heading at it: vd = sqrt(2 a_T e) with a_T = 0.1, phi_d = the goal direction
+    ahead = term.evaluate(30.0, np.array([[-0.3, 0.0, 0.0, 0.2, 0.0]]))
+    assert ahead["terminal"][0] == 1.0
+    assert ahead["vd"][0] == pytest.approx(np.sqrt(2 * 0.1 * 0.3))
+    assert ahead["phi_d"][0] == pytest.approx(0.0, abs=1e-12)
+    # the goal 0.3 m behind: reverse (vd < 0) with the line's other direction as heading reference
+    behind = term.evaluate(30.0, np.array([[0.3, 0.0, 0.1, 0.0, 0.0]]))
+    assert behind["vd"][0] == pytest.approx(-np.sqrt(2 * 0.1 * 0.3 * np.cos(0.1)))
+    assert behind["phi_d"][0] == pytest.approx(0.0, abs=1e-12)
+    # within hold_radius: heading held (phi_e = 0, phi_d' = 0), so s_r = omega and s_t = vC - vd
+    hold = term.evaluate(30.0, np.array([[0.004, 0.003, 1.0, 0.0, 0.2]]))
+    assert hold["phi_e"][0] == 0.0 and hold["s_r"][0] == pytest.approx(0.2)
+    # outside terminal_radius the printed law (eq 8) is untouched, and terminal: false never switches
+    far = term.evaluate(30.0, np.array([[-0.8, 0.0, 0.0, 0.4, 0.0]]))
+    assert far["terminal"][0] == 0.0 and far["vd"][0] == pytest.approx(np.sqrt(2 * 0.2 * 0.8))
+    printed = _term(terminal=False).evaluate(30.0, np.array([[-0.3, 0.0, 0.0, 0.2, 0.0]]))
+    assert printed["terminal"][0] == 0.0 and printed["vd"][0] == pytest.approx(np.sqrt(2 * 0.2 * 0.3))
+
+
+def test_phi_d_rate_is_taken_on_the_branch_at_t_without_a_spike():
+    """At t = 0 the obstacle's V_r changes sign (the robot passes abeam of it): R~ jumps from R to
+    R + h/(r beta) across t, so a difference across the switch spikes, the branch-frozen one does not."""
+    passing = Obstacle("o", CircleSpec(center=(-4.0, 1.5), radius=0.3), LinearSpec(velocity_xy=(0.0, 0.0)))
+    term = _term([passing])
+    state = np.array([[-4.0, -0.5, 0.0, 1.0, 0.0]])  # moving along +x, the obstacle straight abeam (V_r = 0)
+    out = term.evaluate(0.0, state)
+    eps = term.spec.fd_step
+    position, velocity = state[:, :2], np.array([[1.0, 0.0]])
+    shifted = np.stack([position - eps * velocity, position + eps * velocity])
+    # each side on its own branch (what a plain central difference sees)
+    E0, info0, _ = term.field((-eps,), shifted[:1], velocity[None])
+    E1, info1, _ = term.field((eps,), shifted[1:], velocity[None])
+    assert info0["radius"][0, 0, 0] > 1.0 and info1["radius"][0, 0, 0] == 1.0  # the switch lies within +-eps
+    from pfnav.control.gradient_reference import desired_heading, wrap_angle
+
+    across = wrap_angle(desired_heading(E1[0]) - desired_heading(E0[0]))[0] / (2 * eps)
+    assert abs(across) > 100.0  # the spike a plain central difference would give
+    assert abs(out["phi_d_rate"][0]) < 2.0  # of the order of v / r
+    # and it is the rate of the branch at t (V_r = 0 counts as receding, R~ = R: the side t >= 0)
+    after = term.evaluate(1e-3, state + [[1e-3, 0.0, 0.0, 0.0, 0.0]])
+    assert out["phi_d_rate"][0] == pytest.approx((after["phi_d"][0] - out["phi_d"][0]) / 1e-3, rel=0.05, abs=0.02)
