@@ -35,7 +35,9 @@ figures:
     id: printed_law_at_goal
     caption: "Not in the paper: the scenario with the printed law at the goal (terminal mode off): the robot keeps moving near the goal."
     extent: [-2.0, 2.0, -2.0, 2.0]
-    n_instants: 4
+    instants: [20.0, 30.0, 40.0, 50.0]
+    robot_size: 0.08
+    security_circles: false
 expect:
   - kind: finding
     metric: reached
