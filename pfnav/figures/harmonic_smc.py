@@ -257,14 +257,12 @@ class RunAnimationSpec(FigureSpec):
         from PIL import Image
 
         from pfnav.figures.animate import animate_run
-        from pfnav.figures.base import paper_figures_dir
 
         arrival = (ctx.metrics().get("arrival") or {}).get("arrival_time")
         gif = animate_run(ctx.run_dir, ctx.run_dir / "figures" / f"{self.id}.gif", fps=self.fps,
                           max_frames=self.max_frames, until=None if arrival is None else arrival + 3.0)
-        config = ctx.config
-        shared = paper_figures_dir(ctx.out, type("S", (), {"paper": config.get("paper"),
-                                                           "name": config.get("name", "")})) / gif.name
+        paper = ctx.config.get("paper") or ctx.config["name"].split("/")[0]
+        shared = ctx.out / paper / "figures" / gif.name  # beside the paper's PNGs (figures.base.paper_figures_dir)
         shared.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(gif, shared)
         fig, axes = new_figure(1, 3, figsize=(13.0, 4.4))
