@@ -16,15 +16,24 @@
 # not obstacle ones, so every scene is its own batch): the scenario at 20 ms against its 10 ms run is in
 # tests/papers/test_harmonic_smc.py (measured: arrival 18.24 vs 18.25 s, clearance 1.598 m both);
 # each point stops once the controller has brought the robot to rest (|vC| < 1 cm/s) within 2 cm of the
-# goal; the arrival time is `settling_time` (the time from which the robot stays within 2 % of its start
-# distance, 0.24 m, of the goal), which the stop rule does not change (the robot stays once there).
+# goal; the arrival time (arrival.arrival_time, from the analysis: the time from which the robot stays
+# within 2 cm of the goal) is the same with the stop rule off (the controller holds the robot there).
 # Arrival-time median and 90th percentile: the engine has no percentile aggregation, so they are claimed as
 # rates on a threshold: median <= 40 s <=> >= 50 % of the scenes arrive by 40 s; 90th percentile <= 40 s
-# <=> >= 90 % do. The sliding-band fractions need the per-sample reference (smc_reference), which sweep
-# points do not log (the engine's per-point metrics are the generic ones): they are claimed on the scenario.
+# <=> >= 90 % do. The thresholds (rates included) were set before the 200 scenes were run.
 extends: _scene.yaml
 name: harmonic_smc/monte_carlo
-description: "200 random scenes over every free choice of the paper: reached / collided / arrival rates."
+description: "200 random scenes over every free choice of the paper: reached / collided / arrival / sliding rates."
+# Each scene runs the scenario's analysis (the reference and sliding variables at every logged sample), so
+# the per-scene metrics include arrival.arrival_time and the sliding-band fractions.
+analysis:
+  type: smc_reference
+  term: smc
+  settle_time: 1.0
+  eps_t: 0.05
+  eps_r: 0.05
+  final_window: 5.0
+  final_exclude: 0.0
 sim:
   t_final: 60.0
   dt: 0.02
@@ -58,9 +67,21 @@ expect:
   - {kind: paper, metric: collided, op: eq, value: true, over: rate, max_rate: 0.05,
      quote: "The considered sliding mode controller can make the robot follow the prescribed trajectory, avoiding moving obstacles in its workspace, and reaching the goal point.",
      claim: "over the open scene, the robot's disc touches an obstacle in <= 5 % of the scenes"}
-  - {kind: paper, metric: settling_time, op: le, value: 40.0, over: rate, min_rate: 0.5,
+  - {kind: paper, metric: arrival.arrival_time, op: le, value: 40.0, over: rate, min_rate: 0.5,
      quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
-     claim: "median arrival time <= 40 s (the paper's plotted time): >= 50 % of the scenes within 0.24 m of the goal for good by 40 s"}
-  - {kind: paper, metric: settling_time, op: le, value: 40.0, over: rate, min_rate: 0.9,
+     claim: "median arrival time <= 40 s (the paper's plotted time): >= 50 % of the scenes within 2 cm of the goal for good by 40 s"}
+  - {kind: paper, metric: arrival.arrival_time, op: le, value: 40.0, over: rate, min_rate: 0.9,
      quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
      claim: "90th percentile of the arrival time <= 40 s: >= 90 % of the scenes arrive by 40 s"}
+  - {kind: paper, metric: sliding.s_t_fraction_within, op: ge, value: 0.95, over: rate, min_rate: 0.9,
+     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
+     claim: "s_t steered to zero (|s_t| <= 0.05 m/s >= 95 % of the time after 1 s) in >= 90 % of the scenes"}
+  - {kind: paper, metric: sliding.reaching_unreturned, op: eq, value: 0, over: rate, min_rate: 0.95,
+     quote: "The sliding variable sr tends to diverge instantaneously, but, as soon as the considered time instant has passed, the control variable tau_r is again capable of steering sr to zero.",
+     claim: "after every switching event s_r comes back to its band, in >= 95 % of the scenes"}
+  - {kind: paper, metric: sliding.reaching_late, op: eq, value: 0, over: rate, min_rate: 0.9,
+     quote: "The sliding variable sr tends to diverge instantaneously, but, as soon as the considered time instant has passed, the control variable tau_r is again capable of steering sr to zero.",
+     claim: "... within the reaching-time bound of eqs 11-13 after every event, in >= 90 % of the scenes"}
+  - {kind: paper, metric: sliding.between_events_fraction_within, op: ge, value: 0.95, over: rate, min_rate: 0.9,
+     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
+     claim: "between switching events |s_r| <= 0.05 rad/s >= 95 % of the time, in >= 90 % of the scenes"}
