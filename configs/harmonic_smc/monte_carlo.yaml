@@ -21,6 +21,10 @@
 # Arrival-time median and 90th percentile: the engine has no percentile aggregation, so they are claimed as
 # rates on a threshold: median <= 40 s <=> >= 50 % of the scenes arrive by 40 s; 90th percentile <= 40 s
 # <=> >= 90 % do. The thresholds (rates included) were set before the 200 scenes were run.
+# Measured (dt 20 ms): reached 200/200, collided 0/200 (closest 0.37 m), arrival median 17.3 s, 90th
+# percentile 18.3 s, max 32.2 s; s_t in band 200/200; s_r back after every event 200/200, within the bound
+# after every event 181/200 (Wilson 86-94 %: the 90 % threshold lies inside the interval), in band >= 95 %
+# between events 188/200. Cost: 200 unbatched scenes, 7.3 min CPU (25 min wall on a loaded machine).
 extends: _scene.yaml
 name: harmonic_smc/monte_carlo
 description: "200 random scenes over every free choice of the paper: reached / collided / arrival / sliding rates."
