@@ -27,7 +27,9 @@ def _obstacles(config: dict):
 
 
 def _outline(shape, offset) -> np.ndarray:
-    """Closed outline ``(k, 2)`` of a shape translated by ``offset``."""
+    """Closed outline ``(k, 2)`` of a shape translated by ``offset`` (a grown shape: its inner obstacle)."""
+    if shape.type == "grown":
+        return _outline(shape.shape, offset)
     if shape.type == "circle":
         a = np.linspace(0, 2 * np.pi, 60)
         return np.column_stack([shape.center[0] + shape.radius * np.cos(a),
@@ -36,6 +38,25 @@ def _outline(shape, offset) -> np.ndarray:
         return np.array([[shape.xmin, shape.ymin], [shape.xmax, shape.ymin], [shape.xmax, shape.ymax],
                          [shape.xmin, shape.ymax], [shape.xmin, shape.ymin]]) + offset
     return np.vstack([shape.vertices, shape.vertices[:1]]) + offset
+
+
+def grown_outline(shape, offset) -> np.ndarray | None:
+    """The outline the robot's centre must stay outside of (a grown shape's), or None for a plain shape."""
+    if shape.type != "grown":
+        return None
+    inner = _outline(shape.shape, 0.0)
+    if shape.shape.type == "circle":
+        centre = np.asarray(shape.shape.center)
+        unit = (inner - centre) / shape.shape.radius
+        return centre + unit * (shape.shape.radius + shape.by) + offset
+    # Minkowski sum with a disc: the inner outline's points pushed out along rounded corners.
+    a = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    disc = shape.by * np.column_stack([np.cos(a), np.sin(a)])
+    cloud = (inner[:, None, :] + disc[None]).reshape(-1, 2)
+    from scipy.spatial import ConvexHull
+
+    hull = cloud[ConvexHull(cloud).vertices]
+    return np.vstack([hull, hull[:1]]) + offset
 
 
 def _triangle(x, y, phi, size) -> np.ndarray:
@@ -49,7 +70,8 @@ class SMCTrajectorySpec(FigureSpec):
     """Robot path in the plane with the robot (triangle) and the obstacles at instants t0..t_{n-1} (Fig 4)."""
 
     type: Literal["smc_trajectory"] = "smc_trajectory"
-    instants: list[float] | None = Field(None, description="times [s]; default: n evenly spaced over the run")
+    instants: list[float] | None = Field(None, description="times [s]; default: n evenly spaced from the start "
+                                         "to the arrival (within the goal tolerance), or over the run")
     n_instants: int = 8
     extent: tuple[float, float, float, float] = (-15.0, 10.0, -10.0, 10.0)
     robot_size: float = 0.5
@@ -59,10 +81,14 @@ class SMCTrajectorySpec(FigureSpec):
         series = ctx.timeseries()
         reference = ctx.table("reference.csv") if (ctx.run_dir / "reference.csv").exists() else []
         t = np.asarray(series["t"])
-        times = self.instants or list(np.linspace(t[0], t[-1], self.n_instants))
+        goal = ctx.config.get("controller", {}).get("goal") or [0.0, 0.0]
+        tolerance = ctx.config.get("controller", {}).get("goal_tolerance", 0.0)
+        at_goal = np.flatnonzero(np.hypot(np.asarray(series["x"]) - goal[0], np.asarray(series["y"]) - goal[1])
+                                 <= tolerance)
+        end = t[at_goal[0]] if len(at_goal) else t[-1]
+        times = self.instants or list(np.linspace(t[0], end, self.n_instants))
         fig, ax = new_figure(figsize=(9.0, 7.2))
         ax.plot(series["x"], series["y"], color="C0", lw=1.3, label="robot path")
-        goal = ctx.config.get("controller", {}).get("goal") or [0.0, 0.0]
         ax.plot(*goal, "k*", ms=12, label="goal")
         obstacles = _obstacles(ctx.config)
         colours = ["tab:red", "tab:green", "tab:purple", "tab:brown"]
@@ -81,6 +107,9 @@ class SMCTrajectorySpec(FigureSpec):
                 poly = _outline(shape, offset)
                 ax.fill(poly[:, 0], poly[:, 1], color=colours[j % 4], alpha=0.35 + 0.5 * k / max(1, len(times) - 1),
                         zorder=3)
+                grown = grown_outline(shape, offset)
+                if grown is not None:
+                    ax.plot(grown[:, 0], grown[:, 1], "-", color=colours[j % 4], lw=0.5, zorder=3)
                 centre = shape_ref(shape) + offset
                 ax.annotate(f"$t_{k}$", centre, xytext=(4, -10), textcoords="offset points", fontsize=7,
                             color=colours[j % 4])
@@ -91,8 +120,11 @@ class SMCTrajectorySpec(FigureSpec):
                     ax.plot(centre[0] + radius * np.cos(a), centre[1] + radius * np.sin(a), "--",
                             color=colours[j % 4], lw=0.5, alpha=0.6)
         for j, (name, shape, _) in enumerate(obstacles):
-            ax.fill([], [], color=colours[j % 4], alpha=0.6, label=f"{name} ({shape.type})")
+            kind = shape.shape.type if shape.type == "grown" else shape.type
+            ax.fill([], [], color=colours[j % 4], alpha=0.6, label=f"{name} ({kind})")
         ax.plot([], [], "--", color="0.4", lw=0.6, label=r"security circle $\tilde R$ at $t_k$")
+        if any(shape.type == "grown" for _, shape, _ in obstacles):
+            ax.plot([], [], "-", color="0.4", lw=0.5, label="obstacle grown by the robot's footprint")
         ax.set(xlim=self.extent[:2], ylim=self.extent[2:], xlabel="x [m]", ylabel="y [m]", title="Robot trajectory")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
@@ -123,6 +155,8 @@ class Panel(BaseModel):
     ylabel: str = ""
     hlines: dict[str, float] = Field(default_factory=dict, description="label -> level (dotted guide lines)")
     ylim: tuple[float, float] | None = None
+    yscale: Literal["linear", "symlog"] = "linear"
+    linthresh: float = Field(0.1, description="symlog: linear within +-linthresh, logarithmic beyond")
 
 
 @register("figure", "table_panels")
@@ -146,6 +180,9 @@ class TablePanelsSpec(FigureSpec):
             for label, level in panel.hlines.items():
                 ax.axhline(level, color="0.4", ls=":", lw=1.0)
                 ax.annotate(label, (data["t"][-1], level), fontsize=8, ha="right", va="bottom", color="0.3")
+            if panel.yscale == "symlog":
+                ax.set_yscale("symlog", linthresh=panel.linthresh)
+                ax.axhspan(-panel.linthresh, panel.linthresh, color="0.9", zorder=0)
             if panel.ylim:
                 ax.set_ylim(*panel.ylim)
                 self._note_clipped(ax, data, panel)
@@ -202,4 +239,39 @@ class DipoleGradientLinesSpec(FigureSpec):
             ax.axis("off")
         fig.suptitle("Gradient lines of eq 18 (blue) end at the goal (star); points inside the security circle "
                      "(blue: E_r > 0, red: E_r <= 0)", fontsize=9)
+        return fig
+
+
+@register("figure", "run_animation")
+class RunAnimationSpec(FigureSpec):
+    """The run as an animation (``pfnav animate``, up to 3 s after the arrival when the run logs one): writes
+    ``<id>.gif`` beside the figures; the PNG is a poster of three of its frames (the caption names the GIF)."""
+
+    type: Literal["run_animation"] = "run_animation"
+    fps: int = 15
+    max_frames: int = 160
+
+    def draw(self, ctx: FigureContext):
+        import shutil
+
+        from PIL import Image
+
+        from pfnav.figures.animate import animate_run
+
+        arrival = (ctx.metrics().get("arrival") or {}).get("arrival_time")
+        gif = animate_run(ctx.run_dir, ctx.run_dir / "figures" / f"{self.id}.gif", fps=self.fps,
+                          max_frames=self.max_frames, until=None if arrival is None else arrival + 3.0)
+        paper = ctx.config.get("paper") or ctx.config["name"].split("/")[0]
+        shared = ctx.out / paper / "figures" / gif.name  # beside the paper's PNGs (figures.base.paper_figures_dir)
+        shared.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(gif, shared)
+        fig, axes = new_figure(1, 3, figsize=(13.0, 4.4))
+        with Image.open(gif) as image:
+            picks = np.linspace(0, image.n_frames - 1, 3).round().astype(int)
+            for ax, k in zip(axes, picks, strict=True):
+                image.seek(int(k))
+                ax.imshow(np.asarray(image.convert("RGB")))
+                ax.axis("off")
+        fig.suptitle(f"frames of {gif.name} (the animation beside this figure)", fontsize=9)
+        fig.tight_layout()
         return fig
