@@ -23,7 +23,7 @@ def test_path_jitter_is_zero_on_straight_lines_and_grows_with_wiggles():
 
 
 def claim(**kw):
-    return ClaimSpec(metric="path_jitter", op="gt", claim="shakier", **kw)
+    return ClaimSpec(kind="check", metric="path_jitter", op="gt", claim="shakier", **kw)
 
 
 def test_value_from_reads_the_other_run(tmp_path):
@@ -33,12 +33,13 @@ def test_value_from_reads_the_other_run(tmp_path):
     assert evaluate(c, {"path_jitter": 0.16}, out=tmp_path).passed
     result = evaluate(c, {"path_jitter": 0.14}, out=tmp_path)
     assert not result.passed and "p/smooth:path_jitter (0.1) = 0.15" in result.expected
-    other = ClaimSpec(metric="a", op="lt", claim="x", value_from={"run": "p/smooth", "metric": "peak.u"})
+    other = ClaimSpec(kind="check", metric="a", op="lt", claim="x", value_from={"run": "p/smooth", "metric": "peak.u"})
     assert evaluate(other, {"a": 1.0}, out=tmp_path).passed
     missing = evaluate(claim(value_from={"run": "p/absent"}), {"path_jitter": 1.0}, out=tmp_path)
     assert not missing.passed and "run p/absent first" in missing.expected
     points = [{"path_jitter": v} for v in (0.2, 0.3)]
-    swept = ClaimSpec(metric="path_jitter", op="gt", claim="x", over="all", value_from={"run": "p/smooth"})
+    swept = ClaimSpec(kind="check", metric="path_jitter", op="gt", claim="x", over="all",
+                      value_from={"run": "p/smooth"})
     assert evaluate(swept, {}, points, out=tmp_path).passed
 
 

@@ -22,12 +22,12 @@ sim: {t_final: 8.0, dt: 0.01, batch_size: 3}
 figures:
   - {type: response_phase, id: figA, caption: "demo caption"}
 expect:
-  - {metric: state_min.x, op: ge, value: 0.0, claim: "x stays >= 0"}
+  - {kind: check, metric: state_min.x, op: ge, value: 0.0, claim: "x stays >= 0"}
 """
 
 SWEEP = SPEC.split("figures:")[0] + """
 expect:
-  - {metric: ok, op: ge, value: 8, claim: "at least 8 points ran"}
+  - {kind: check, metric: ok, op: ge, value: 8, claim: "at least 8 points ran"}
 sweep:
   grid:
     constraints[0].ppc.width: [0.1, 0.3, 0.6]
@@ -173,7 +173,7 @@ def test_cross_run_claims_do_not_depend_on_run_order(tmp_path, write_yaml):
     write_yaml("configs/demo/b_reference.yaml", SPEC.split("figures:")[0])
     compare = SPEC.split("figures:")[0].replace("kd: 0.6", "kd: 1.2") + """
 expect:
-  - {metric: peak_control, op: ge, value_from: {run: demo/b_reference, metric: peak_control, factor: 0.5},
+  - {kind: check, metric: peak_control, op: ge, value_from: {run: demo/b_reference, metric: peak_control, factor: 0.5},
      claim: "peak control at least half the reference's"}
 """
     write_yaml("configs/demo/a_compare.yaml", compare)

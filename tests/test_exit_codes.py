@@ -22,7 +22,7 @@ controller:
 initial: {x: 1.0, v: 0.0}
 sim: {t_final: 1.0, dt: 0.01}
 expect:
-  - {metric: final_time, op: ge, value: 0.0, claim: "it ran"}
+  - {kind: check, metric: final_time, op: ge, value: 0.0, claim: "it ran"}
 """
 # RK4 with kp dt^2 = 1e4 is far outside its stability region: the state overflows within a few dozen steps.
 DIVERGING = SPEC.replace("kp: 1.0,", "kp: 1.0e+6,").replace("sim: {t_final: 1.0, dt: 0.01}",

@@ -174,7 +174,7 @@ def test_sequential_runs_release_the_lock(tmp_path, write_yaml):
 
 
 @pytest.mark.parametrize("reference", [
-    "expect:\n  - {metric: peak_control, op: ge, value_from: {run: /etc}, claim: c}\n",
+    "expect:\n  - {kind: check, metric: peak_control, op: ge, value_from: {run: /etc}, claim: c}\n",
     "figures:\n  - {type: sweep_overlay, id: f, parameter: x, references: {a: ../../etc}}\n",
 ])
 def test_other_runs_are_read_from_inside_out_only(write_yaml, reference):

@@ -91,7 +91,7 @@ class ClaimSpec(Strict):
     ``finding`` — a paper statement this reproduction does not reproduce, the measured behaviour pinned as a
     regression guard (``note`` says what was measured instead and why)."""
 
-    kind: ClaimKind | None = Field(None, description="paper | check | finding (None: not yet audited)")
+    kind: ClaimKind = Field(description="paper | check | finding: what a pass means")
     metric: str = Field(description="dotted path in metrics.json (per sweep point when `over` is set)")
     op: Literal["ge", "le", "gt", "lt", "eq", "approx"]
     value: float | bool | None = None
