@@ -53,7 +53,7 @@ def test_a_single_run_whose_integration_fails_exits_3(tmp_path, write_yaml):
     """On main it said `wrote ...` and exited 0."""
     config = write_yaml("diverge.yaml", DIVERGING)
     result = invoke("run", config, "--out", tmp_path)
-    assert_run_failed(result, "diverge", "non-finite state", str(tmp_path / "diverge"))
+    assert_run_failed(result, "diverge", "the integration failed", str(tmp_path / "diverge"))
     metrics = (tmp_path / "diverge" / "metrics.json").read_text()
     assert '"status": "failed"' in metrics  # the failed run is kept for diagnosis
 
