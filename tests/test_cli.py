@@ -6,18 +6,13 @@ import pytest
 from typer.testing import CliRunner
 
 from pfnav.cli import app
+from tests.specs import POINT_MASS, POSITION_PPC
 
 runner = CliRunner()
 
 SPEC = """
 paper: demo
-plant: {type: point_mass_1d}
-controller:
-  goal: [0.0]
-  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
-constraints:
-  - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
-initial: {x: 1.0, v: 0.0}
+""" + POINT_MASS + "constraints:\n" + POSITION_PPC + """initial: {x: 1.0, v: 0.0}
 sim: {t_final: 8.0, dt: 0.01, batch_size: 3}
 figures:
   - {type: response_phase, id: figA, caption: "demo caption"}

@@ -11,15 +11,11 @@ from pathlib import Path
 from typer.testing import CliRunner
 
 from pfnav.cli import app
+from tests.specs import POINT_MASS
 
 ROOT = Path(__file__).resolve().parents[1]
 
-SPEC = """
-plant: {type: point_mass_1d}
-controller:
-  goal: [0.0]
-  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
-initial: {x: 1.0, v: 0.0}
+SPEC = POINT_MASS + """initial: {x: 1.0, v: 0.0}
 sim: {t_final: 1.0, dt: 0.01}
 expect:
   - {kind: check, metric: final_time, op: ge, value: 0.0, claim: "it ran"}

@@ -10,13 +10,9 @@ import pytest
 from typer.testing import CliRunner
 
 from pfnav.cli import app
+from tests.specs import POINT_MASS
 
-SPEC = """
-plant: {type: point_mass_1d}
-controller:
-  goal: [0.0]
-  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
-initial: {x: 1.0, v: 0.0}
+SPEC = POINT_MASS + """initial: {x: 1.0, v: 0.0}
 sim: {t_final: 1.0, dt: 0.01}
 """
 

@@ -9,17 +9,11 @@ from typer.testing import CliRunner
 from pfnav.cli import app
 from pfnav.sweep.engine import ChunkResult
 from pfnav.sweep.store import SweepCsv
+from tests.specs import POINT_MASS, POSITION_PPC
 
 runner = CliRunner()
 
-SWEEP = """
-plant: {type: point_mass_1d}
-controller:
-  goal: [0.0]
-  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
-constraints:
-  - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
-initial: {x: 1.0, v: 0.0}
+SWEEP = POINT_MASS + "constraints:\n" + POSITION_PPC + """initial: {x: 1.0, v: 0.0}
 sim: {t_final: 4.0, dt: 0.01, batch_size: 7}
 sweep:
   random:

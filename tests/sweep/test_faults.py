@@ -12,16 +12,11 @@ from pathlib import Path
 import pytest
 
 from pfnav.sweep.pool import run_pool
+from tests.specs import POINT_MASS, POSITION_PPC
 
 SWEEP = """
 name: faults
-plant: {type: point_mass_1d}
-controller:
-  goal: [0.0]
-  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
-constraints:
-  - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
-initial: {x: 1.0, v: 0.0}
+""" + POINT_MASS + "constraints:\n" + POSITION_PPC + """initial: {x: 1.0, v: 0.0}
 sim: {t_final: 3.0, dt: 0.001, record_dt: 0.02, batch_size: 2}
 sweep:
   random:

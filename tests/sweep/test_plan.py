@@ -8,15 +8,11 @@ from pfnav.spec.load import load_raw
 from pfnav.spec.model import validate_spec
 from pfnav.sweep.expand import expand_columns
 from pfnav.sweep.plan import MAX_BATCH, auto_batch_size, build_plan
+from tests.specs import POINT_MASS, POSITION_PPC
 
 SPEC = """
 name: plan
-plant: {type: point_mass_1d}
-controller:
-  goal: [0.0]
-  terms: [{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}]
-constraints:
-  - {type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {width: 0.3, gain: 2.0}}
+""" + POINT_MASS + "constraints:\n" + POSITION_PPC + """\
   - {type: velocity_bound, name: ppc_v, bound: -0.4, side: lower, ppc: {width: 0.05, gain: 1.0}}
 initial: {x: 1.0, v: 0.0}
 sim: {t_final: 2.0, dt: 0.01}
