@@ -22,8 +22,20 @@ def step_doubling_mismatch(f: Derivative, t: float, x: np.ndarray, two_steps: np
     """Per point: |two RK4 steps of dt from (t, x), ``two_steps``, minus one step of 2 dt|_inf, relative to
     max(1, |two_steps|_inf). O(dt^5) while the step resolves the dynamics; O(1) once a mode is unstable."""
     one_step = rk4_step(f, t, x, 2 * dt)
-    scale = np.maximum(1.0, np.max(np.abs(two_steps), axis=1))
-    return np.max(np.abs(two_steps - one_step), axis=1) / scale
+    scale = np.maximum(1.0, _row_max_abs(two_steps))
+    return _row_max_abs(two_steps - one_step) / scale
+
+
+def _row_max_abs(values: np.ndarray) -> np.ndarray:
+    """``np.max(np.abs(values), axis=1)`` (the same values, NaN included) as elementwise maxima over the
+    few columns: numpy's reduction along a short inner axis costs ~70 us at B = 5000, this ~10 us."""
+    magnitude = np.abs(values)
+    if magnitude.shape[1] > 16:
+        return np.max(magnitude, axis=1)
+    result = magnitude[:, 0].copy()
+    for j in range(1, magnitude.shape[1]):
+        np.maximum(result, magnitude[:, j], out=result)
+    return result
 
 
 def solve_ivp_batch(f: Derivative, x0: np.ndarray, t_eval: np.ndarray, method: str, rtol: float, atol: float,
