@@ -59,10 +59,22 @@ def format_cells(columns: list[list], n: int) -> list[str]:
     """Each point's cells joined as one CSV row would hold them (the csv module's quoting and float repr)."""
     if not columns:
         return [""] * n
+    return csv_lines(list(zip(*columns, strict=True)))
+
+
+def csv_lines(rows: list) -> list[str]:
+    """Each row as the csv module writes it, without its "\r\n" terminator: one ``writerows`` and a split
+    (row by row only if a quoted cell holds a line break itself)."""
     buffer = io.StringIO()
+    csv.writer(buffer).writerows(rows)
+    lines = buffer.getvalue().split("\r\n")
+    if len(lines) == len(rows) + 1:
+        return lines[:-1]
+    buffer.seek(0)
+    buffer.truncate(0)
     writer = csv.writer(buffer)
     cells = []
-    for row in zip(*columns, strict=True):
+    for row in rows:
         writer.writerow(row)
         cells.append(buffer.getvalue()[:-2])  # without the "\r\n" terminator
         buffer.seek(0)

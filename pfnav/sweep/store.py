@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import csv
 import hashlib
-import io
 import json
 import os
 import shutil
@@ -23,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pfnav.sweep.engine import ChunkResult
+from pfnav.sweep.engine import ChunkResult, csv_lines
 
 
 def _python(value):
@@ -73,12 +72,6 @@ class SweepCsv:
             names += [n for n in self.group_names[g] if n not in names]
         return names
 
-    def _row(self, cells: list) -> str:
-        self._buffer.seek(0)
-        self._buffer.truncate(0)
-        self._prefix.writerow(cells)
-        return self._buffer.getvalue()
-
     def _flush(self) -> None:
         if self.header is None:
             names = self._metric_names()
@@ -87,9 +80,7 @@ class SweepCsv:
             self.header = names
             self.writer.writerow(["index", *self.params, "status", "error", *names])
             self.handle.flush()
-            self._buffer = io.StringIO()
-            self._prefix = csv.writer(self._buffer)
-        lines = []
+        rows, tails = [], []  # per point: its row up to the metrics, and the worker's metric text (None: in row)
         while self.next < self.n:
             i = self.next
             if i in self.failures:
@@ -100,12 +91,16 @@ class SweepCsv:
                 break
             row = [i, *(_python(self.columns[p][i]) for p in self.params), status, error]
             if self.header and names == self.header:  # the worker's text as it is
-                lines.append(self._row(row)[:-2] + "," + cells + "\r\n")
+                rows.append(row)
+                tails.append(cells)
             else:  # another group's columns, or none: cells by name, blank where missing
                 found = dict(zip(names, next(csv.reader([cells])), strict=True)) if names else {}
-                lines.append(self._row([*row, *(found.get(n, "") for n in self.header)]))
+                rows.append([*row, *(found.get(n, "") for n in self.header)])
+                tails.append(None)
             self.next += 1
-        if lines:
+        if rows:  # every row formatted by one writerows (csv_lines), the worker's cells appended
+            lines = [head + "\r\n" if tail is None else f"{head},{tail}\r\n"
+                     for head, tail in zip(csv_lines(rows), tails, strict=True)]
             self.handle.write("".join(lines))
             self.handle.flush()
 
