@@ -156,23 +156,24 @@ class MetricStream:
             outside &= within
         np.copyto(self.last_outside, i, where=outside)
         _running(np.maximum, self.peak, _norm(total), within)
-        for peak, u in zip(self.term_peak, terms, strict=True):
-            _running(np.maximum, peak, _norm(u), within)
+        term_norms = [_norm(u) for u in terms]  # for the peaks and the active times
+        for peak, norm in zip(self.term_peak, term_norms, strict=True):
+            _running(np.maximum, peak, norm, within)
         for low, x in zip([*self.margin_min, *self.distance_min], boundaries, strict=True):
             _running(np.minimum, low, x, within)
-        self._events(i, task, terms, distances, within)
+        self._events(i, task, term_norms, distances, within)
         if self.planar:
             self._jitter(i, task)
         else:
             self.p = [task]
 
-    def _events(self, i, task, terms, distances, within) -> None:
+    def _events(self, i, task, term_norms, distances, within) -> None:
         """term_active_time, obstacle_bounces and heading_variation (first-order differences)."""
         dt = self.t[i] - self.t[i - 1] if i else 0.0
-        for k, u in enumerate(terms):
+        for k, norm in enumerate(term_norms):
             if i:
                 _add(self.term_active[k], dt * self.term_was_active[k], within)
-            self.term_was_active[k] = _norm(u) > 0
+            self.term_was_active[k] = norm > 0
         for k, d in enumerate(distances):
             if i:
                 rate = (d - self.distance_last[k]) / dt
