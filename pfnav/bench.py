@@ -52,6 +52,15 @@ KP, KD, GAIN, DT, T_FINAL, X0 = 1.0, 0.6, 2.0, 0.01, 20.0, 1.0
 SOLVE_IVP_SUBSET = 200
 
 
+def cli_environment(extra: dict | None = None) -> dict:
+    """The environment of the timed ``pfnav`` processes: this one, but with Python's bytecode cache on (as in
+    any installed package). ``PYTHONDONTWRITEBYTECODE`` (set by some sandboxes) would make every process,
+    parent and workers, recompile pfnav's ~90 modules, ~0.1 s CPU each, which no user pays."""
+    environment = {**os.environ, **(extra or {})}
+    environment.pop("PYTHONDONTWRITEBYTECODE", None)
+    return environment
+
+
 def pfnav_command() -> list[str]:
     script = Path(sys.executable).with_name("pfnav")
     return [str(script)] if script.exists() else [sys.executable, "-m", "pfnav.cli"]
@@ -109,7 +118,7 @@ def run_cli(config: Path, out: Path, *args: str, env: dict | None = None) -> dic
     command = [sys.executable, "-c", wrapper, *pfnav_command(), "run", str(config), "--out", str(out), "--force",
                *args]
     started = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True, env={**os.environ, **(env or {})})
+    done = subprocess.run(command, capture_output=True, text=True, env=cli_environment(env))
     wall = time.perf_counter() - started
     rss_kib, code, cpu = done.stdout.split()[-3:]
     if int(code) != 0:
@@ -128,7 +137,7 @@ def help_startup() -> float:
     times = []
     for _ in range(5):
         started = time.perf_counter()
-        subprocess.run([*pfnav_command(), "--help"], capture_output=True, check=True)
+        subprocess.run([*pfnav_command(), "--help"], capture_output=True, check=True, env=cli_environment())
         times.append(time.perf_counter() - started)
     return statistics.median(times)
 
@@ -155,6 +164,8 @@ def main() -> None:
         configs[n] = root / f"ex1_{n}.yaml"
         configs[n].write_text(EX1.format(n=n))
 
+    # one untimed start-up writes pfnav's bytecode cache, so that no timed run pays the compilation
+    subprocess.run([*pfnav_command(), "validate", str(configs[10_000])], capture_output=True, env=cli_environment())
     results = {}
     for n in (10_000, 50_000):
         fused_s, fused_min, fused_cpu = fused_rk4(widths(n))
@@ -218,7 +229,8 @@ def main() -> None:
     validate = []
     for _ in range(3):
         started = time.perf_counter()
-        subprocess.run([*pfnav_command(), "validate", str(configs[10_000])], capture_output=True, check=True)
+        subprocess.run([*pfnav_command(), "validate", str(configs[10_000])], capture_output=True, check=True,
+                       env=cli_environment())
         validate.append(time.perf_counter() - started)
     rows += [("**Start-up**", ""), ("`pfnav --help` (median of 5)", f"{help_startup():.3f} s"),
              ("`pfnav validate` of the sweep config (imports + registry + spec; median of 3): the start-up "
@@ -232,7 +244,9 @@ def main() -> None:
         f"Date {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {load_start}; "
         f"load average at end {os.getloadavg()[0]:.2f}.",
         f"Python {sys.version.split()[0]}, numpy {numpy.__version__}. One run each; wall-clock times. "
-        "Timings on a machine shared with other jobs are pessimistic (see the load averages).",
+        "Timings on a machine shared with other jobs are pessimistic (see the load averages). "
+        "The `pfnav` processes run with the bytecode cache on (PYTHONDONTWRITEBYTECODE removed from their "
+        "environment, as for any installed package).",
         "",
         "| what | value |",
         "|---|---|",
