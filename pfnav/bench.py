@@ -186,8 +186,8 @@ def main() -> None:
             (f"per-point solve_ivp loop (RK45, rtol 1e-6; {SOLVE_IVP_SUBSET} points timed, x {n / SOLVE_IVP_SUBSET:g})",
              f"{ivp_s:.1f} s (extrapolated)"),
             ("pfnav speed / solve_ivp loop speed (target >= 95)", f"**{ivp_s / default['wall']:.0f}x**"),
-            ("max abs difference of min x: pfnav vs fused | solve_ivp vs fused",
-             f"{agreement:.1e} | {ivp_agreement:.1e}"),
+            ("max abs difference of min x: pfnav vs fused; solve_ivp vs fused",
+             f"{agreement:.1e}; {ivp_agreement:.1e}"),
         ]
 
     one = run_cli(configs[10_000], root / "w1", "--workers", "1")
