@@ -253,6 +253,10 @@ def main() -> None:
         *(f"| {what} | {value} |" for what, value in rows),
         "",
     ]
+    from pfnav.bench_tentacle import markdown, tentacle_cost_rows
+
+    lines += ["## Stiff integration: tentacle test 2 per N (LSODA, simulation CPU, one run each)", "",
+              markdown(tentacle_cost_rows()), ""]
     out = Path("results/bench.md")
     out.parent.mkdir(exist_ok=True)
     out.write_text("\n".join(lines))
