@@ -326,13 +326,17 @@ def columns_to_points(columns: dict[str, np.ndarray], status: list[str], errors:
     for b, (state, error) in enumerate(zip(status, errors, strict=True)):
         point: dict = {"status": state, "error": error}
         for name, values in zip(names, lists, strict=True):
-            node = point
-            *parents, leaf = name.split(".", 1) if name.split(".")[0] in NESTED else [name]
-            for key in parents:
-                node = node.setdefault(key, {})
-            node[leaf] = values[b]
+            put_nested(point, name.split(".", 1) if name.split(".")[0] in NESTED else [name], values[b])
         points.append(point)
     return points
+
+
+def put_nested(node: dict, keys: list[str], value) -> None:
+    """``node[k1][k2]...[kn] = value``, creating the inner dicts."""
+    *parents, leaf = keys
+    for key in parents:
+        node = node.setdefault(key, {})
+    node[leaf] = value
 
 
 NESTED = ("term_peak_control", "state_min", "state_max", "final_state", "constraint_min_margin",

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pfnav.analysis.metrics import put_nested
 from pfnav.sweep.engine import ChunkResult, csv_lines
 
 
@@ -114,11 +115,7 @@ class SweepCsv:
         for i in range(self.n):
             point: dict = {"status": self.status[i], "error": self.errors[i]}
             for name, values in self.wanted.items():
-                node = point
-                *parents, leaf = name.split(".")
-                for key in parents:
-                    node = node.setdefault(key, {})
-                node[leaf] = values[i]
+                put_nested(point, name.split("."), values[i])
             points.append(point)
         return points
 
