@@ -73,53 +73,65 @@ class _Worker:
 
 
 def run_pool(payloads, workers: int, run_chunk, failed_result):
-    """Yield ``run_chunk(payload)`` for every payload (as they finish) on ``workers`` processes."""
+    """Yield ``run_chunk(payload)`` for every payload (as they finish) on ``workers`` processes.
+
+    A worker whose result arrives is given its next chunk before the result is handed on, so no worker
+    waits while the caller writes (sweep.csv, the journal's fsync)."""
     context = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
     pending = deque(range(len(payloads)))
     deaths = [0] * len(payloads)
     pool: list[_Worker] = []
-    try:
-        while pending or any(w.chunk is not None for w in pool):
-            while pending and len(pool) < workers:
-                pool.append(_Worker(context, run_chunk))
-            for worker in list(pool):
-                if worker.chunk is None and pending:
-                    chunk = pending.popleft()
-                    try:
-                        worker.connection.send(payloads[chunk])
-                        worker.chunk = chunk
-                    except OSError:  # died while idle: not the chunk's fault
-                        pending.appendleft(chunk)
-                        worker.kill()
-                        pool.remove(worker)
-            busy = [w for w in pool if w.chunk is not None]
-            ready = set(wait([w.connection for w in busy] + [w.process.sentinel for w in busy]))
-            for worker in busy:
-                result = None
-                if worker.connection in ready or worker.process.sentinel in ready:
-                    try:
-                        if worker.connection.poll():
-                            result = worker.connection.recv()
-                    except (EOFError, OSError):
-                        result = None
-                    if result is not None:
-                        worker.chunk = None
-                        yield result
-                        continue
-                    if worker.process.is_alive() and worker.process.sentinel not in ready:
-                        continue
-                    chunk, worker.chunk = worker.chunk, None
-                    worker.process.join(timeout=2.0)  # reap it, for its exit code
-                    code = worker.process.exitcode
+
+    def dispatch() -> None:
+        """Start workers (up to ``workers``) and give every idle one the next pending chunk."""
+        while pending and len(pool) < workers:
+            pool.append(_Worker(context, run_chunk))
+        for worker in list(pool):
+            if worker.chunk is None and pending:
+                chunk = pending.popleft()
+                try:
+                    worker.connection.send(payloads[chunk])
+                    worker.chunk = chunk
+                except OSError:  # died while idle: not the chunk's fault
+                    pending.appendleft(chunk)
                     worker.kill()
                     pool.remove(worker)
-                    deaths[chunk] += 1
-                    if deaths[chunk] <= RETRIES:
-                        pending.appendleft(chunk)
-                    else:
-                        reason = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
-                        yield failed_result(payloads[chunk],
-                                            f"worker died twice on this chunk ({reason}; e.g. out of memory)")
+
+    try:
+        while pending or any(w.chunk is not None for w in pool):
+            dispatch()
+            busy = [w for w in pool if w.chunk is not None]
+            ready = set(wait([w.connection for w in busy] + [w.process.sentinel for w in busy]))
+            finished = []
+            for worker in busy:
+                if worker.connection not in ready and worker.process.sentinel not in ready:
+                    continue
+                result = None
+                try:
+                    if worker.connection.poll():
+                        result = worker.connection.recv()
+                except (EOFError, OSError):
+                    result = None
+                if result is not None:
+                    worker.chunk = None
+                    finished.append(result)
+                    continue
+                if worker.process.is_alive() and worker.process.sentinel not in ready:
+                    continue
+                chunk, worker.chunk = worker.chunk, None
+                worker.process.join(timeout=2.0)  # reap it, for its exit code
+                code = worker.process.exitcode
+                worker.kill()
+                pool.remove(worker)
+                deaths[chunk] += 1
+                if deaths[chunk] <= RETRIES:
+                    pending.appendleft(chunk)
+                else:
+                    reason = f"signal {-code}" if code is not None and code < 0 else f"exit code {code}"
+                    finished.append(failed_result(payloads[chunk],
+                                                  f"worker died twice on this chunk ({reason}; e.g. out of memory)"))
+            dispatch()  # the workers that just finished compute on while the caller handles their results
+            yield from finished
         for worker in pool:
             with contextlib.suppress(Exception):
                 worker.connection.send(None)
