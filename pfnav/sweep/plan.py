@@ -149,8 +149,7 @@ def build_plan(spec, data: dict, source: str, columns: dict[str, np.ndarray], n:
     else:
         plan.batch_size = spec.sim.batch_size or auto_batch_size(spec, n)
     for g, group in enumerate(plan.groups):
-        for start in range(0, len(group.indices), plan.batch_size):
-            plan.chunks.append((g, group.indices[start : start + plan.batch_size]))
+        plan.chunks += [(g, part) for part in split_evenly(group.indices, plan.batch_size)]
     plan.chunks.sort(key=lambda chunk: int(chunk[1][0]))
     return plan
 
@@ -297,15 +296,42 @@ def _check_placement(spec, plan, indices, fail) -> None:
                 fail([indices[k]], f"the goal {goal[k].tolist()} lies inside obstacle {label!r}")
 
 
+def split_evenly(indices: np.ndarray, batch_size: int) -> list[np.ndarray]:
+    """``indices`` in the fewest chunks of at most ``batch_size`` points, their sizes differing by at most
+    one (10 points at batch 3: 3, 3, 2, 2, not 3, 3, 3, 1), so that no chunk is a straggler."""
+    if not len(indices):
+        return []
+    return np.array_split(indices, math.ceil(len(indices) / batch_size))
+
+
+def balanced_count_above(k: float) -> int:
+    """The smallest balanced chunk count >= ``k``: 1, 2 or a multiple of 4. Equal chunks then share evenly
+    among 1, 2 or 4 workers (7 chunks on 2 workers leave one worker a chunk behind: with few chunks, the
+    last one runs on half the machine)."""
+    k = max(1, math.ceil(k))
+    return k if k <= 2 else 4 * math.ceil(k / 4)
+
+
+def balanced_count_near(k: float) -> int:
+    """The balanced chunk count nearest to ``k`` (the larger one on a tie)."""
+    above = balanced_count_above(k)
+    below = {1: 1, 2: 1, 4: 2}.get(above, above - 4)
+    return below if k - below < above - k else above
+
+
 def auto_batch_size(spec, n: int, budget: int = MEMORY_BUDGET) -> int:
     """Points per chunk, from the number of points, the state size and a memory budget.
 
     Large sweeps: chunks of about EFFICIENT_BATCH points (numpy's ~1 us per call is then negligible against
-    the work of a call), of equal size. Small sweeps (< 2 x EFFICIENT_BATCH points, where a point is often
-    costly): about TARGET_CHUNKS chunks, so that workers share them. Either way no chunk's stored samples
-    (when time series are kept) and working arrays exceed ``budget``."""
+    the work of a call). Small sweeps (< 2 x EFFICIENT_BATCH points, where a point is often costly): up to
+    TARGET_CHUNKS chunks of at least MIN_BATCH points (at least 2 chunks, so two workers share any sweep).
+    Either way the count is balanced (:func:`balanced_count_above`: 1, 2 or a multiple of 4, equal sizes
+    by :func:`split_evenly`) and no chunk's stored samples (when time series are kept) and working arrays
+    exceed ``budget``. The count depends on the spec and ``n`` only, never on the workers."""
     from pfnav.sim.simulate import record_times
 
+    if n <= 1:
+        return 1
     plant = spec.plant.build()
     n_samples = len(record_times(spec.sim)[0])
     keep = spec.sweep.kept_points(n) > 0 if spec.sweep else True
@@ -313,9 +339,10 @@ def auto_batch_size(spec, n: int, budget: int = MEMORY_BUDGET) -> int:
                + (len(spec.controller.terms) + len(spec.constraints) + 1) * plant.n_controls
                + len(spec.constraints) + len(spec.obstacles))
     per_point = 8 * 256 * plant.n_states + (8 * columns * n_samples if keep else 0)
-    by_memory = max(1, budget // per_point)
+    largest = max(1, min(budget // per_point, MAX_BATCH))
     if n >= 2 * EFFICIENT_BATCH:
-        wanted = math.ceil(n / round(n / EFFICIENT_BATCH))
+        count = balanced_count_near(n / EFFICIENT_BATCH)
     else:
-        wanted = max(MIN_BATCH, math.ceil(n / TARGET_CHUNKS))
-    return int(max(1, min(by_memory, wanted, MAX_BATCH)))
+        count = next((c for c in (TARGET_CHUNKS, 4, 2) if n / c >= MIN_BATCH), 2)
+    count = max(count, balanced_count_above(n / largest))
+    return math.ceil(n / count)

@@ -48,6 +48,23 @@ def test_identical_bytes_for_1_and_2_workers_and_dask(tmp_path, write_yaml):
             assert (outs[label] / name).read_bytes() == (outs["w1"] / name).read_bytes(), (label, name)
 
 
+def test_fixed_step_results_do_not_depend_on_the_chunking(tmp_path, write_yaml):
+    """Chunks never depend on the workers (a solve_ivp batch shares its step sizes, so there they must not);
+    with fixed-step RK4 every point's arithmetic is elementwise, so even another chunking gives the same
+    bytes: batch_size 1, 7 (uneven: 6 chunks of 6-7 points), 40 and automatic."""
+    outs = []
+    for size in ["1", "7", "40", "null"]:
+        config = write_yaml(f"c{size}.yaml", SWEEP.replace("batch_size: 7", f"batch_size: {size}"))
+        result = run(config, "--out", tmp_path / size, "--workers", 2)
+        assert result.exit_code == 0, result.output
+        outs.append(tmp_path / size / f"c{size}")
+    reference = (outs[0] / "sweep.csv").read_bytes()
+    assert len(reference.splitlines()) == 41
+    for out in outs[1:]:
+        assert (out / "sweep.csv").read_bytes() == reference, out
+        assert (out / "runs/4/timeseries.csv").read_bytes() == (outs[0] / "runs/4/timeseries.csv").read_bytes()
+
+
 def test_a_sweep_without_time_series_writes_a_fixed_set_of_files(tmp_path, write_yaml):
     config = write_yaml("s.yaml", SWEEP.replace("{first: 5}", "none").replace("n: 40", "n: 300"))
     assert run(config, "--out", tmp_path, "--workers", 1).exit_code == 0

@@ -7,7 +7,14 @@ from pfnav.spec.errors import SpecError
 from pfnav.spec.load import load_raw
 from pfnav.spec.model import validate_spec
 from pfnav.sweep.expand import expand_columns
-from pfnav.sweep.plan import MAX_BATCH, auto_batch_size, build_plan
+from pfnav.sweep.plan import (
+    MAX_BATCH,
+    auto_batch_size,
+    balanced_count_above,
+    balanced_count_near,
+    build_plan,
+    split_evenly,
+)
 from tests.specs import POINT_MASS, POSITION_PPC
 
 SPEC = """
@@ -93,11 +100,15 @@ def test_auto_batch_size_follows_points_state_and_memory(write_yaml):
     path = write_yaml("plan.yaml", SPEC + sweep)
     data, _ = load_raw(path)
     spec = validate_spec(data, str(path))
-    assert auto_batch_size(spec, 10) == 32  # few points: one chunk
-    assert auto_batch_size(spec, 1000) == 125  # a small sweep: 8 chunks for the workers to share
+    assert auto_batch_size(spec, 1) == 1
+    assert auto_batch_size(spec, 10) == 5  # few points: two chunks, so that two workers share them
+    assert auto_batch_size(spec, 60) == 30
+    assert auto_batch_size(spec, 200) == 50  # a small sweep: up to 8 chunks of >= 32 points (here 4)
+    assert auto_batch_size(spec, 1000) == 125
     assert auto_batch_size(spec, 10_000) == 5000  # large: equal chunks of about 4096 points
-    assert auto_batch_size(spec, 50_000) == 4167
-    assert auto_batch_size(spec, 10**6) == 4099  # 10**6 / round(10**6 / 4096) = 10**6 / 244
+    assert auto_batch_size(spec, 14_000) == 3500  # 4 chunks, not 3 (which would leave a worker idle)
+    assert auto_batch_size(spec, 50_000) == 4167  # 12 chunks
+    assert auto_batch_size(spec, 10**6) == 4099  # 10**6 / 244 (244 = 4 x 61: balanced, nearest 10**6 / 4096)
     kept = spec.model_copy(update={"sweep": spec.sweep.model_copy(update={"save_timeseries": "all"}),
                                    "sim": spec.sim.model_copy(update={"t_final": 20.0, "dt": 0.001})})
     size = auto_batch_size(kept, 10**6, budget=64 * 2**20)
@@ -108,10 +119,35 @@ def test_auto_batch_size_follows_points_state_and_memory(write_yaml):
 def test_batch_size_override_sets_the_chunks(write_yaml):
     plan = plan_for(write_yaml, "sweep: {random: {n: 10, parameters: {initial.x: {low: 0.5, high: 1}}}}\n",
                     extra="")
-    assert len(plan.chunks) == 1
+    assert [len(c) for _, c in plan.chunks] == [5, 5]  # automatic: two chunks
     path = write_yaml("plan2.yaml", SPEC.replace("dt: 0.01}", "dt: 0.01, batch_size: 3}")
                       + "sweep: {random: {n: 10, parameters: {initial.x: {low: 0.5, high: 1}}}}\n")
     data, _ = load_raw(path)
     spec = validate_spec(data, str(path))
     plan = build_plan(spec, data, str(path), *reversed(expand_columns(spec.sweep)))
-    assert [len(c) for _, c in plan.chunks] == [3, 3, 3, 1]
+    assert [len(c) for _, c in plan.chunks] == [3, 3, 2, 2]  # at most 3, sizes within one
+
+
+def test_balanced_chunk_counts_share_evenly_among_1_2_and_4_workers():
+    assert [balanced_count_above(k) for k in (0.2, 1, 1.5, 2, 2.1, 4, 5, 8.5, 13)] == [1, 1, 2, 2, 4, 4, 8, 12, 16]
+    assert [balanced_count_near(k) for k in (1.4, 1.5, 2.44, 3.4, 6, 12.2, 13.9, 24.4)] == [1, 2, 2, 4, 8, 12, 12, 24]
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 9, 10, 33, 60, 61, 200, 255, 1000, 8191, 8192, 14_000, 50_000, 123_457])
+def test_auto_chunks_are_even_and_share_among_two_and_four_workers(write_yaml, n):
+    sweep = "sweep: {random: {n: 100, parameters: {initial.x: {low: 0, high: 1}}}, save_timeseries: none}\n"
+    path = write_yaml("plan.yaml", SPEC + sweep)
+    data, _ = load_raw(path)
+    spec = validate_spec(data, str(path))
+    chunks = split_evenly(np.arange(n), auto_batch_size(spec, n))
+    sizes = [len(c) for c in chunks]
+    assert sum(sizes) == n and np.array_equal(np.concatenate(chunks), np.arange(n))
+    assert max(sizes) - min(sizes) <= 1 and max(sizes) <= MAX_BATCH
+    assert len(chunks) == min(n, 2) or len(chunks) % 4 == 0  # 1, 2 or a multiple of 4
+    assert n < 64 or min(sizes) >= 32  # no needlessly small chunk (numpy's per-call cost)
+
+
+def test_split_evenly_keeps_the_order_and_the_bound():
+    parts = split_evenly(np.arange(10, 20), 3)
+    assert [p.tolist() for p in parts] == [[10, 11, 12], [13, 14, 15], [16, 17], [18, 19]]
+    assert split_evenly(np.arange(0), 3) == []
