@@ -192,6 +192,19 @@ def _terminate(signum, frame):
 
 def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
                final: Path, resume_hint: str):
+    from pfnav.sweep.engine import start_backend
+
+    session = start_backend(backend, workers)  # a dask cluster boots while the sweep is planned
+    try:
+        return _plan_and_run_sweep(spec, data, source, run_dir, workers, backend, progress, final, resume_hint,
+                                   session)
+    finally:
+        if session is not None:
+            session.close()
+
+
+def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
+                        final: Path, resume_hint: str, session):
     import shutil
     import signal
     import sys
@@ -203,7 +216,7 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
     from pfnav.sweep.engine import ChunkPayload, execute
     from pfnav.sweep.expand import expand_columns
     from pfnav.sweep.plan import build_plan
-    from pfnav.sweep.store import Journal, SweepCsv, chunk_key, stale_temp_dirs
+    from pfnav.sweep.store import Journal, SweepCsv, stale_temp_dirs
 
     n, columns = expand_columns(spec.sweep)
     plan = build_plan(spec, data, source, columns, n)
@@ -222,14 +235,15 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
     payloads, keys, cached = [], {}, []
     for c, (g, indices) in enumerate(plan.chunks):
         keep_rows = np.flatnonzero(indices < kept)
-        keys[c] = chunk_key(plan.point_hashes(g, indices), keep_rows)
+        values = plan.values(indices)
+        keys[c] = plan.chunk_key(g, values, keep_rows)
         found = journal.get(keys[c], c)
         if found is not None:
             cached.append(found)
             continue
         group = plan.groups[g]
-        payloads.append(ChunkPayload(c, group.key, group.data, plan.array_paths, plan.values(indices), indices,
-                                     keep_rows, tuple(wanted)))
+        payloads.append(ChunkPayload(c, group.key, group.data, plan.array_paths, values, indices, keep_rows,
+                                     tuple(wanted)))
     previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
         with _progress(progress, n, spec.name) as advance:
@@ -237,7 +251,7 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
             for result in cached:
                 writer.add(result, plan.chunks[result.chunk][0])
                 advance(len(result.indices))
-            for result in execute(payloads, workers, backend):
+            for result in execute(payloads, workers, backend, session):
                 journal.add(keys[result.chunk], result)
                 writer.add(result, plan.chunks[result.chunk][0])
                 advance(len(result.indices))

@@ -175,16 +175,29 @@ def _finite(value):
     return value
 
 
+def start_backend(backend: str, workers: int):
+    """What to start before planning, so that it boots while the parent plans: the dask cluster (a
+    :class:`~pfnav.sweep.dask_backend.DaskSession`, to be closed); None for the process pool (forked
+    workers start in milliseconds, with the parent's modules)."""
+    if backend != "dask":
+        return None
+    from pfnav.sweep.dask_backend import DaskSession
+
+    return DaskSession(workers)
+
+
 def execute(
     payloads: list[ChunkPayload],
     workers: int,
     backend: str = "process",
+    session=None,
 ) -> Iterator[ChunkResult]:
-    """Run every chunk on ``backend`` ("process" or "dask"); yields results as chunks finish."""
+    """Run every chunk on ``backend`` ("process" or "dask"; ``session`` from :func:`start_backend`);
+    yields results as chunks finish."""
     if backend == "dask":
         from pfnav.sweep.dask_backend import execute_dask
 
-        yield from execute_dask(payloads, workers, run_chunk)
+        yield from execute_dask(payloads, workers, run_chunk, session)
         return
     if workers <= 1 or len(payloads) <= 1:
         for payload in payloads:

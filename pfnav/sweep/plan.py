@@ -59,11 +59,14 @@ class SweepPlan:
             return np.empty((len(indices), 0))
         return np.stack([np.asarray(self.columns[p][indices], dtype=float) for p in self.array_paths], axis=1)
 
-    def point_hashes(self, group: int, indices: np.ndarray) -> list[str]:
-        """Content hash of each point's resolved spec: its group's spec hash + its array values."""
-        values = self.values(indices)
-        base = self.groups[group].key.encode() + json.dumps(self.array_paths).encode()
-        return [hashlib.sha256(base + row.tobytes()).hexdigest()[:32] for row in values]
+    def chunk_key(self, group: int, values: np.ndarray, keep_rows: np.ndarray) -> str:
+        """Content hash of a chunk (journal key): its group's spec hash, the array paths, its points' (B, P)
+        array values in order (``values``, from :meth:`values`) and which rows keep their time series. One
+        hash over the bytes, not one per point (50,000 points: milliseconds, not a second)."""
+        digest = hashlib.sha256(self.groups[group].key.encode() + json.dumps(self.array_paths).encode())
+        digest.update(np.ascontiguousarray(values, dtype=float).tobytes())
+        digest.update(b"|" + np.asarray(keep_rows, dtype=np.int64).tobytes())
+        return digest.hexdigest()
 
 
 def _is_number(value: Any) -> bool:

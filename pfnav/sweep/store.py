@@ -37,6 +37,7 @@ class SweepCsv:
                  groups_first: list[int], chunk_groups: list[int], wanted: list[str]):
         self.path, self.columns, self.n, self.failures = path, columns, n, failures
         self.params = list(columns)
+        self.param_values = [[_python(v) for v in column.tolist()] for column in columns.values()]  # as Python, once
         self.group_names: dict[int, list[str]] = {}
         self.group_of_chunk = chunk_groups
         self.groups_first = groups_first
@@ -90,7 +91,7 @@ class SweepCsv:
                 status, error, names, cells = self.ready.pop(i)
             else:
                 break
-            row = [i, *(_python(self.columns[p][i]) for p in self.params), status, error]
+            row = [i, *(values[i] for values in self.param_values), status, error]
             if self.header and names == self.header:  # the worker's text as it is
                 rows.append(row)
                 tails.append(cells)
@@ -229,8 +230,3 @@ def stale_temp_dirs(final: Path) -> list[Path]:
         if pid.isdigit() and int(pid) != os.getpid() and not _pid_alive(int(pid)):
             stale.append(path)
     return sorted(stale)
-
-
-def chunk_key(point_hashes: list[str], keep_rows: np.ndarray) -> str:
-    text = ",".join(point_hashes) + "|" + ",".join(map(str, keep_rows.tolist()))
-    return hashlib.sha256(text.encode()).hexdigest()
