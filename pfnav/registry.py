@@ -9,8 +9,11 @@ builds its batched implementation with ``spec.build(batch)``. ``spec_union(kind)
 from __future__ import annotations
 
 import difflib
+import functools
 import importlib
+import importlib.util
 import pkgutil
+import re
 from collections.abc import Sequence
 from typing import Annotated, Any, ClassVar, Literal, Union
 
@@ -105,6 +108,41 @@ def load_components() -> None:
     _LOADED = True
 
 
+_REGISTER_CALL = re.compile(r'^@register\(\s*"(\w+)"\s*,\s*"([^"]+)"\s*\)', re.MULTILINE)
+
+
+@functools.cache
+def component_index() -> dict[tuple[str, str], str]:
+    """``(kind, name) -> module`` of every component, read from the modules' source text (the literal
+    ``@register("kind", "name")`` lines) without importing them: a spec imports only the components it
+    uses, which saves most of the start-up (~100 pydantic models). A test checks the index against the
+    registry that importing everything fills."""
+    index: dict[tuple[str, str], str] = {}
+    for package_name in COMPONENT_PACKAGES:
+        package = importlib.import_module(package_name)
+        for info in pkgutil.iter_modules(package.__path__):
+            module = f"{package_name}.{info.name}"
+            spec = importlib.util.find_spec(module)
+            if spec is None or not spec.origin or not spec.origin.endswith(".py"):
+                continue
+            with open(spec.origin, encoding="utf-8") as source:
+                for kind, name in _REGISTER_CALL.findall(source.read()):
+                    index[(kind, name)] = module
+    return index
+
+
+def load_only(wanted: set[tuple[str, str]]) -> bool:
+    """Import the modules of the ``(kind, name)`` components; False if one is not in the index (then
+    only :func:`load_components` gives the full registry, e.g. for an unknown name's error)."""
+    if not _LOADED:
+        index = component_index()
+        if any(key not in index for key in wanted):
+            return False
+        for key in sorted(wanted):
+            importlib.import_module(index[key])
+    return all(name in _REGISTRY[kind] for kind, name in wanted)
+
+
 def registered(kind: str) -> dict[str, type[ComponentSpec]]:
     load_components()
     return dict(sorted(_REGISTRY[kind].items()))
@@ -124,9 +162,12 @@ def unknown_name_message(kind: str, name: str, names: Sequence[str]) -> str:
     return f"unknown {kind} type {name!r}; registered: {', '.join(names) or '(none)'}.{hint}"
 
 
-def spec_union(kind: str) -> Any:
-    """The discriminated union of every registered spec of ``kind``."""
-    classes = tuple(registered(kind).values())
+def spec_union(kind: str, names: frozenset[str] | None = None) -> Any:
+    """The discriminated union of the registered specs of ``kind`` (only ``names``, if given)."""
+    if names is None:
+        classes = tuple(registered(kind).values())
+    else:
+        classes = tuple(_REGISTRY[kind][n] for n in sorted(names))
     if not classes:
         return _Never
     if len(classes) == 1:

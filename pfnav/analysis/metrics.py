@@ -105,8 +105,14 @@ class MetricStream:
         inf = np.full(batch, np.inf)
         self.value_min = self.value_max = self.final_values = None
         self.path_length = np.zeros(batch)
-        self.peak = -inf.copy()
-        self.term_peak = [-inf.copy() for _ in self.term_names]
+        # |total control| and |term k| of the current sample (rows 0 and 1..K), and their running peaks:
+        # one (1 + K, B) buffer, so the peaks and the active counts are one array operation each
+        self.norms = np.empty((1 + len(self.term_names), batch))
+        self.peaks = np.full_like(self.norms, -np.inf)
+        self.peak, self.term_peak = self.peaks[0], list(self.peaks[1:])
+        steps = np.diff(t)
+        # term_active_time: with evenly spaced samples, the count of active intervals times the spacing
+        self.spacing = float(steps[0]) if len(steps) and np.allclose(steps, steps[0], rtol=1e-9, atol=0) else None
         self.margin_min = [inf.copy() for _ in self.margin_names]
         self.distance_min = [inf.copy() for _ in self.distance_names]
         self.final_boundary = [np.full(batch, np.nan) for _ in (*self.margin_names, *self.distance_names)]
@@ -119,8 +125,8 @@ class MetricStream:
         self.distance_last = [None for _ in self.distance_names]
         self.bounce_sign = [np.zeros(batch) for _ in self.distance_names]
         self.bounces = [np.zeros(batch) for _ in self.distance_names]
-        self.term_active = [np.zeros(batch) for _ in self.term_names]
-        self.term_was_active = [np.zeros(batch, dtype=bool) for _ in self.term_names]
+        self.term_active = np.zeros((len(self.term_names), batch))  # active intervals (or seconds)
+        self.term_was_active = None
         self.p = []  # the last positions (window of 2)
         self.v = []  # the last velocities (window of 2)
         self.i = -1
@@ -155,10 +161,12 @@ class MetricStream:
         if within is not None:
             outside &= within
         np.copyto(self.last_outside, i, where=outside)
-        _running(np.maximum, self.peak, _norm(total), within)
-        term_norms = [_norm(u) for u in terms]  # for the peaks and the active times
-        for peak, norm in zip(self.term_peak, term_norms, strict=True):
-            _running(np.maximum, peak, norm, within)
+        norms = self.norms
+        _norm_into(total, norms[0])
+        for k, u in enumerate(terms):
+            _norm_into(u, norms[k + 1])
+        _running(np.maximum, self.peaks, norms, None if within is None else within[None, :])
+        term_norms = norms[1:]
         for low, x in zip([*self.margin_min, *self.distance_min], boundaries, strict=True):
             _running(np.minimum, low, x, within)
         self._events(i, task, term_norms, distances, within)
@@ -170,10 +178,10 @@ class MetricStream:
     def _events(self, i, task, term_norms, distances, within) -> None:
         """term_active_time, obstacle_bounces and heading_variation (first-order differences)."""
         dt = self.t[i] - self.t[i - 1] if i else 0.0
-        for k, norm in enumerate(term_norms):
-            if i:
-                _add(self.term_active[k], dt * self.term_was_active[k], within)
-            self.term_was_active[k] = norm > 0
+        if i and len(term_norms):
+            was_active = self.term_was_active if self.spacing is not None else dt * self.term_was_active
+            _add(self.term_active, was_active, None if within is None else within[None, :])
+        self.term_was_active = term_norms > 0
         for k, d in enumerate(distances):
             if i:
                 rate = (d - self.distance_last[k]) / dt
@@ -276,12 +284,21 @@ class MetricStream:
         columns.update({f"obstacle_min_distance.{n}": v for n, v in zip(self.distance_names, self.distance_min,
                                                                           strict=True)})
         columns.update({f"obstacle_bounces.{n}": v for n, v in zip(self.distance_names, self.bounces, strict=True)})
-        columns.update({f"term_active_time.{n}": v for n, v in zip(self.term_names, self.term_active, strict=True)})
+        active = self.term_active * self.spacing if self.spacing is not None else self.term_active
+        columns.update({f"term_active_time.{n}": v for n, v in zip(self.term_names, active, strict=True)})
         return columns
 
 
 def _norm(x: np.ndarray) -> np.ndarray:
     return np.abs(x[:, 0]) if x.shape[1] == 1 else np.sqrt(np.sum(x * x, axis=1))
+
+
+def _norm_into(x: np.ndarray, out: np.ndarray) -> None:
+    """:func:`_norm` written into ``out`` (no new array)."""
+    if x.shape[1] == 1:
+        np.abs(x[:, 0], out=out)
+    else:
+        np.sqrt(np.sum(x * x, axis=1), out=out)
 
 
 def _interior(f0, f1, f2, t0, t1, t2):
@@ -303,7 +320,7 @@ def _running(op, acc: np.ndarray, x: np.ndarray, within) -> None:
     if within is None:
         op(acc, x, out=acc)
     else:
-        mask = within if x.ndim == 1 else within[:, None]
+        mask = within if within.ndim == x.ndim else within[:, None]  # 1-D points mask, or pre-shaped
         acc[...] = np.where(mask, op(acc, x), acc)
 
 
@@ -347,7 +364,10 @@ def _plain(values: np.ndarray) -> list:
     """Python values of a metric column: bools stay bools, non-finite floats become None."""
     if values.dtype == bool:
         return values.tolist()
-    return [v if math.isfinite(v) else None for v in values.astype(float).tolist()]
+    values = values.astype(float)
+    if np.isfinite(values).all():  # the common case, without a Python test per value
+        return values.tolist()
+    return [v if math.isfinite(v) else None for v in values.tolist()]
 
 
 def result_columns(result: Result) -> dict[str, np.ndarray]:

@@ -10,12 +10,29 @@ Derivative = Callable[[float, np.ndarray], np.ndarray]
 
 
 def rk4_step(f: Derivative, t: float, x: np.ndarray, dt: float, k1: np.ndarray | None = None) -> np.ndarray:
-    """One classical 4th-order Runge-Kutta step of the whole batch (``k1``: f(t, x) if already known)."""
+    """One classical 4th-order Runge-Kutta step of the whole batch (``k1``: f(t, x) if already known).
+
+    The stage states and the weighted sum are built in place (one new array each): a sweep's step is a
+    few dozen array operations, and at ~5000 points each saved temporary is ~1 % of the step."""
     k1 = f(t, x) if k1 is None else k1
-    k2 = f(t + dt / 2, x + dt / 2 * k1)
-    k3 = f(t + dt / 2, x + dt / 2 * k2)
-    k4 = f(t + dt, x + dt * k3)
-    return x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    half = dt / 2
+    k2 = f(t + half, _stage(x, half, k1))
+    k3 = f(t + half, _stage(x, half, k2))
+    k4 = f(t + dt, _stage(x, dt, k3))
+    weighted = k2 + k3  # x + dt/6 (k1 + 2 k2 + 2 k3 + k4)
+    weighted *= 2.0
+    weighted += k1
+    weighted += k4
+    weighted *= dt / 6
+    weighted += x
+    return weighted
+
+
+def _stage(x: np.ndarray, h: float, k: np.ndarray) -> np.ndarray:
+    """x + h k, as a new array."""
+    stage = k * h
+    stage += x
+    return stage
 
 
 def step_doubling_mismatch(f: Derivative, t: float, x: np.ndarray, two_steps: np.ndarray, dt: float) -> np.ndarray:

@@ -35,12 +35,14 @@ class System:
         return self.total(state, [term(t, state) for term in self.terms])
 
     def total(self, state: np.ndarray, controls: list[np.ndarray]) -> np.ndarray:
-        """The sum of the terms' forces, always in the same order (so it is bit-reproducible)."""
+        """The sum of the terms' forces, always in the same order (so it is bit-reproducible); a new array."""
         if not controls:
             return np.zeros((state.shape[0], self.plant.n_controls))
-        total = controls[0] + 0.0  # a new array (+0.0 also turns a -0.0 into 0.0, as a sum from zero does)
-        for control in controls[1:]:
-            total = total + control
+        if len(controls) == 1:
+            return controls[0] + 0.0  # a new array (+0.0 also turns a -0.0 into 0.0, as a sum from zero does)
+        total = controls[0] + controls[1]
+        for control in controls[2:]:
+            total += control
         return total
 
     def derivative(self, t: float, state: np.ndarray) -> np.ndarray:

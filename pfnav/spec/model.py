@@ -20,7 +20,7 @@ from pydantic import (
 )
 from pydantic import model_validator as _model_validator
 
-from pfnav.registry import load_components, spec_union
+from pfnav.registry import load_components, load_only, spec_union
 from pfnav.spec.errors import SpecError, describe_validation_error, format_path
 from pfnav.spec.names import check_run_name, run_name_problem
 
@@ -123,36 +123,85 @@ class ClaimSpec(Strict):
 
 
 @functools.cache
-def experiment_model() -> type[BaseModel]:
-    """Build the experiment model once every component module is imported."""
-    load_components()
+def experiment_model(components: frozenset[tuple[str, str]] | None = None) -> type[BaseModel]:
+    """The experiment model: its component fields are unions of every registered spec, or (``components``,
+    ``(kind, name)`` pairs) of those only — a spec's model needs only the components it names."""
+    if components is None:
+        load_components()
+
+    def union(kind: str):
+        if components is None:
+            return spec_union(kind)
+        return spec_union(kind, frozenset(name for k, name in components if k == kind))
+
     from pfnav.sweep.expand import SweepSpec
 
     obstacle_model = create_model(
         "ObstacleSpec",
         __config__=ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False),
         name=(str | None, None),
-        shape=(spec_union("shape"), ...),
-        motion=(spec_union("motion"), Field({"type": "static"}, validate_default=True)),  # default -> StaticSpec
+        shape=(union("shape"), ...),
+        motion=(union("motion"), Field({"type": "static"}, validate_default=True)),  # default -> StaticSpec
     )
     controller_model = create_model(
         "ControllerSpec",
         __config__=ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False),
         goal=(list[float], Field(default_factory=list, description="task-space goal")),
         goal_tolerance=(PositiveFloat, 1e-2),
-        terms=(list[spec_union("term")], Field(default_factory=list)),
+        terms=(list[union("term")], Field(default_factory=list)),
     )
     return create_model(
         "ExperimentSpec",
         __base__=ExperimentBase,
-        plant=(spec_union("plant") | None, None),
+        plant=(union("plant") | None, None),
         controller=(controller_model, Field(default_factory=controller_model)),
         obstacles=(list[obstacle_model], Field(default_factory=list)),
-        constraints=(list[spec_union("constraint")], Field(default_factory=list)),
-        analysis=(spec_union("analysis") | None, None),
+        constraints=(list[union("constraint")], Field(default_factory=list)),
+        analysis=(union("analysis") | None, None),
         sweep=(SweepSpec | None, None),
-        figures=(list[spec_union("figure")], Field(default_factory=list)),
+        figures=(list[union("figure")], Field(default_factory=list)),
     )
+
+
+def named_components(data: Any) -> frozenset[tuple[str, str]] | None:
+    """The ``(kind, name)`` of every component a spec mapping names, or None when a component entry is not
+    a mapping with a string ``type`` (the full model then gives the error, listing every registered type)."""
+    if not isinstance(data, dict):
+        return None
+    controller = data.get("controller") or {}
+    if not isinstance(controller, dict):
+        return None
+    entries = [("plant", data.get("plant")), ("analysis", data.get("analysis"))]
+    for kind, key, owner in (("term", "terms", controller), ("constraint", "constraints", data),
+                             ("figure", "figures", data), ("obstacle", "obstacles", data)):
+        items = owner.get(key) or []
+        if not isinstance(items, list):
+            return None
+        entries += [(kind, item) for item in items]
+    found = {("motion", "static")}  # the default motion
+    for kind, entry in entries:
+        if entry is None and kind in ("plant", "analysis"):
+            continue
+        if kind == "obstacle":
+            if not isinstance(entry, dict):
+                return None
+            pairs = [("shape", entry.get("shape")), *([("motion", entry["motion"])] if "motion" in entry else [])]
+        else:
+            pairs = [(kind, entry)]
+        for component_kind, component in pairs:
+            if not isinstance(component, dict) or not isinstance(component.get("type"), str):
+                return None
+            found.add((component_kind, component["type"]))
+    return frozenset(found)
+
+
+def model_for(data: Any) -> type[BaseModel]:
+    """The experiment model for a spec mapping: of the components it names when they are all known (their
+    modules alone are imported), else of every registered component."""
+    components = named_components(data)
+    if components is not None and load_only(set(components)):
+        return experiment_model(components)
+    return experiment_model()
 
 
 class ExperimentBase(Strict):
@@ -273,10 +322,10 @@ def non_finite_problem(data: Any, loc: tuple = ()) -> str | None:
 
 def validate_spec(data: dict, source: str) -> Any:
     """Validate a resolved spec mapping; bad input becomes one :class:`SpecError` paragraph."""
-    model = experiment_model()
     problem = non_finite_problem(data)
     if problem:
         raise SpecError(source, "invalid experiment spec: " + problem)
+    model = model_for(data)
     try:
         return model.model_validate(data)
     except ValidationError as exc:
