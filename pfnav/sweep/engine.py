@@ -203,9 +203,28 @@ def execute(
         for payload in payloads:
             yield run_chunk(payload)
         return
-    from pfnav.sweep.pool import run_pool
+    from pfnav.sweep.pool import FORK, run_pool
 
+    if FORK:
+        warm_up(payloads[0])
     yield from run_pool(payloads, workers, run_chunk, ChunkResult.failed)
+
+
+def warm_up(payload: ChunkPayload) -> None:
+    """Build one point of ``payload``'s system here, before the workers fork: they inherit what a first
+    build imports and caches (component modules, the group's validated spec, solved band fields) instead of
+    each redoing it, and the parent has them for its figures. Failures are left to the worker to report."""
+    from pfnav.sim.batch import SpecBatch
+    from pfnav.sim.system import build_system
+
+    try:
+        spec = _group_spec(payload.key, json.dumps(payload.spec_data, sort_keys=True))
+        if spec.analysis is not None or not len(payload.indices):
+            return
+        build_system(SpecBatch(spec, 1, {p: payload.values[:1, k] for k, p in enumerate(payload.paths)}),
+                     payload.indices[:1])
+    except Exception:  # the chunk's worker reports it, with its points
+        pass
 
 
 RunChunk = Callable[[ChunkPayload], ChunkResult]

@@ -20,6 +20,7 @@ from collections import deque
 from multiprocessing.connection import wait
 
 RETRIES = 1  # a chunk whose worker died is tried once more in a fresh worker
+FORK = sys.platform.startswith("linux")  # workers are forked (a copy of the parent), else spawned
 
 
 def _die_with_parent(parent: int) -> None:
@@ -77,7 +78,7 @@ def run_pool(payloads, workers: int, run_chunk, failed_result):
 
     A worker whose result arrives is given its next chunk before the result is handed on, so no worker
     waits while the caller writes (sweep.csv, the journal's fsync)."""
-    context = mp.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+    context = mp.get_context("fork" if FORK else "spawn")
     pending = deque(range(len(payloads)))
     deaths = [0] * len(payloads)
     pool: list[_Worker] = []
