@@ -147,6 +147,10 @@ def files_in(folder: Path) -> tuple[int, int]:
     return len(files), sum(p.stat().st_size for p in files)
 
 
+def walls(runs: list[dict]) -> str:
+    return ", ".join(f"{run['wall']:.2f}" for run in runs)
+
+
 def machine() -> str:
     cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
                 if line.startswith("model name")), platform.processor()) if Path("/proc/cpuinfo").exists() else ""
@@ -200,24 +204,39 @@ def main() -> None:
     try:
         import distributed  # noqa: F401
 
-        dask = run_cli(configs[50_000], root / "dask", "--backend", "dask", "--workers", "2")
-        pool = results[50_000][1]
-        rows += [("**Backends (Ex1, 50,000 points, 2 workers)**", ""),
-                 ("process pool (the default run above)", f"{pool['wall']:.2f} s"),
-                 ("dask LocalCluster (cluster start-up included)", f"{dask['wall']:.2f} s (exit {dask['code']})"),
+        # alternating pool / dask runs, the best of each (a shared machine's load drifts during a run)
+        def dask_run():
+            return run_cli(configs[50_000], root / "dask", "--backend", "dask", "--workers", "2")
+
+        pools, dasks = [results[50_000][1]], [dask_run()]
+        pools.append(run_cli(configs[50_000], root / "pool", "--workers", "2"))
+        dasks.append(dask_run())
+        pool, dask = min(pools, key=lambda r: r["wall"]), min(dasks, key=lambda r: r["wall"])
+        rows += [("**Backends (Ex1, 50,000 points, 2 workers; the best of 2 runs each, alternating)**", ""),
+                 ("process pool", f"{pool['wall']:.2f} s (runs: {walls(pools)})"),
+                 ("dask LocalCluster (cluster start-up and shutdown included)",
+                  f"{dask['wall']:.2f} s (runs: {walls(dasks)}; exit {dask['code']})"),
                  ("dask / process pool time (target <= 1.10)", f"**{dask['wall'] / pool['wall']:.2f}**")]
     except ImportError:
         rows.append(("dask", "not installed"))
 
     ex2 = Path(__file__).resolve().parents[1] / "configs/vector_potential/ex2_targets_sweep.yaml"
     if ex2.exists():
-        # the engine's automatic chunks (7 of <= 32 points), 20 s of the 60 (keeps `make bench` short)
-        heavy = ["--set", "sim.batch_size=null", "--set", "sim.t_final=20.0", "--set", "expect=[]"]
-        heavy1 = run_cli(ex2, root / "ex2_w1", "--workers", "1", *heavy)
-        heavy2 = run_cli(ex2, root / "ex2_w2", "--workers", "2", *heavy)
-        rows += [("**Compute-bound: Ex2, 200 random targets (harmonic-field terms, 20 s at dt 0.02)**", ""),
+        from pfnav.spec.load import load_raw
+
+        # 200 targets (the compute-bound sweep; the config has 60), the engine's automatic chunks
+        # (4 of 50), the first 20 s of the 60 (keeps `make bench` short); figure drawn, as `pfnav run` does
+        heavy = ["sim.batch_size=null", "sim.t_final=20.0", "expect=[]", "sweep.random.n=200"]
+        dt = load_raw(ex2, heavy)[0]["sim"]["dt"]
+        sets = [a for h in heavy for a in ("--set", h)]
+        heavy1 = run_cli(ex2, root / "ex2_w1", "--workers", "1", *sets)
+        heavy2 = run_cli(ex2, root / "ex2_w2", "--workers", "2", *sets)
+        rows += [(f"**Compute-bound: Ex2 (Fig 8 controller, harmonic-field terms), 200 random targets, 20 s at dt "
+                  f"{dt:g}**", ""),
                  ("`--workers 1`: wall (CPU)", f"{heavy1['wall']:.2f} s ({heavy1['cpu']:.2f} s)"),
-                 ("`--workers 2`: wall (CPU)", f"{heavy2['wall']:.2f} s ({heavy2['cpu']:.2f} s)"),
+                 ("`--workers 2`: wall (CPU, all processes)", f"{heavy2['wall']:.2f} s ({heavy2['cpu']:.2f} s)"),
+                 ("CPU with 2 workers / CPU with 1 (1.00: no work repeated per worker; more on a loaded machine)",
+                  f"{heavy2['cpu'] / heavy1['cpu']:.2f}"),
                  ("speed-up 2 vs 1 worker (target >= 1.7)", f"**{heavy1['wall'] / heavy2['wall']:.2f}x**")]
 
     big = run_cli(configs[100_000], root / "big")
