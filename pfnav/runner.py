@@ -242,8 +242,9 @@ def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend
             cached.append(found)
             continue
         group = plan.groups[g]
+        params = [[writer.param_values[k][i] for i in indices.tolist()] for k in range(len(columns))]
         payloads.append(ChunkPayload(c, group.key, group.data, plan.array_paths, values, indices, keep_rows,
-                                     tuple(wanted)))
+                                     tuple(wanted), params))
     previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
         with _progress(progress, n, spec.name) as advance:

@@ -29,6 +29,7 @@ class ChunkPayload:
     indices: np.ndarray  # (B,) global point indices
     keep: np.ndarray  # batch rows whose time series are kept
     wanted: tuple[str, ...] = ()  # metrics the claims read (returned as values, the rest as CSV text only)
+    params: list[list] | None = None  # per sweep parameter, its points' values (sweep.csv's cells)
 
 
 @dataclass
@@ -41,13 +42,20 @@ class ChunkResult:
     status: list[str]
     errors: list[str]
     files: dict[int, dict[str, bytes]] = field(default_factory=dict)  # index -> {runs/<i>/ file: content}
+    rows: list[str] | None = None  # per point, its whole sweep.csv row (index, parameters, status, error, cells)
 
     @classmethod
-    def build(cls, chunk, indices, names, columns, status, errors, files=None, wanted=()) -> ChunkResult:
-        """From metric columns (plain values): the CSV text of every point, the wanted columns kept."""
+    def build(cls, chunk, indices, names, columns, status, errors, files=None, wanted=(),
+              params=None) -> ChunkResult:
+        """From metric columns (plain values): the CSV text of every point, the wanted columns kept; with the
+        points' ``params`` values also their whole sweep.csv rows (so that the parent only writes them)."""
         cells = format_cells(columns, len(indices))
         values = {n: c for n, c in zip(names, columns, strict=True) if n in wanted}
-        return cls(chunk, list(indices), list(names), cells, values, list(status), list(errors), files or {})
+        rows = None
+        if params is not None and names:
+            heads = csv_lines(list(zip(indices, *params, status, errors, strict=True)))
+            rows = [f"{head},{tail}" for head, tail in zip(heads, cells, strict=True)]
+        return cls(chunk, list(indices), list(names), cells, values, list(status), list(errors), files or {}, rows)
 
     @classmethod
     def failed(cls, payload: ChunkPayload, message: str) -> ChunkResult:
@@ -113,7 +121,8 @@ def run_chunk(payload: ChunkPayload) -> ChunkResult:
                  for k, b in enumerate(run.kept)}
     names = list(run.metrics)
     return ChunkResult.build(payload.chunk, [int(i) for i in payload.indices], names,
-                             [_plain(run.metrics[n]) for n in names], run.status, run.errors, files, payload.wanted)
+                             [_plain(run.metrics[n]) for n in names], run.status, run.errors, files, payload.wanted,
+                             payload.params)
 
 
 def csv_bytes(columns: list[str], table: np.ndarray) -> bytes:
@@ -159,7 +168,7 @@ def _run_analysis_chunk(payload: ChunkPayload) -> ChunkResult:
         errors.append("")
     columns = [[row.get(n) for row in rows] for n in names]
     return ChunkResult.build(payload.chunk, payload.indices.tolist(), names, columns, status, errors, files,
-                             payload.wanted)
+                             payload.wanted, payload.params)
 
 
 def _finite(value):

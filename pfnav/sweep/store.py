@@ -42,7 +42,7 @@ class SweepCsv:
         self.group_of_chunk = chunk_groups
         self.groups_first = groups_first
         self.chunks_left = {g: chunk_groups.count(g) for g in range(len(groups_first))}
-        self.ready: dict[int, tuple] = {}
+        self.ready: dict[int, tuple[ChunkResult, int]] = {}  # point -> (its chunk's result, its row there)
         self.next = 0
         self.header: list[str] | None = None
         self.status = ["failed"] * n
@@ -57,12 +57,7 @@ class SweepCsv:
         if result.names and group not in self.group_names:
             self.group_names[group] = result.names
         self.chunks_left[group] -= 1
-        for k, index in enumerate(result.indices):
-            self.status[index], self.errors[index] = result.status[k], result.errors[k]
-            self.ready[index] = (result.status[k], result.errors[k], result.names, result.cells[k])
-            for name, values in self.wanted.items():
-                column = result.values.get(name)
-                values[index] = column[k] if column is not None else None
+        self.ready.update((index, (result, k)) for k, index in enumerate(result.indices))
         self._flush()
 
     def _metric_names(self) -> list[str] | None:
@@ -82,28 +77,47 @@ class SweepCsv:
             self.header = names
             self.writer.writerow(["index", *self.params, "status", "error", *names])
             self.handle.flush()
-        rows, tails = [], []  # per point: its row up to the metrics, and the worker's metric text (None: in row)
+        # per point its line: the worker's row as it is (its group has the header's columns), or a row to
+        # format here and the worker's cells to append (None: a failed point, another group's columns)
+        lines: list[str | tuple[list, str | None]] = []
+        direct: dict[int, bool] = {}  # per chunk: are its worker-formatted rows usable as they are
         while self.next < self.n:
             i = self.next
             if i in self.failures:
-                status, error, names, cells = "failed", self.failures[i], [], ""
+                status, error, names, cells, row = "failed", self.failures[i], [], "", None
             elif i in self.ready:
-                status, error, names, cells = self.ready.pop(i)
+                result, k = self.ready.pop(i)
+                status, error = result.status[k], result.errors[k]
+                for name, values in self.wanted.items():
+                    column = result.values.get(name)
+                    values[i] = column[k] if column is not None else None
+                if result.chunk not in direct:
+                    direct[result.chunk] = result.rows is not None and result.names == self.header
+                names, cells = result.names, result.cells[k]
+                row = result.rows[k] if direct[result.chunk] else None
             else:
                 break
-            row = [i, *(values[i] for values in self.param_values), status, error]
-            if self.header and names == self.header:  # the worker's text as it is
-                rows.append(row)
-                tails.append(cells)
-            else:  # another group's columns, or none: cells by name, blank where missing
-                found = dict(zip(names, next(csv.reader([cells])), strict=True)) if names else {}
-                rows.append([*row, *(found.get(n, "") for n in self.header)])
-                tails.append(None)
+            self.status[i], self.errors[i] = status, error
+            if row is not None:
+                lines.append(row)
+            else:
+                head = [i, *(values[i] for values in self.param_values), status, error]
+                if names == self.header:  # the worker's cells as they are
+                    lines.append((head, cells))
+                else:  # another group's columns, or none: cells by name, blank where missing
+                    found = dict(zip(names, next(csv.reader([cells])), strict=True)) if names else {}
+                    lines.append(([*head, *(found.get(n, "") for n in self.header)], None))
             self.next += 1
-        if rows:  # every row formatted by one writerows (csv_lines), the worker's cells appended
-            lines = [head + "\r\n" if tail is None else f"{head},{tail}\r\n"
-                     for head, tail in zip(csv_lines(rows), tails, strict=True)]
-            self.handle.write("".join(lines))
+        if lines:  # the rows formatted here by one writerows (csv_lines)
+            heads = iter(csv_lines([line[0] for line in lines if not isinstance(line, str)]))
+            text = []
+            for line in lines:
+                if isinstance(line, str):
+                    text.append(line)
+                else:
+                    head = next(heads)
+                    text.append(head if line[1] is None else f"{head},{line[1]}")
+            self.handle.write("\r\n".join(text) + "\r\n")
             self.handle.flush()
 
     def close(self) -> None:

@@ -78,8 +78,11 @@ def test_sweep_csv_rows_stream_in_point_order_whatever_the_chunk_order(tmp_path)
     n = 12
     columns = {"p": np.arange(n) * 0.5}
     chunks = [[0, 1, 2], [3, 4, 5], [6, 7], [9, 10, 11]]  # point 8 failed its checks
+    # the rows formatted in the parent (a journaled chunk), or whole in the worker (given its parameters)
     results = [ChunkResult.build(c, idx, ["m"], [[i * 1.25 for i in idx]], ["ok"] * len(idx), [""] * len(idx),
-                                 wanted=("m",)) for c, idx in enumerate(chunks)]
+                                 wanted=("m",), params=[columns["p"][idx].tolist()] if c % 2 else None)
+               for c, idx in enumerate(chunks)]
+    assert results[1].rows == ["3,1.5,ok,,3.75", "4,2.0,ok,,5.0", "5,2.5,ok,,6.25"] and results[0].rows is None
     texts = []
     for seed in range(4):
         order = results[:]
