@@ -84,17 +84,54 @@ def run_config(
                 return finished
         hint = " ".join(["pfnav run", str(path), *(f"--set {o!r}" for o in overrides or []), "--out", str(out),
                          *(["--force"] if force else []), "--resume"])
+        warm_up = _FigureWarmUp() if draw and spec.figures and spec.sweep is not None else None
         outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
-                             started, hint)
+                             started, hint, preload=warm_up)
         if draw:
             from pfnav.figures.base import draw_figures
 
+            if warm_up is not None:
+                warm_up.wait()
             outcome.figures = draw_figures(spec, final, Path(out))
     return outcome
 
 
+class _FigureWarmUp:
+    """While a sweep's workers compute, the waiting parent does the figures' one-time costs: matplotlib's
+    imports, its fonts and math-text parser, a first Agg render (~1 s, that the figures drawn after the
+    sweep then skip). Called in a thread by the engine (or never); :meth:`wait` before drawing."""
+
+    def __init__(self):
+        import threading
+
+        self.started, self.done = threading.Event(), threading.Event()
+
+    def __call__(self) -> None:
+        self.started.set()
+        try:
+            import io
+
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot  # noqa: F401  (what the figures use)
+            from matplotlib.figure import Figure  # no pyplot state: the main thread may draw later
+
+            figure = Figure(figsize=(1, 1))
+            axes = figure.subplots()
+            axes.plot([0, 1], [0, 1], label="$x_1$")
+            axes.legend()
+            figure.savefig(io.BytesIO(), format="png", dpi=20)
+        finally:
+            self.done.set()
+
+    def wait(self) -> None:
+        if self.started.is_set():
+            self.done.wait(timeout=60)
+
+
 def _write_run(spec, data, files, source, out, final, force, workers, backend, progress, started,
-               resume_hint) -> RunOutcome:
+               resume_hint, preload=None) -> RunOutcome:
     """Write the run directory ``final`` (the caller holds its lock): config, results, metrics, claims."""
     resolved = spec_to_dict(spec)
     journal = None
@@ -103,7 +140,7 @@ def _write_run(spec, data, files, source, out, final, force, workers, backend, p
         points = None
         if spec.sweep is not None:
             metrics, points, journal = _run_sweep(spec, data, source, tmp, workers, backend, progress, final,
-                                                  resume_hint)
+                                                  resume_hint, preload)
         elif spec.analysis is not None:
             metrics = spec.analysis.execute(spec, tmp)
         else:
@@ -191,20 +228,21 @@ def _terminate(signum, frame):
 
 
 def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
-               final: Path, resume_hint: str):
+               final: Path, resume_hint: str, preload=None):
+    """``preload``: work for the parent's idle time while its workers compute (e.g. the figures' imports)."""
     from pfnav.sweep.engine import start_backend
 
     session = start_backend(backend, workers)  # a dask cluster boots while the sweep is planned
     try:
         return _plan_and_run_sweep(spec, data, source, run_dir, workers, backend, progress, final, resume_hint,
-                                   session)
+                                   session, preload)
     finally:
         if session is not None:
             session.close()
 
 
 def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
-                        final: Path, resume_hint: str, session):
+                        final: Path, resume_hint: str, session, preload):
     import shutil
     import signal
     import sys
@@ -252,7 +290,7 @@ def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend
             for result in cached:
                 writer.add(result, plan.chunks[result.chunk][0])
                 advance(len(result.indices))
-            for result in execute(payloads, workers, backend, session):
+            for result in execute(payloads, workers, backend, session, preload):
                 journal.add(keys[result.chunk], result)
                 writer.add(result, plan.chunks[result.chunk][0])
                 advance(len(result.indices))

@@ -88,18 +88,21 @@ class DaskSession:
                 self._config.__exit__(None, None, None)
 
 
-def execute_dask(payloads, workers, run_chunk, session: DaskSession | None = None):
+def execute_dask(payloads, workers, run_chunk, session: DaskSession | None = None, idle_work=None):
     """Yield ``run_chunk(payload)`` for every payload (as they finish) on the session's cluster (a session
-    of its own, closed at the end, when none is given)."""
+    of its own, closed at the end, when none is given); ``idle_work`` runs in a thread meanwhile."""
     from dask.distributed import as_completed
 
     from pfnav.sweep.engine import ChunkResult
+    from pfnav.sweep.pool import _quietly
 
     own = session is None
     session = session or DaskSession(workers)
     try:
         client = session.client()
         futures = client.map(run_chunk, payloads, pure=False)
+        if idle_work is not None:
+            threading.Thread(target=_quietly, args=(idle_work,), name="pfnav-idle-work", daemon=True).start()
         by_key = {future.key: payload for future, payload in zip(futures, payloads, strict=True)}
         for future in as_completed(futures):
             try:

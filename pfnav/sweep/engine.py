@@ -200,13 +200,15 @@ def execute(
     workers: int,
     backend: str = "process",
     session=None,
+    idle_work: Callable[[], None] | None = None,
 ) -> Iterator[ChunkResult]:
     """Run every chunk on ``backend`` ("process" or "dask"; ``session`` from :func:`start_backend`);
-    yields results as chunks finish."""
+    yields results as chunks finish. ``idle_work`` runs in a thread of this process while workers compute
+    (not when the chunks run here, one by one)."""
     if backend == "dask":
         from pfnav.sweep.dask_backend import execute_dask
 
-        yield from execute_dask(payloads, workers, run_chunk, session)
+        yield from execute_dask(payloads, workers, run_chunk, session, idle_work)
         return
     if workers <= 1 or len(payloads) <= 1:
         for payload in payloads:
@@ -216,7 +218,7 @@ def execute(
 
     if FORK:
         warm_up(payloads[0])
-    yield from run_pool(payloads, workers, run_chunk, ChunkResult.failed)
+    yield from run_pool(payloads, workers, run_chunk, ChunkResult.failed, idle_work)
 
 
 def warm_up(payload: ChunkPayload) -> None:

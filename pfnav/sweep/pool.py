@@ -73,19 +73,30 @@ class _Worker:
             self.connection.close()
 
 
-def run_pool(payloads, workers: int, run_chunk, failed_result):
+def _quietly(work) -> None:
+    """Idle-time work is an optimisation only: its failure must not stop the sweep."""
+    with contextlib.suppress(Exception):
+        work()
+
+
+def run_pool(payloads, workers: int, run_chunk, failed_result, idle_work=None):
     """Yield ``run_chunk(payload)`` for every payload (as they finish) on ``workers`` processes.
 
     A worker whose result arrives is given its next chunk before the result is handed on, so no worker
-    waits while the caller writes (sweep.csv, the journal's fsync)."""
+    waits while the caller writes (sweep.csv, the journal's fsync). ``idle_work`` (a callable) runs in a
+    thread once the first workers are forked; a later fork (a retry) waits for it, so that no worker is
+    forked while another thread of this process may hold a lock (an import's)."""
     context = mp.get_context("fork" if FORK else "spawn")
     pending = deque(range(len(payloads)))
     deaths = [0] * len(payloads)
     pool: list[_Worker] = []
+    background: threading.Thread | None = None
 
     def dispatch() -> None:
         """Start workers (up to ``workers``) and give every idle one the next pending chunk."""
         while pending and len(pool) < workers:
+            if background is not None:
+                background.join()
             pool.append(_Worker(context, run_chunk))
         for worker in list(pool):
             if worker.chunk is None and pending:
@@ -101,6 +112,9 @@ def run_pool(payloads, workers: int, run_chunk, failed_result):
     try:
         while pending or any(w.chunk is not None for w in pool):
             dispatch()
+            if idle_work is not None and background is None:
+                background = threading.Thread(target=_quietly, args=(idle_work,), name="pfnav-idle-work", daemon=True)
+                background.start()
             busy = [w for w in pool if w.chunk is not None]
             ready = set(wait([w.connection for w in busy] + [w.process.sentinel for w in busy]))
             finished = []
