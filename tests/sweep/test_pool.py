@@ -77,3 +77,38 @@ sweep:
     warm_up(payload)  # no exception here
     result = run_chunk(payload)
     assert result.status == ["failed", "failed"] and "no_such_plant" in result.errors[0]
+
+
+def _square(value):
+    return value * value
+
+
+def test_idle_work_runs_in_a_parent_thread_and_its_failure_does_not_stop_the_pool():
+    import threading
+
+    seen = []
+
+    def idle_work():
+        seen.append(threading.current_thread().name)
+        raise RuntimeError("idle work failing is only a lost optimisation")
+
+    results = sorted(run_pool(list(range(5)), 2, _square, lambda p, why: ("failed", p, why), idle_work))
+    deadline = time.monotonic() + 30
+    while not seen and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert results == [0, 1, 4, 9, 16] and seen == ["pfnav-idle-work"]
+
+
+def test_the_figure_warm_up_renders_without_pyplot_state_and_drawing_waits_for_it():
+    import sys
+
+    from pfnav.runner import _FigureWarmUp
+
+    warm = _FigureWarmUp()
+    warm.wait()  # never started (no idle parent): returns at once
+    assert not warm.done.is_set()
+    warm()  # raises if the render fails
+    assert warm.done.is_set() and "matplotlib.pyplot" in sys.modules
+    import matplotlib.pyplot as plt
+
+    assert plt.get_fignums() == []  # pyplot's figures untouched (the main thread may draw meanwhile)
