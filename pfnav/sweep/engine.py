@@ -216,7 +216,7 @@ def execute(
         return
     from pfnav.sweep.pool import FORK, run_pool
 
-    if FORK:
+    if FORK and sum(p.key == payloads[0].key for p in payloads) > 1:  # the caches then serve several workers
         warm_up(payloads[0])
     yield from run_pool(payloads, workers, run_chunk, ChunkResult.failed, idle_work)
 
