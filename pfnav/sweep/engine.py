@@ -8,6 +8,7 @@ and returns metric columns (and the samples of the points whose time series are 
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import functools
 import io
@@ -43,6 +44,12 @@ class ChunkResult:
     errors: list[str]
     files: dict[int, dict[str, bytes]] = field(default_factory=dict)  # index -> {runs/<i>/ file: content}
     rows: list[str] | None = None  # per point, its whole sweep.csv row (index, parameters, status, error, cells)
+    record: str | None = None  # its journal record's fields as JSON text (encoded in the worker)
+
+    def record_text(self) -> str:
+        """The journal's fields of this result as one JSON object (see :class:`~pfnav.sweep.store.Journal`)."""
+        return json.dumps({"indices": self.indices, "names": self.names, "cells": self.cells, "values": self.values,
+                           "status": self.status, "errors": self.errors, "rows": self.rows}, allow_nan=False)
 
     @classmethod
     def build(cls, chunk, indices, names, columns, status, errors, files=None, wanted=(),
@@ -55,7 +62,10 @@ class ChunkResult:
         if params is not None and names:
             heads = csv_lines(list(zip(indices, *params, status, errors, strict=True)))
             rows = [f"{head},{tail}" for head, tail in zip(heads, cells, strict=True)]
-        return cls(chunk, list(indices), list(names), cells, values, list(status), list(errors), files or {}, rows)
+        result = cls(chunk, list(indices), list(names), cells, values, list(status), list(errors), files or {}, rows)
+        with contextlib.suppress(ValueError):  # not JSON (a NaN): the parent's journal reports it
+            result.record = result.record_text()
+        return result
 
     @classmethod
     def failed(cls, payload: ChunkPayload, message: str) -> ChunkResult:

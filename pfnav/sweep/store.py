@@ -6,8 +6,9 @@ and holds the same bytes whatever the order in which chunks finish.
 
 The journal (``<out>/.<name>.journal/``, beside the run's final directory) keeps every finished chunk:
 its kept time series are written first (atomic renames), then one line is appended to ``chunks.jsonl``
-(with a checksum, flushed and fsynced) keyed by the content hashes of the chunk's points. A rerun into
-the same incomplete run (or ``--resume``) replays those chunks instead of computing them.
+(its checksum, a space and its JSON record, encoded in the worker; flushed and fsynced), keyed by the
+content hash of the chunk's points. A rerun into the same incomplete run (or ``--resume``) replays those
+chunks instead of computing them.
 """
 
 from __future__ import annotations
@@ -31,18 +32,28 @@ def _python(value):
 
 
 class SweepCsv:
-    """sweep.csv written in point order while chunks finish in any order."""
+    """sweep.csv written in point order while chunks finish in any order.
+
+    The parent's work per chunk is a few slices: a chunk's points are consecutive rows of its result, so
+    the run of points ready to write is found with numpy and copied chunk by chunk (the workers' rows as
+    they are, when the chunk's group has the header's columns); only failed points and other groups'
+    rows are formatted here, point by point."""
 
     def __init__(self, path: Path, columns: dict[str, np.ndarray], n: int, failures: dict[int, str],
                  groups_first: list[int], chunk_groups: list[int], wanted: list[str]):
         self.path, self.columns, self.n, self.failures = path, columns, n, failures
         self.params = list(columns)
-        self.param_values = [[_python(v) for v in column.tolist()] for column in columns.values()]  # as Python, once
+        self.param_values = [column.tolist() if column.dtype != object else [_python(v) for v in column]
+                             for column in columns.values()]  # as Python values, once
         self.group_names: dict[int, list[str]] = {}
         self.group_of_chunk = chunk_groups
         self.groups_first = groups_first
         self.chunks_left = {g: chunk_groups.count(g) for g in range(len(groups_first))}
-        self.ready: dict[int, tuple[ChunkResult, int]] = {}  # point -> (its chunk's result, its row there)
+        self.results: dict[int, ChunkResult] = {}  # chunks with rows not yet written
+        self.chunk_of = np.full(n, -1, dtype=np.int64)  # per point: the chunk of its result (-1: none yet)
+        self.row_of = np.zeros(n, dtype=np.int64)  # per point: its row in that result
+        self.failed = np.zeros(n, dtype=bool)  # per point: failed its checks (no chunk)
+        self.failed[list(failures)] = True
         self.next = 0
         self.header: list[str] | None = None
         self.status = ["failed"] * n
@@ -57,7 +68,10 @@ class SweepCsv:
         if result.names and group not in self.group_names:
             self.group_names[group] = result.names
         self.chunks_left[group] -= 1
-        self.ready.update((index, (result, k)) for k, index in enumerate(result.indices))
+        indices = np.asarray(result.indices, dtype=np.int64)
+        self.results[result.chunk] = result
+        self.chunk_of[indices] = result.chunk
+        self.row_of[indices] = np.arange(len(indices))
         self._flush()
 
     def _metric_names(self) -> list[str] | None:
@@ -77,48 +91,52 @@ class SweepCsv:
             self.header = names
             self.writer.writerow(["index", *self.params, "status", "error", *names])
             self.handle.flush()
-        # per point its line: the worker's row as it is (its group has the header's columns), or a row to
-        # format here and the worker's cells to append (None: a failed point, another group's columns)
-        lines: list[str | tuple[list, str | None]] = []
-        direct: dict[int, bool] = {}  # per chunk: are its worker-formatted rows usable as they are
-        while self.next < self.n:
-            i = self.next
-            if i in self.failures:
-                status, error, names, cells, row = "failed", self.failures[i], [], "", None
-            elif i in self.ready:
-                result, k = self.ready.pop(i)
-                status, error = result.status[k], result.errors[k]
-                for name, values in self.wanted.items():
-                    column = result.values.get(name)
-                    values[i] = column[k] if column is not None else None
-                if result.chunk not in direct:
-                    direct[result.chunk] = result.rows is not None and result.names == self.header
-                names, cells = result.names, result.cells[k]
-                row = result.rows[k] if direct[result.chunk] else None
+        ready = self.failed[self.next :] | (self.chunk_of[self.next :] >= 0)
+        stop = self.next + (int(np.argmin(ready)) if not ready.all() else len(ready))
+        if stop == self.next:
+            return
+        # the points ready to write, in runs of one chunk (or of failed points)
+        owner = np.where(self.failed[self.next : stop], -2, self.chunk_of[self.next : stop])
+        bounds = [0, *(np.flatnonzero(np.diff(owner)) + 1).tolist(), stop - self.next]
+        lines: list[str | tuple[list, str | None]] = []  # per point: its line, or a row to format (+ cells)
+        for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+            start, end = self.next + a, self.next + b
+            if owner[a] == -2:
+                for i in range(start, end):
+                    self.status[i], self.errors[i] = "failed", self.failures[i]
+                    lines.append(([i, *(v[i] for v in self.param_values), "failed", self.failures[i],
+                                   *([""] * len(self.header))], None))
+                continue
+            result = self.results[int(owner[a])]
+            k0, k1 = int(self.row_of[start]), int(self.row_of[end - 1]) + 1  # consecutive rows of its result
+            self.status[start:end], self.errors[start:end] = result.status[k0:k1], result.errors[k0:k1]
+            for name, values in self.wanted.items():
+                column = result.values.get(name)
+                values[start:end] = column[k0:k1] if column is not None else [None] * (end - start)
+            if result.rows is not None and result.names == self.header:  # the worker's rows as they are
+                lines += result.rows[k0:k1]
             else:
-                break
-            self.status[i], self.errors[i] = status, error
-            if row is not None:
-                lines.append(row)
+                for i, k in zip(range(start, end), range(k0, k1), strict=True):
+                    head = [i, *(v[i] for v in self.param_values), result.status[k], result.errors[k]]
+                    if result.names == self.header:  # the worker's cells as they are
+                        lines.append((head, result.cells[k]))
+                    else:  # another group's columns, or none: cells by name, blank where missing
+                        cells = next(csv.reader([result.cells[k]])) if result.names else []
+                        found = dict(zip(result.names, cells, strict=True))
+                        lines.append(([*head, *(found.get(n, "") for n in self.header)], None))
+            if k1 == len(result.indices):  # its last rows: the result is no longer needed
+                del self.results[result.chunk]
+        self.next = stop
+        heads = iter(csv_lines([line[0] for line in lines if not isinstance(line, str)]))  # one writerows
+        text = []
+        for line in lines:
+            if isinstance(line, str):
+                text.append(line)
             else:
-                head = [i, *(values[i] for values in self.param_values), status, error]
-                if names == self.header:  # the worker's cells as they are
-                    lines.append((head, cells))
-                else:  # another group's columns, or none: cells by name, blank where missing
-                    found = dict(zip(names, next(csv.reader([cells])), strict=True)) if names else {}
-                    lines.append(([*head, *(found.get(n, "") for n in self.header)], None))
-            self.next += 1
-        if lines:  # the rows formatted here by one writerows (csv_lines)
-            heads = iter(csv_lines([line[0] for line in lines if not isinstance(line, str)]))
-            text = []
-            for line in lines:
-                if isinstance(line, str):
-                    text.append(line)
-                else:
-                    head = next(heads)
-                    text.append(head if line[1] is None else f"{head},{line[1]}")
-            self.handle.write("\r\n".join(text) + "\r\n")
-            self.handle.flush()
+                head = next(heads)
+                text.append(head if line[1] is None else f"{head},{line[1]}")
+        self.handle.write("\r\n".join(text) + "\r\n")
+        self.handle.flush()
 
     def close(self) -> None:
         self._flush()
@@ -186,15 +204,14 @@ class Journal:
         if not path.exists():
             return
         for line in path.read_text().splitlines():
+            sha, _, body = line.partition(" ")
             try:
-                record = json.loads(line)
-                body = record["body"]
-                if hashlib.sha256(body.encode()).hexdigest() != record["sha"]:
+                if hashlib.sha256(body.encode()).hexdigest() != sha:
                     continue
                 data = json.loads(body)
+                self.records[data["key"]] = data
             except (ValueError, KeyError, TypeError):
                 continue  # a line torn by a kill mid-write: that chunk is recomputed
-            self.records[data["key"]] = data
 
     def get(self, key: str, chunk: int) -> ChunkResult | None:
         data = self.records.get(key)
@@ -204,7 +221,7 @@ class Journal:
             if not all((self.dir / "runs" / index / name).exists() for name in names):
                 return None
         return ChunkResult(chunk, data["indices"], data["names"], data["cells"], data["values"], data["status"],
-                           data["errors"])
+                           data["errors"], rows=data.get("rows"))
 
     def add(self, key: str, result: ChunkResult) -> None:
         """Write the chunk's kept files (time series), then append its record durably."""
@@ -215,12 +232,10 @@ class Journal:
                 tmp = target.with_name(f".{target.name}.tmp")
                 tmp.write_bytes(content)
                 os.replace(tmp, target)
-        body = json.dumps({"key": key, "indices": result.indices, "names": result.names, "cells": result.cells,
-                           "values": result.values,
-                           "status": result.status, "errors": result.errors,
-                           "kept": {str(i): sorted(files) for i, files in result.files.items()}},
-                          allow_nan=False)
-        line = json.dumps({"sha": hashlib.sha256(body.encode()).hexdigest(), "body": body}) + "\n"
+        fields = result.record if result.record is not None else result.record_text()  # JSON, from the worker
+        head = json.dumps({"key": key, "kept": {str(i): sorted(files) for i, files in result.files.items()}})
+        body = f"{head[:-1]}, {fields[1:]}"  # one JSON object: key, kept and the result's fields
+        line = f"{hashlib.sha256(body.encode()).hexdigest()} {body}\n"  # JSON text has no raw line break
         with open(self.dir / "chunks.jsonl", "a") as handle:
             handle.write(line)
             handle.flush()
