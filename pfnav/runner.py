@@ -72,11 +72,24 @@ def run_config(
     computed. With ``resume``, a finished run of the same spec is reused as it is (no work). The run
     directory stays inside ``out`` (:func:`run_dir_for`) and is locked while this run writes it and draws
     its figures, so a second run into it is refused (:func:`run_lock`)."""
+    from pfnav.sweep.engine import start_backend
+
     started = time.perf_counter()
+    workers = workers or default_workers()
+    session = start_backend(backend, workers)  # a dask cluster boots while the config is read and planned
+    try:
+        return _run_config(path, overrides, out, force, workers, backend, progress, draw, resume, started, session)
+    finally:
+        if session is not None:
+            session.close()
+
+
+def _run_config(path, overrides, out, force, workers, backend, progress, draw, resume, started, session):
     data, files = load_raw(path, overrides)
     spec = validate_spec(data, str(path))
+    if session is not None and spec.sweep is None:  # nothing to run on it
+        session.close()
     final = run_dir_for(prepare_out(Path(out)), spec.name)
-    workers = workers or default_workers()
     with run_lock(final):
         if resume:
             finished = _finished_run(spec, spec_to_dict(spec), final)
@@ -86,7 +99,7 @@ def run_config(
                          *(["--force"] if force else []), "--resume"])
         warm_up = _FigureWarmUp() if draw and spec.figures and spec.sweep is not None else None
         outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
-                             started, hint, preload=warm_up)
+                             started, hint, preload=warm_up, session=session)
         if draw:
             from pfnav.figures.base import draw_figures
 
@@ -131,7 +144,7 @@ class _FigureWarmUp:
 
 
 def _write_run(spec, data, files, source, out, final, force, workers, backend, progress, started,
-               resume_hint, preload=None) -> RunOutcome:
+               resume_hint, preload=None, session=None) -> RunOutcome:
     """Write the run directory ``final`` (the caller holds its lock): config, results, metrics, claims."""
     resolved = spec_to_dict(spec)
     journal = None
@@ -140,7 +153,7 @@ def _write_run(spec, data, files, source, out, final, force, workers, backend, p
         points = None
         if spec.sweep is not None:
             metrics, points, journal = _run_sweep(spec, data, source, tmp, workers, backend, progress, final,
-                                                  resume_hint, preload)
+                                                  resume_hint, preload, session)
         elif spec.analysis is not None:
             metrics = spec.analysis.execute(spec, tmp)
         else:
@@ -228,17 +241,19 @@ def _terminate(signum, frame):
 
 
 def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
-               final: Path, resume_hint: str, preload=None):
-    """``preload``: work for the parent's idle time while its workers compute (e.g. the figures' imports)."""
+               final: Path, resume_hint: str, preload=None, session=None):
+    """``preload``: work for the parent's idle time while its workers compute (e.g. the figures' imports);
+    ``session``: the backend started by the caller (:func:`~pfnav.sweep.engine.start_backend`), else one of
+    its own, started now (it boots while the sweep is planned)."""
     from pfnav.sweep.engine import start_backend
 
-    session = start_backend(backend, workers)  # a dask cluster boots while the sweep is planned
+    own = start_backend(backend, workers) if session is None else None
     try:
         return _plan_and_run_sweep(spec, data, source, run_dir, workers, backend, progress, final, resume_hint,
-                                   session, preload)
+                                   session or own, preload)
     finally:
-        if session is not None:
-            session.close()
+        if own is not None:
+            own.close()
 
 
 def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,

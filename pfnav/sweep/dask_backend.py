@@ -39,6 +39,7 @@ class DaskSession:
     def __init__(self, workers: int):
         self.address = os.environ.get("PFNAV_DASK_SCHEDULER")  # an existing cluster, else a local one
         self._client = self._cluster = self._config = self._error = None
+        self._closed = False
         self._thread = threading.Thread(target=self._start, args=(workers,), name="pfnav-dask-start", daemon=True)
         self._thread.start()
 
@@ -77,7 +78,11 @@ class DaskSession:
         return self._client
 
     def close(self) -> None:
+        """Stop the client and the cluster it owns (once; later calls do nothing)."""
         self._thread.join()
+        if self._closed:
+            return
+        self._closed = True
         try:
             for part in (self._client, self._cluster):
                 if part is not None:
