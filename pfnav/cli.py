@@ -149,6 +149,8 @@ def run(
     with _interrupts(), _errors(out):
         outcome = run_config(config, set_, out, force, workers or None, backend, resume=resume)
     failed = _print_claims([outcome])
+    if outcome.partial_failure:
+        typer.echo(f"warning: {' '.join(outcome.partial_failure.split())}", err=True)
     if outcome.failure:
         _fail(f"run {outcome.name} failed: {outcome.failure}; its results are in {outcome.run_dir}", 3)
     typer.echo(f"wrote {outcome.run_dir}")

@@ -39,6 +39,16 @@ class RunOutcome:
         return [c for c in self.claims if not c.passed]
 
     @property
+    def partial_failure(self) -> str | None:
+        """A sweep some (not all) of whose points failed: a warning, the run itself succeeded (exit 0)."""
+        failed = [i for i, p in enumerate(self.points or []) if p.get("status") != "ok"]
+        if not failed or len(failed) == len(self.points):
+            return None
+        first = self.points[failed[0]].get("error") or "no reason recorded"
+        return (f"{len(failed)} of {len(self.points)} sweep points failed (point {failed[0]}: {first}); their "
+                "rows in sweep.csv have status `failed` and the reason in `error`")
+
+    @property
     def failure(self) -> str | None:
         """Why the run failed (exit code 3): its integration, or every point of its sweep; None if it ran."""
         if self.points is not None:

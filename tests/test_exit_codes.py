@@ -64,6 +64,7 @@ def test_a_sweep_with_one_good_point_is_not_a_failed_run(tmp_path, write_yaml):
     sweep = DIVERGING.split("expect:")[0] + "sweep:\n  grid:\n    controller.terms[0].kp: [1.0e+6, 1.0]\n"
     result = invoke("run", write_yaml("sweep.yaml", sweep), "--out", tmp_path, "--workers", 1)
     assert result.exit_code == 0, result.output
+    assert result.stderr.startswith("warning: 1 of 2 sweep points failed (point 0: "), result.stderr
 
 
 def test_check_exits_3_when_a_run_fails(tmp_path, write_yaml):
