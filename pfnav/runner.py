@@ -140,7 +140,7 @@ def recheck_cross_run_claims(spec, metrics: dict, points, run_dir: Path, out: st
     """Re-check a run's claims when some compare with another run (``value_from``), once every run of a
     batch of configs is done, so that the order in which configs ran does not matter; rewrites
     claims.json. Returns the new claims, or None when the spec has no cross-run claim."""
-    if not any(claim.value_from is not None for claim in spec.expect):
+    if not any(claim.value_from is not None or claim.distance_from is not None for claim in spec.expect):
         return None
     claims = [evaluate(c, metrics, points, Path(out)) for c in spec.expect]
     from pfnav.output import write_text_atomic
@@ -217,7 +217,7 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
     for note in journal.notes:
         print(f"note: {note}", file=sys.stderr)
     first = [int(g.indices[0]) if len(g.indices) else n + k for k, g in enumerate(plan.groups)]
-    wanted = sorted({c.metric for c in spec.expect})
+    wanted = sorted({m for c in spec.expect for m in (c.distance_from.metrics if c.distance_from else [c.metric])})
     writer = SweepCsv(run_dir / "sweep.csv", columns, n, plan.failures, first, [g for g, _ in plan.chunks], wanted)
     payloads, keys, cached = [], {}, []
     for c, (g, indices) in enumerate(plan.chunks):

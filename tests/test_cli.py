@@ -178,6 +178,27 @@ expect:
     assert claims[0]["passed"] and "demo/b_reference" in claims[0]["expected"]
 
 
+def test_paired_sweeps_compare_point_by_point(tmp_path, write_yaml):
+    """`distance_from` pairs two sweeps' rows over the same points: the stiffer PD ends elsewhere at every
+    point; a sweep over other points cannot be paired and fails, saying why."""
+    configs = tmp_path / "configs"
+    sweep = "sweep:\n  grid:\n    initial.x: [1.0, 0.5, 2.0]\n"
+    base = SPEC.split("figures:")[0].split("expect:")[0].replace("t_final: 8.0", "t_final: 2.0")
+    write_yaml("configs/demo/b_soft.yaml", base + sweep)
+    paired = """expect:
+  - {kind: check, metric: end_distance, op: ge, value: 1.0e-3, over: rate, min_rate: 1.0, claim: "ends elsewhere",
+     distance_from: {run: demo/b_soft, metrics: [final_state.x, final_state.v]}}
+"""
+    write_yaml("configs/demo/a_stiff.yaml", base.replace("kp: 1.0", "kp: 4.0") + sweep + paired)
+    write_yaml("configs/demo/c_other.yaml", base + sweep.replace("2.0]", "3.0]") + paired)
+    result = invoke("check", "demo", "--configs", configs, "--out", tmp_path / "out")
+    assert result.exit_code == 1, result.output
+    stiff, other = (json.loads((tmp_path / "out" / "demo" / n / "claims.json").read_text())[0]
+                    for n in ("a_stiff", "c_other"))
+    assert stiff["passed"] and stiff["measured"].startswith("3/3"), stiff
+    assert not other["passed"] and "cannot pair point 2: initial.x" in other["expected"], other
+
+
 def test_report_gives_each_figure_a_verdict_and_each_paper_a_summary(tmp_path, write_yaml):
     claims = """
 expect:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import json
 import math
 from dataclasses import asdict, dataclass
@@ -74,6 +75,56 @@ def reference_value(claim, out: Path | None) -> tuple[Any, str]:
     return scaled, f"{label}" + (f" ({float(value):.6g})" if scale else "") + f" = {scaled:.6g}"
 
 
+def _number(value: Any) -> float | None:
+    if isinstance(value, bool) or value is None or value == "":
+        return None
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return None
+    return None if math.isnan(number) else number
+
+
+def _distance(here: dict, there: dict, metrics: list[str], get) -> float | None:
+    """Euclidean distance between ``metrics`` in two metric records (None if one is missing)."""
+    a = [_number(lookup(here, m)) for m in metrics]
+    b = [_number(get(there, m)) for m in metrics]
+    if any(v is None for v in a + b):
+        return None
+    return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b, strict=True)))
+
+
+def distances(claim, metrics: dict, points: list[dict] | None, out: Path | None) -> tuple[Any, str]:
+    """``claim.distance_from``: the distance between this run's metrics and the other run's, one value for
+    a single run, one per point for a sweep (rows paired by index, their sweep parameters equal). Returns
+    the value(s), or None and the reason."""
+    ref = claim.distance_from
+    run = Path(out or ".") / ref.run
+    label = f"|{', '.join(ref.metrics)} - {ref.run}'s|"
+    if claim.over is None:
+        path = run / "metrics.json"
+        if not path.exists():
+            return None, f"{label} (no results at {path}: run {ref.run} first)"
+        return _distance(metrics, json.loads(path.read_text()), ref.metrics, lookup), label
+    path = run / "sweep.csv"
+    if not path.exists():
+        return None, f"{label} (no sweep.csv at {path}: run {ref.run}, a sweep, first)"
+    with open(path, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    points = points or []
+    if len(rows) != len(points):
+        return None, f"{label} (cannot pair: {len(points)} points here, {len(rows)} in {ref.run})"
+    values = []
+    for i, (point, row) in enumerate(zip(points, rows, strict=True)):
+        parameters = point.get("parameters", {})
+        differ = [p for p, v in parameters.items() if row.get(p) != str(v)]
+        if row.get("index") != str(i) or differ:
+            return None, f"{label} (cannot pair point {i}: {', '.join(differ) or 'index'} differ in {ref.run})"
+        values.append(None if point.get("status") != "ok" or row.get("status") != "ok"
+                      else _distance(point, row, ref.metrics, lambda r, m: r.get(m)))
+    return values, label
+
+
 def wilson_interval(successes: int, trials: int, confidence: float = 0.95) -> tuple[float, float]:
     """The Wilson score interval of a binomial proportion (scipy's ``binomtest``)."""
     if trials == 0:
@@ -114,11 +165,15 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
     """One claim against run metrics, or against every sweep point when ``claim.over`` is set. ``out`` is
     the output root where ``claim.value_from`` finds the other run (default: the working directory)."""
     value, value_text = reference_value(claim, out)
+    paired, pair_text = distances(claim, metrics, points, out) if claim.distance_from else (None, "")
+    if claim.distance_from and paired is None:  # nothing to compare: fail, saying why
+        return ClaimResult(claim.claim, claim.metric, None, f"{pair_text} {expected_text(claim, value_text)}",
+                           False, claim.figure, claim.kind, claim.quote, claim.note)
     if claim.over is None:
-        measured = lookup(metrics, claim.metric)
+        measured = paired if claim.distance_from else lookup(metrics, claim.metric)
         passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     else:
-        values = [lookup(p, claim.metric) for p in (points or [])]
+        values = paired if claim.distance_from else [lookup(p, claim.metric) for p in (points or [])]
         if claim.over == "rate":
             checks = [value is not None and compare(v, claim.op, value, claim.rel, claim.abs) for v in values]
             successes, trials = sum(checks), len(checks)
@@ -140,6 +195,8 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
     if isinstance(measured, float):
         measured = float(f"{measured:.6g}")
     expected = expected_text(claim, value_text)
+    if claim.distance_from:
+        expected = f"{pair_text} {expected}"
     return ClaimResult(claim.claim, claim.metric, measured, expected, bool(passed), claim.figure,
                        claim.kind, claim.quote, claim.note)
 

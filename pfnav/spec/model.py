@@ -80,6 +80,17 @@ class ClaimReference(Strict):
     _safe_run = field_validator("run")(check_run_name)  # read from inside --out only
 
 
+class ClaimDistance(Strict):
+    """Measure the Euclidean distance between ``metrics`` of this run and the same metrics of another run
+    under the same output root (e.g. two runs' end points). On a sweep (``over`` set) the rows are paired by
+    point index, and each pair must have the same sweep parameters (the same points of two configs)."""
+
+    run: str = Field(description="the other run's name, e.g. vector_potential/ex2_ppc (run it first)")
+    metrics: list[str] = Field(min_length=1, description="dotted paths in metrics.json (per point: in sweep.csv)")
+
+    _safe_run = field_validator("run")(check_run_name)  # read from inside --out only
+
+
 ClaimKind = Literal["paper", "check", "finding"]
 
 
@@ -92,10 +103,13 @@ class ClaimSpec(Strict):
     regression guard (``note`` says what was measured instead and why)."""
 
     kind: ClaimKind = Field(description="paper | check | finding: what a pass means")
-    metric: str = Field(description="dotted path in metrics.json (per sweep point when `over` is set)")
+    metric: str = Field(description="dotted path in metrics.json (per sweep point when `over` is set); with "
+                                    "`distance_from`, the name of the distance it measures")
     op: Literal["ge", "le", "gt", "lt", "eq", "approx"]
     value: float | bool | None = None
     value_from: ClaimReference | None = None
+    distance_from: ClaimDistance | None = Field(
+        None, description="measure |metrics here - metrics in another run| instead of looking up `metric`")
     rel: float = 0.0
     abs: float = 0.0
     over: Literal["all", "any", "mean", "min", "max", "rate"] | None = None
@@ -110,6 +124,9 @@ class ClaimSpec(Strict):
     def _one_value(self):
         if (self.value is None) == (self.value_from is None):
             raise ValueError("a claim needs exactly one of `value` and `value_from`")
+        if self.distance_from is not None and (self.value_from is not None or self.op == "eq"):
+            raise ValueError("`distance_from` measures a distance: compare it with a number `value` (ge, gt, le, "
+                             "lt or approx), not with `value_from` or `eq`")
         if self.kind in ("paper", "finding") and not (self.quote or "").strip():
             raise ValueError(f"a `{self.kind}` claim needs `quote:`, the paper's own sentence")
         if self.kind == "finding" and not (self.note or "").strip():

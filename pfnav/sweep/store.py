@@ -113,7 +113,8 @@ class SweepCsv:
         """Per point: status, error and the metrics the claims read (nested), for claim evaluation."""
         points = []
         for i in range(self.n):
-            point: dict = {"status": self.status[i], "error": self.errors[i]}
+            point: dict = {"status": self.status[i], "error": self.errors[i],
+                           "parameters": {path: _python(column[i]) for path, column in self.columns.items()}}
             for name, values in self.wanted.items():
                 put_nested(point, name.split("."), values[i])
             points.append(point)
