@@ -71,16 +71,25 @@ expect:
       it rest inside Gamma' here: the LAC then acts 27 s and the arm is trapped at (1.16, 1.39), 0.31 m from
       Fig 7's end, but Fig 8 goes through the rectangle at (4.5, -0.3) and stalls at (3, 0): rejected."
     figure: fig10
+  # Fig 10's difference from Fig 7, as the paper states it: the end points (ex2_ppc, the same target).
   - kind: finding
-    metric: final_state.x
-    op: approx
-    value_from: {run: vector_potential/ex2_ppc}
-    abs: 0.01
-    claim: "Fig 10 ends where Fig 7 ends (to 1 cm), not at another local minimum >= 0.1 m away"
+    metric: end_distance_from_fig7
+    op: lt
+    value: 0.1
+    distance_from: {run: vector_potential/ex2_ppc, metrics: [final_state.x, final_state.y]}
+    claim: "Fig 10 ends within 0.1 m of Fig 7's end point (the paper: trapped in a local minimum of its own)"
     quote: "therefore trapping the robot in a local minima"
-    note: "Measured: Fig 10 ends at (1.433, 1.398), Fig 7 at (1.433, 1.398) (to 1e-6 m). PD + PPC have one
-      rest point on Gamma_o (the top face) for every target tried (partition.py: one sink; PPC-only runs from
-      rest at 58 points round the band all end there), and beyond Gamma' the LAC's strength is zero, so once
-      u_g pushes the arm out of the LAC's region it slides back to Fig 7's minimum. A different trap needs
-      the LAC to act at the end, i.e. the arm to rest inside Gamma', which contradicts the sentence."
+    note: "Measured: Fig 10 ends at (1.433, 1.398), Fig 7 at (1.433, 1.398), 1e-9 m apart (60 targets of
+      ex2_targets_no_clamp: 0/60 end >= 0.1 m from their Fig 7 end, at most 8 mm). Why: PD + PPC have one
+      rest point per target (pfnav/control/partition.py: one sink; PPC-only runs from rest at 58 points round
+      the band all end there) and beyond Gamma' the LAC is zero, so a trap elsewhere needs the LAC to act AT
+      the rest point, i.e. the rest point inside Gamma': u_g's push into the face p > a0 / 2. At the Fig 7
+      rest p = 0.03-0.50 N over the 60 targets (median 0.08 N), a0 / 2 = 0.5 N. Readings tried: (a) eq 9's
+      printed data (V2t = 1 on Gamma and Gamma', 0 on Gamma_delta, so the LAC acts beyond Gamma'): Fig 10
+      goes round and REACHES the target (LAC 11 s); (b) a u_g-dependent static PPC (alpha_1'' = 0.2 +
+      |Q_n . f_g|, a1 = 5) with the `inner` LAC: trapped at (1.009, 1.330), 0.43 m from Fig 7's end, the
+      LAC acting to the end (92 s) where its ramp balances u_g's pull back, but Fig 8 then enters the
+      rectangle at 24 of 60 targets (e.g. (3.6, 0.0): through the top face at x = 4.1, t = 9.6 s, a 0.3 N
+      PPC against a 2 N LAC); with the `plateau` LAC it chatters at the ramp (54 sign changes of the normal
+      velocity, not at rest after 100 s). Neither is shipped."
     figure: fig10

@@ -48,9 +48,15 @@ expect:
     value_from: {run: vector_potential/ex2_full, factor: 2.0}
     claim: "Fig 9: 'visibly shakier' read as >= 2x Fig 8's heading variation is NOT reached"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
-    note: "Measured at the shipped target: heading variation 12.9 rad vs Fig 8's 12.2 rad (1.05x), path
-      jitter 0.159 vs 0.112 (1.42x), clearance 1.7 cm vs 4.4 cm. Without the damping the landing bounces
-      higher into the band (visible in the figure), but the clamp + LAC, which cancel u_g's pull along the
-      face, make Fig 8's own path turn about as much. This claim pins '< 2x' so a change that reaches 2x
-      shows up."
+    note: "Measured at the shipped target: heading variation 12.9 rad vs Fig 8's 12.2 rad (1.05x). The metric
+      cannot see the damping: Fig 8's is 12.2, 12.1, 12.1, 11.5 rad for normal damping b = 2, 3.65, 6, 10.
+      It is the route's total turning, and 7.7 rad of Fig 8's come from one 3 cm loop at the top-left
+      corner (t = 5-10 s, 4-9 cm/s: the arm overshoots beyond Gamma', where the LAC is zero, and turns back).
+      What the figure shows (Fig 9's landing bounce on the top face) is motion along the normal, and every
+      measure of it is ~1.5x Fig 8's, not 2x: path jitter 1.42x, RMS normal speed in the band 1.49x, the
+      clearance's back-and-forth (total variation minus one descent and one rise) 1.72x. Why: the joint
+      PD's kd = 3 damps the normal motion as well (on the top face ~1.7 N s/m: 3 sin^2(theta) +
+      (3 / r^2) cos^2(theta) at r ~ 2), and the normal damping b V2n is at most 2 (about 1 where the clamp
+      holds the arm), so removing it removes less than half the normal damping. Only b ~ 10 (not given by
+      the paper, not shipped) gives a 2.2x RMS normal speed."
     figure: fig9

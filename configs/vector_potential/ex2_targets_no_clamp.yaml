@@ -49,8 +49,22 @@ expect:
     claim: "(sweep) without the clamp the arm ends outside the LAC's region (beyond Gamma') for >= 90 %"
     quote: "As a result the field from u_g pushed the arm outside the region of efficacy of the LAC"
     figure: ex2_targets_no_clamp
-  # "Trapped somewhere else than Fig 7" needs each target's Fig 7 end point; a sweep's rate is over one
-  # config's points, so it is not measured here (the shipped target's comparison is in ex2_no_clamp).
+  # "Trapped somewhere else than Fig 7": each target's end point against the same target's Fig 7 end point
+  # (ex2_targets_ppc.yaml, the same 60 points; rows paired by index and target).
+  - kind: finding
+    metric: end_distance_from_fig7
+    op: ge
+    value: 0.1
+    distance_from: {run: vector_potential/ex2_targets_ppc, metrics: [final_state.x, final_state.y]}
+    over: rate
+    max_rate: 0.1
+    claim: "(sweep) Fig 10 trapped >= 0.1 m from the same target's Fig 7 end point at only a few targets"
+    quote: "As a result the field from u_g pushed the arm outside the region of efficacy of the LAC therefore trapping the robot in a local minima"
+    note: "Measured (seed 3): 0 of 60 targets (95 % Wilson 0-6 %); Fig 10's and Fig 7's end points are at
+      most 8 mm apart. PD + PPC have one rest point per target, beyond Gamma' (u_g's push into the face at
+      rest, 0.03-0.50 N, is below a0 / 2 = 0.5 N), where the LAC is zero: both runs end there. The readings
+      tried to trap the arm elsewhere are listed in ex2_no_clamp.yaml."
+    figure: ex2_targets_no_clamp
   - kind: finding
     metric: term_active_time.lac
     op: ge

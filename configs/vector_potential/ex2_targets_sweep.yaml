@@ -51,10 +51,13 @@ expect:
     max_rate: 0.7
     claim: "(sweep) Fig 8's >= 2 cm clearance (shipped target: 4.4 cm) holds for only part of the targets"
     quote: "the LAC yanked the arm from the local equilibrium zone and drove it around the obstacle"
-    note: "Measured (seed 3): 33/60 targets keep >= 2 cm, the smallest clearance is 3.0 mm (none touches).
-      The landing's bounce into the band and the clamp's pull at the corners bring the gripper to within
-      0.3-2 cm of the face for targets far from the shipped one; the PPC, clamp and damping gains are the
-      shipped ones, not retuned per target."
+    note: "Measured (seed 3): 34/60 targets keep >= 2 cm, the smallest clearance is 3.0 mm (none touches).
+      The closest approaches are at the convex corner where the arm leaves Gamma_o (the bottom-left one
+      for targets going round the left end): u_g and the LAC both pull the arm round it, e.g. target
+      (3.25, -0.03): 1.8 mm at (0.598, 0.807), t = 15.4 s, moving down the left face at 0.5 m/s. The
+      normal damping gain (not given by the paper) moves the rate but does not make it 60/60: 34/60 at
+      b = 2 (shipped), 36/60 at b = 4, 47/60 at b = 8 (reached 57, 56, 57 of 60; 0 penetrations each
+      time); the PPC, clamp and damping gains are not retuned per target."
     figure: ex2_targets
   - kind: finding
     metric: final_goal_error
