@@ -20,7 +20,10 @@ sim:
 figures:
   - type: workspace_targets
     id: ex2_targets_no_clamp
-    caption: "Targets behind the rectangle under the Fig 10 controller (no clamp), coloured by outcome."
+    caption: "Targets behind the rectangle under the Fig 10 controller (no clamp), coloured by outcome; x:
+      where each run ended, o: where the same target's Fig 7 run (ex2_targets_ppc) ended."
+    end_points: true
+    ends_of: vector_potential/ex2_targets_ppc
 expect:
   - kind: paper
     metric: collided

@@ -18,7 +18,9 @@ sim:
 figures:
   - type: workspace_targets
     id: ex2_targets_ppc
-    caption: "Targets behind the rectangle under the Fig 7 controller (PPC only), coloured by outcome."
+    caption: "Targets behind the rectangle under the Fig 7 controller (PPC only), coloured by outcome; x:
+      where each run ended (on the top face)."
+    end_points: true
 expect:
   - kind: paper
     metric: collided

@@ -57,8 +57,8 @@ expect:
       (3.25, -0.03): 1.8 mm at (0.598, 0.807), t = 15.4 s, moving down the left face at 0.5 m/s. The
       normal damping gain (not given by the paper) moves the rate but does not make it 60/60: 34/60 at
       b = 2 (shipped), 36/60 at b = 4, 47/60 at b = 8 (reached 57, 56, 57 of 60; 0 penetrations each
-      time). The PD's push into the left face near that corner is ~1 N for targets right of x ~ 3, as
-      large as the PPC's static gain a0; a static gain that dominates it (harmonic_ppc and harmonic_clamp
+      time). The PD's push into the left face near that corner is 1.05 N for (3.25, -0.03) (radially
+      kp (r_d - r) = 0.5 (3.25 - 1.0)), as large as the PPC's static gain a0; a static gain that dominates it (harmonic_ppc and harmonic_clamp
       `dominate: 1`: alpha_1'' = a0 + |Q_n . f_g|, a0 = 1 kept) gives 53/60 (smallest 1.6 cm; reached
       57/60, 0 penetrations), but at the shipped target Fig 9's heading variation then falls below Fig 8's
       (12.2 vs 15.8 rad), its path jitter to 1.26x Fig 8's, and Fig 10's LAC acts 0 s: not shipped. The

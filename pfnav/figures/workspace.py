@@ -163,12 +163,30 @@ class WorkspaceTargetsSpec(FigureSpec):
     x: str = Field("controller.goal[0]", description="sweep column of the target's x")
     y: str = Field("controller.goal[1]", description="sweep column of the target's y")
     extent: tuple[float, float, float, float] = (-0.5, 6.8, -0.6, 2.6)
+    end_points: bool = Field(False, description="also mark where each point that did not reach ended")
+    ends_of: str | None = Field(None, description="another sweep's run (same points): mark its end points too")
+    end_x: str = Field("final_state.x", description="sweep column of the end point's x")
+    end_y: str = Field("final_state.y", description="sweep column of the end point's y")
+
+    def _ends(self, rows) -> np.ndarray:
+        ends = [(float(r[self.end_x]), float(r[self.end_y])) for r in rows
+                if r.get("status") == "ok" and r.get("reached") != "True"]
+        return np.asarray(ends).reshape(-1, 2)
 
     def draw(self, ctx: FigureContext):
         fig, ax = new_figure(figsize=(8.5, 5.0))
         draw_world(ax, ctx.config, self.extent)
+        if self.ends_of is not None:  # drawn first: this run's end points on top show where they coincide
+            other = self._ends(ctx.table("sweep.csv", self.ends_of))
+            ax.scatter(other[:, 0], other[:, 1], s=60, facecolors="none", edgecolors="tab:blue", zorder=3,
+                       label=f"end points of {self.ends_of.split('/')[-1]} ({len(other)})")
+        rows = [row for row, _ in ctx.sweep_points()]
+        if self.end_points:
+            ends = self._ends(rows)
+            ax.scatter(ends[:, 0], ends[:, 1], s=18, marker="x", color="tab:red", zorder=4,
+                       label=f"end points, not reached ({len(ends)})")
         groups: dict[str, list[tuple[float, float]]] = {k: [] for k in OUTCOME_COLOURS}
-        for row, _ in ctx.sweep_points():
+        for row in rows:
             if row.get("collided") == "True":
                 outcome = "collided"
             elif row.get("reached") == "True":
