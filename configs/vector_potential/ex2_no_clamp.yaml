@@ -79,7 +79,7 @@ expect:
     distance_from: {run: vector_potential/ex2_ppc, metrics: [final_state.x, final_state.y]}
     claim: "Fig 10 ends within 0.1 m of Fig 7's end point (the paper: trapped in a local minimum of its own)"
     quote: "therefore trapping the robot in a local minima"
-    note: "Measured: Fig 10 ends at (1.433, 1.398), Fig 7 at (1.433, 1.398), 1e-9 m apart (60 targets of
+    note: "Measured: Fig 10 ends at (1.433, 1.398), Fig 7 at (1.433, 1.398), 5e-14 m apart (60 targets of
       ex2_targets_no_clamp: 0/60 end >= 0.1 m from their Fig 7 end, at most 8 mm). Why: PD + PPC have one
       rest point per target (pfnav/control/partition.py: one sink; PPC-only runs from rest at 58 points round
       the band all end there) and beyond Gamma' the LAC is zero, so a trap elsewhere needs the LAC to act AT

@@ -36,6 +36,19 @@ def test_zero_normal_damping_costs_fig8_its_clearance(tmp_path):
     assert any("2 cm clearance" in c for c in failed), failed
 
 
+def test_fig9_with_the_normal_damping_back_is_not_shakier(tmp_path):
+    """Ingredient: Fig 9's removal of the normal damping (put back, Fig 9 is Fig 8 again). Caught by: "Fig 9:
+    ... visibly shakier than Fig 8's (jitter > 1.25x)" — the claim that reads Fig 8's run."""
+    import yaml
+
+    horizon = "sim.t_final=40"  # both runs alike: Fig 8 reaches at ~29 s
+    assert not _failing(tmp_path, "ex2_full", [horizon])
+    terms = yaml.safe_load((VP / "ex2_full.yaml").read_text())["controller"]["terms"]
+    damped = f"controller.terms={yaml.safe_dump(terms, default_flow_style=True, width=10**6).strip()}"
+    failed = _failing(tmp_path, "ex2_no_damping", [horizon, damped])
+    assert any("visibly shakier" in c for c in failed), failed
+
+
 def test_a_weak_ppc_lets_fig7_through(tmp_path):
     """Ingredient: the PPC's static gain alpha_1'' (a0 off by a factor 1/4). Caught by: "Fig 7: the PPC
     prevents the gripper from colliding" — u_g's push into the top face (~0.34 N) beats 0.25 V2n."""
