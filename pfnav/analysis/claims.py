@@ -57,14 +57,21 @@ def compare(measured: Any, op: str, value: Any, rel: float, abs_tol: float) -> b
     return {"ge": measured >= value, "le": measured <= value, "gt": measured > value, "lt": measured < value}[op]
 
 
-def reference_value(claim, out: Path | None) -> tuple[Any, str]:
-    """``claim.value``, or ``factor *`` the other run's metric (``claim.value_from``), and its description."""
+def reference_value(claim, out: Path | None, points: list[dict] | None = None) -> tuple[Any, str]:
+    """``claim.value``, or ``factor *`` the other run's metric (``claim.value_from``), and its description.
+    With ``value_from.paired`` (sweeps): one reference per point, from the other sweep's paired row."""
     ref = claim.value_from
     if ref is None:
         return claim.value, str(claim.value)
     metric = ref.metric or claim.metric
     scale = "" if ref.factor == 1.0 else f"{ref.factor:g} x "
     label = f"{scale}{ref.run}:{metric}"
+    if ref.paired:
+        rows, problem = paired_rows(ref.run, points, out)
+        if rows is None:
+            return None, f"{label} of the same point ({problem})"
+        return [None if v is None else ref.factor * v for v in (_number(r.get(metric)) for r in rows)], (
+            f"{label} of the same point")
     path = Path(out or ".") / ref.run / "metrics.json"
     if not path.exists():
         return None, f"{label} (no results at {path}: run {ref.run} first)"
@@ -94,35 +101,43 @@ def _distance(here: dict, there: dict, metrics: list[str], get) -> float | None:
     return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b, strict=True)))
 
 
-def distances(claim, metrics: dict, points: list[dict] | None, out: Path | None) -> tuple[Any, str]:
-    """``claim.distance_from``: the distance between this run's metrics and the other run's, one value for
-    a single run, one per point for a sweep (rows paired by index, their sweep parameters equal). Returns
-    the value(s), or None and the reason."""
-    ref = claim.distance_from
-    run = Path(out or ".") / ref.run
-    label = f"|{', '.join(ref.metrics)} - {ref.run}'s|"
-    if claim.over is None:
-        path = run / "metrics.json"
-        if not path.exists():
-            return None, f"{label} (no results at {path}: run {ref.run} first)"
-        return _distance(metrics, json.loads(path.read_text()), ref.metrics, lookup), label
-    path = run / "sweep.csv"
+def paired_rows(run: str, points: list[dict] | None, out: Path | None) -> tuple[list[dict] | None, str]:
+    """The other sweep's sweep.csv rows, one per point of this sweep: the same index and the same sweep
+    parameters (the same points of two configs); a failed point on either side gives an empty row. Returns
+    the rows, or None and why they do not pair."""
+    path = Path(out or ".") / run / "sweep.csv"
     if not path.exists():
-        return None, f"{label} (no sweep.csv at {path}: run {ref.run}, a sweep, first)"
+        return None, f"no sweep.csv at {path}: run {run}, a sweep, first"
     with open(path, newline="") as handle:
         rows = list(csv.DictReader(handle))
     points = points or []
     if len(rows) != len(points):
-        return None, f"{label} (cannot pair: {len(points)} points here, {len(rows)} in {ref.run})"
-    values = []
+        return None, f"cannot pair: {len(points)} points here, {len(rows)} in {run}"
+    paired = []
     for i, (point, row) in enumerate(zip(points, rows, strict=True)):
-        parameters = point.get("parameters", {})
-        differ = [p for p, v in parameters.items() if row.get(p) != str(v)]
+        differ = [p for p, v in point.get("parameters", {}).items() if row.get(p) != str(v)]
         if row.get("index") != str(i) or differ:
-            return None, f"{label} (cannot pair point {i}: {', '.join(differ) or 'index'} differ in {ref.run})"
-        values.append(None if point.get("status") != "ok" or row.get("status") != "ok"
-                      else _distance(point, row, ref.metrics, lambda r, m: r.get(m)))
-    return values, label
+            return None, f"cannot pair point {i}: {', '.join(differ) or 'index'} differ in {run}"
+        paired.append(row if point.get("status") == "ok" and row.get("status") == "ok" else {})
+    return paired, ""
+
+
+def distances(claim, metrics: dict, points: list[dict] | None, out: Path | None) -> tuple[Any, str]:
+    """``claim.distance_from``: the distance between this run's metrics and the other run's, one value for
+    a single run, one per point for a sweep (:func:`paired_rows`). Returns the value(s), or None and the
+    reason."""
+    ref = claim.distance_from
+    label = f"|{', '.join(ref.metrics)} - {ref.run}'s|"
+    if claim.over is None:
+        path = Path(out or ".") / ref.run / "metrics.json"
+        if not path.exists():
+            return None, f"{label} (no results at {path}: run {ref.run} first)"
+        return _distance(metrics, json.loads(path.read_text()), ref.metrics, lookup), label
+    rows, problem = paired_rows(ref.run, points, out)
+    if rows is None:
+        return None, f"{label} ({problem})"
+    return [_distance(p, r, ref.metrics, lambda r, m: r.get(m)) if r else None
+            for p, r in zip(points, rows, strict=True)], label
 
 
 def wilson_interval(successes: int, trials: int, confidence: float = 0.95) -> tuple[float, float]:
@@ -164,7 +179,7 @@ def expected_text(claim, value_text: str | None = None) -> str:
 def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path | None = None) -> ClaimResult:
     """One claim against run metrics, or against every sweep point when ``claim.over`` is set. ``out`` is
     the output root where ``claim.value_from`` finds the other run (default: the working directory)."""
-    value, value_text = reference_value(claim, out)
+    value, value_text = reference_value(claim, out, points)
     paired, pair_text = distances(claim, metrics, points, out) if claim.distance_from else (None, "")
     if claim.distance_from and paired is None:  # nothing to compare: fail, saying why
         return ClaimResult(claim.claim, claim.metric, None, f"{pair_text} {expected_text(claim, value_text)}",
@@ -174,15 +189,16 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
         passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     else:
         values = paired if claim.distance_from else [lookup(p, claim.metric) for p in (points or [])]
+        references = value if isinstance(value, list) else [value] * len(values)  # per point if paired
+        checks = [r is not None and compare(v, claim.op, r, claim.rel, claim.abs)
+                  for v, r in zip(values, references, strict=True)]
         if claim.over == "rate":
-            checks = [value is not None and compare(v, claim.op, value, claim.rel, claim.abs) for v in values]
             successes, trials = sum(checks), len(checks)
             share = successes / trials if trials else None
             measured = rate_text(successes, trials)
             passed = share is not None and (claim.min_rate is None or share >= claim.min_rate) and (
                 claim.max_rate is None or share <= claim.max_rate)
         elif claim.over in ("all", "any"):
-            checks = [value is not None and compare(v, claim.op, value, claim.rel, claim.abs) for v in values]
             passed = bool(checks) and (all(checks) if claim.over == "all" else any(checks))
             measured = f"{sum(checks)}/{len(checks)} points"
         else:

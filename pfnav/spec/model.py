@@ -76,6 +76,8 @@ class ClaimReference(Strict):
     run: str = Field(description="the other run's name, e.g. vector_potential/ex2_full (run it first)")
     metric: str | None = Field(None, description="dotted path in its metrics.json; default: the claim's metric")
     factor: float = Field(1.0, description="compare with factor * the other run's value")
+    paired: bool = Field(False, description="sweeps (`over: rate | all | any`): compare each point with the "
+                                            "other sweep's point of the same index and sweep parameters")
 
     _safe_run = field_validator("run")(check_run_name)  # read from inside --out only
 
@@ -127,6 +129,9 @@ class ClaimSpec(Strict):
         if self.distance_from is not None and (self.value_from is not None or self.op == "eq"):
             raise ValueError("`distance_from` measures a distance: compare it with a number `value` (ge, gt, le, "
                              "lt or approx), not with `value_from` or `eq`")
+        if self.value_from is not None and self.value_from.paired and self.over not in ("rate", "all", "any"):
+            raise ValueError("`value_from.paired` compares sweep points one by one: it needs `over: rate`, "
+                             "`all` or `any`")
         if self.kind in ("paper", "finding") and not (self.quote or "").strip():
             raise ValueError(f"a `{self.kind}` claim needs `quote:`, the paper's own sentence")
         if self.kind == "finding" and not (self.note or "").strip():

@@ -64,3 +64,23 @@ def test_a_distance_claim_compares_with_a_number():
         distance_claim(op="eq")
     with pytest.raises(ValidationError, match="distance"):
         distance_claim(value=None, value_from={"run": "p/x"})
+
+
+def test_paired_value_from_compares_each_point_with_its_own_reference(tmp_path):
+    write_sweep(tmp_path / "p" / "smooth", [
+        {"index": "0", "controller.goal[0]": "1.5", "status": "ok", "path_jitter": "0.1"},
+        {"index": "1", "controller.goal[0]": "2.5", "status": "ok", "path_jitter": "0.4"},
+    ])
+    shakier = ClaimSpec(kind="check", metric="path_jitter", op="gt", claim="shakier", over="rate", min_rate=1.0,
+                        value_from={"run": "p/smooth", "factor": 2.0, "paired": True})
+    points = [{"status": "ok", "path_jitter": 0.3, "parameters": {"controller.goal[0]": 1.5}},
+              {"status": "ok", "path_jitter": 0.5, "parameters": {"controller.goal[0]": 2.5}}]
+    result = evaluate(shakier, {}, points, out=tmp_path)  # 0.3 > 2 x 0.1 but 0.5 < 2 x 0.4
+    assert not result.passed and result.measured.startswith("1/2") and "of the same point" in result.expected
+    points[1]["path_jitter"] = 0.9
+    assert evaluate(shakier, {}, points, out=tmp_path).passed
+    points[1]["parameters"] = {"controller.goal[0]": 2.0}
+    unpaired = evaluate(shakier, {}, points, out=tmp_path)
+    assert not unpaired.passed and "cannot pair point 1" in unpaired.expected
+    with pytest.raises(ValidationError, match="paired"):
+        ClaimSpec(kind="check", metric="path_jitter", op="gt", claim="x", value_from={"run": "p/s", "paired": True})
