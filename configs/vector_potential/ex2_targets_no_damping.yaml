@@ -32,14 +32,14 @@ expect:
     max_rate: 0.7
     claim: "(sweep) Fig 9's controller keeps out of the rectangle at only part of the targets"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
-    note: "Measured (seed 3): 34/60 targets without penetration (26 go through, the same 26 at dt 0.02),
-      24 of them at targets right of x = 3.5. E.g. target (3.64, 0.02): the gripper lands on the top face at 0.33
-      m/s along the normal and goes through at x = 3.3, t = 6.6 s. Without the damping nothing but the
-      PPC's speed term brakes the landing, and over Gamma_o the clamp (V2n = -1 on Gamma') pulls the arm
-      in from Gamma_delta down to V2n = 0.75, leaving a static barrier of a0 delta / 8 = 0.04 J between
-      there and the face. The paper shows one target, where Fig 9 keeps out (so does the shipped one).
-      With Example 1's speed gain a1 = k / delta (k = 2, delta = 0.3: 6.67 N s/m, not 2.5) 0/60
-      penetrate, but Fig 8 then reaches 52/60 (not >= 90 %) and Fig 9 40/60: not shipped."
+    note: "Measured (seed 3): 34/60 targets without penetration (26 go through, the same 26 at dt 0.02;
+      24 of them are targets right of x = 3.5). E.g. target (3.64, 0.02): the gripper lands on the top
+      face at 0.33 m/s along the normal and goes through at x = 3.3, t = 6.6 s. Without the damping only
+      the PPC's speed term brakes the landing, and over Gamma_o the clamp (V2n = -1 on Gamma') pulls the
+      arm in from Gamma_delta down to V2n = 0.75, leaving a static barrier of a0 delta / 8 = 0.04 J
+      between there and the face. The paper shows one (unstated) target; at the shipped one Fig 9 keeps
+      out. With Example 1's speed gain a1 = k / delta (k = 2, delta = 0.3: 6.67 N s/m instead of 2.5)
+      0/60 penetrate, but Fig 8 then reaches 52/60 (not >= 90 %) and Fig 9 40/60: not shipped."
     figure: ex2_targets_no_damping
   - kind: finding
     metric: reached
