@@ -1,6 +1,7 @@
 """vector_potential Example 2 (Figs 6-10): every claim holds on freshly simulated data, the ex2_* configs
 share one band and one set of gains, and what the steering derives from the target is what the configs'
-comments say. The two target sweeps run in `pfnav check vector_potential` (too slow for the test budget)."""
+comments say. The four target sweeps (Figs 7-10 over 60 targets) run in `pfnav check vector_potential`
+(too slow for the test budget)."""
 
 import numpy as np
 import pytest
