@@ -51,8 +51,9 @@ expect:
     claim: "(sweep) without the normal damping the arm reaches the target at only part of the targets"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
     note: "Measured (seed 3): 47/60 within 1 cm at 100 s (Fig 8: 57/60), 23 of them through the rectangle
-      (see the penetration finding); of the 13 others 3 went through and 10 end above the rectangle
-      (y = 1.3-1.9 at 100 s, targets x = 2.7-3.5, where the way round changes side)."
+      (see the penetration finding); of the 13 others 3 went through and 10 still bounce on and off the
+      top face's band at 100 s (23-39 sign changes of the normal velocity, moving at 0.08-0.55 m/s;
+      targets x = 2.7-3.5, where the way round changes side)."
     figure: ex2_targets_no_damping
   - kind: finding
     metric: path_jitter
