@@ -35,10 +35,12 @@ def _stage(x: np.ndarray, h: float, k: np.ndarray) -> np.ndarray:
     return stage
 
 
-def step_doubling_mismatch(f: Derivative, t: float, x: np.ndarray, two_steps: np.ndarray, dt: float) -> np.ndarray:
+def step_doubling_mismatch(f: Derivative, t: float, x: np.ndarray, two_steps: np.ndarray, dt: float,
+                           k1: np.ndarray | None = None) -> np.ndarray:
     """Per point: |two RK4 steps of dt from (t, x), ``two_steps``, minus one step of 2 dt|_inf, relative to
-    max(1, |two_steps|_inf). O(dt^5) while the step resolves the dynamics; O(1) once a mode is unstable."""
-    one_step = rk4_step(f, t, x, 2 * dt)
+    max(1, |two_steps|_inf). O(dt^5) while the step resolves the dynamics; O(1) once a mode is unstable.
+    ``k1``: f(t, x), already known from the first of the two steps."""
+    one_step = rk4_step(f, t, x, 2 * dt, k1)
     scale = np.maximum(1.0, _row_max_abs(two_steps))
     return _row_max_abs(two_steps - one_step) / scale
 

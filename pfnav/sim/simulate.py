@@ -143,10 +143,10 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
     all_active = True  # fast path: no point has stopped, no masking needed
     total = sample(0, state)
     last_sample = 0
-    two_back = state  # the state two steps before `proposed` (step doubling)
+    two_back = two_back_rate = None  # the state two steps before `proposed` and its rate (step doubling)
     for step in range(1, n_steps + 1):
         t = (step - 1) * sim.dt
-        k1 = system.plant.derivative(t, state, total) if total is not None else None
+        k1 = system.plant.derivative(t, state, total) if total is not None else system.derivative(t, state)
         proposed = rk4_step(system.derivative, t, state, sim.dt, k1)
         if not np.isfinite(proposed).all():
             finite = np.all(np.isfinite(proposed), axis=1)
@@ -159,7 +159,8 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
                 all_active = False
                 stream.stop(stopped, final_time)
         if step % DOUBLING_EVERY == 0:
-            mismatch = step_doubling_mismatch(system.derivative, t - sim.dt, two_back, proposed, sim.dt)
+            mismatch = step_doubling_mismatch(system.derivative, t - sim.dt, two_back, proposed, sim.dt,
+                                              two_back_rate)
             unresolved = active & ~(mismatch <= DOUBLING_LIMIT)
             if unresolved.any():
                 for b in np.flatnonzero(unresolved):
@@ -171,7 +172,7 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
                 active &= ~unresolved
                 all_active = False
                 stream.stop(unresolved, final_time)
-        two_back = state
+        two_back, two_back_rate = state, k1
         state = proposed if all_active else np.where(active[:, None], proposed, state)
         if sim.stop_at_goal:
             arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)
