@@ -39,6 +39,16 @@ class RunOutcome:
         return [c for c in self.claims if not c.passed]
 
     @property
+    def partial_failure(self) -> str | None:
+        """A sweep some (not all) of whose points failed: a warning, the run itself succeeded (exit 0)."""
+        failed = [i for i, p in enumerate(self.points or []) if p.get("status") != "ok"]
+        if not failed or len(failed) == len(self.points):
+            return None
+        first = self.points[failed[0]].get("error") or "no reason recorded"
+        return (f"{len(failed)} of {len(self.points)} sweep points failed (point {failed[0]}: {first}); their "
+                "rows in sweep.csv have status `failed` and the reason in `error`")
+
+    @property
     def failure(self) -> str | None:
         """Why the run failed (exit code 3): its integration, or every point of its sweep; None if it ran."""
         if self.points is not None:
@@ -190,7 +200,7 @@ def recheck_cross_run_claims(spec, metrics: dict, points, run_dir: Path, out: st
     """Re-check a run's claims when some compare with another run (``value_from``), once every run of a
     batch of configs is done, so that the order in which configs ran does not matter; rewrites
     claims.json. Returns the new claims, or None when the spec has no cross-run claim."""
-    if not any(claim.value_from is not None for claim in spec.expect):
+    if not any(claim.value_from is not None or claim.distance_from is not None for claim in spec.expect):
         return None
     claims = [evaluate(c, metrics, points, Path(out)) for c in spec.expect]
     from pfnav.output import write_text_atomic
@@ -283,7 +293,7 @@ def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend
     for note in journal.notes:
         print(f"note: {note}", file=sys.stderr)
     first = [int(g.indices[0]) if len(g.indices) else n + k for k, g in enumerate(plan.groups)]
-    wanted = sorted({c.metric for c in spec.expect})
+    wanted = sorted({m for c in spec.expect for m in (c.distance_from.metrics if c.distance_from else [c.metric])})
     writer = SweepCsv(run_dir / "sweep.csv", columns, n, plan.failures, first, [g for g, _ in plan.chunks], wanted)
     payloads, keys, cached = [], {}, []
     for c, (g, indices) in enumerate(plan.chunks):
