@@ -147,7 +147,8 @@ class SweepCsv:
         points = []
         for i in range(self.n):
             point: dict = {"status": self.status[i], "error": self.errors[i],
-                           "parameters": {path: _python(column[i]) for path, column in self.columns.items()}}
+                           "parameters": {path: values[i] for path, values in zip(self.params, self.param_values,
+                                                                                  strict=True)}}
             for name, values in self.wanted.items():
                 put_nested(point, name.split("."), values[i])
             points.append(point)
