@@ -107,3 +107,14 @@ def test_a_nan_in_a_grid_is_bad_input_naming_the_point(tmp_path, write_yaml):
     result = run(config, "--out", tmp_path, "--workers", 1)
     assert result.exit_code == 2, result.output
     assert "sweep.grid.initial.x[1]" in result.output and not (tmp_path / "s").exists()
+
+
+def test_a_single_run_with_the_dask_backend_closes_the_cluster_it_started(tmp_path, write_yaml):
+    pytest.importorskip("distributed")
+    import threading
+
+    config = write_yaml("single.yaml", POINT_MASS + "initial: {x: 1.0, v: 0.0}\nsim: {t_final: 1.0, dt: 0.01}\n")
+    result = run(config, "--out", tmp_path, "--backend", "dask", "--workers", 1)
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "single" / "timeseries.csv").exists()
+    assert not [t for t in threading.enumerate() if t.name == "pfnav-dask-start"]
