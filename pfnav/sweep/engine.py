@@ -49,7 +49,7 @@ class ChunkResult:
     def record_text(self) -> str:
         """The journal's fields of this result as one JSON object (see :class:`~pfnav.sweep.store.Journal`)."""
         return json.dumps({"indices": self.indices, "names": self.names, "cells": self.cells, "values": self.values,
-                           "status": self.status, "errors": self.errors, "rows": self.rows}, allow_nan=False)
+                           "status": self.status, "errors": self.errors}, allow_nan=False)  # not rows: the cells
 
     @classmethod
     def build(cls, chunk, indices, names, columns, status, errors, files=None, wanted=(),

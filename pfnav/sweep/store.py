@@ -143,15 +143,14 @@ class SweepCsv:
         self.handle.close()
 
     def points(self) -> list[dict]:
-        """Per point: status, error and the metrics the claims read (nested), for claim evaluation."""
-        points = []
-        for i in range(self.n):
-            point: dict = {"status": self.status[i], "error": self.errors[i],
-                           "parameters": {path: values[i] for path, values in zip(self.params, self.param_values,
-                                                                                  strict=True)}}
-            for name, values in self.wanted.items():
-                put_nested(point, name.split("."), values[i])
-            points.append(point)
+        """Per point: status, error, its parameters and the metrics the claims read (nested), for claim
+        evaluation."""
+        points = [{"status": status, "error": error, "parameters": dict(zip(self.params, values, strict=True))}
+                  for status, error, *values in zip(self.status, self.errors, *self.param_values, strict=True)]
+        for name, values in self.wanted.items():
+            path = name.split(".")
+            for point, value in zip(points, values, strict=True):
+                put_nested(point, path, value)
         return points
 
 
@@ -223,7 +222,7 @@ class Journal:
             if not all((self.dir / "runs" / index / name).exists() for name in names):
                 return None
         return ChunkResult(chunk, data["indices"], data["names"], data["cells"], data["values"], data["status"],
-                           data["errors"], rows=data.get("rows"))
+                           data["errors"])  # its rows formatted again here (a resume only)
 
     def add(self, key: str, result: ChunkResult) -> None:
         """Write the chunk's kept files (time series), then append its record durably."""
