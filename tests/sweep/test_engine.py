@@ -118,3 +118,24 @@ def test_a_single_run_with_the_dask_backend_closes_the_cluster_it_started(tmp_pa
     assert result.exit_code == 0, result.output
     assert (tmp_path / "single" / "timeseries.csv").exists()
     assert not [t for t in threading.enumerate() if t.name == "pfnav-dask-start"]
+
+
+def test_groups_with_other_metric_columns_share_one_header_blank_where_missing(tmp_path):
+    n = 6
+    columns = {"p": np.array([0.5, 1.0, 1.5, 2.0, 2.5, 3.0])}
+    # group 0 (points 0, 2, 4) has metrics a, b; group 1 (points 1, 3) has b, c; point 5 failed its checks
+    specs = [(0, [0, 2], ["a", "b"], [[1.0, 3.0], [10.0, 30.0]]), (1, [1, 3], ["b", "c"], [[20.0, 40.0], [2, 4]]),
+             (0, [4], ["a", "b"], [[5.0], [50.0]])]
+    results = [ChunkResult.build(c, idx, names, cols, ["ok"] * len(idx), [""] * len(idx),
+                                 params=[columns["p"][idx].tolist()] if c != 1 else None)
+               for c, (_, idx, names, cols) in enumerate(specs)]
+    for order in ([0, 1, 2], [2, 1, 0]):
+        path = tmp_path / f"sweep{order[0]}.csv"
+        writer = SweepCsv(path, columns, n, {5: "bad"}, [0, 1], [g for g, *_ in specs], [])
+        for c in order:
+            writer.add(results[c], specs[c][0])
+        writer.close()
+        assert path.read_text().splitlines() == [
+            "index,p,status,error,a,b,c", "0,0.5,ok,,1.0,10.0,", "1,1.0,ok,,,20.0,2", "2,1.5,ok,,3.0,30.0,",
+            "3,2.0,ok,,,40.0,4", "4,2.5,ok,,5.0,50.0,", "5,3.0,failed,bad,,,"]
+        assert writer.status == ["ok"] * 5 + ["failed"]
