@@ -250,8 +250,14 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
             raise SpecError(source, f"override of `{path.strip()}`: the value has more than {MAX_CONFIG_BYTES:,} bytes")
         try:
             value = parse_yaml(text) if text.strip() else None
-        except yaml.YAMLError:
-            value = text
+        except yaml.YAMLError as exc:
+            if text.lstrip()[:1] in ("[", "{"):  # meant as a list or mapping: a plain string would mislead later
+                problem = getattr(exc, "problem", None) or _one_line(str(exc))
+                hint = ('; inside {...} quote keys holding [ ] , such as "constraints[0].ppc.width"'
+                        if text.lstrip().startswith("{") else "")
+                raise SpecError(source, f"override of `{path.strip()}`: the value {describe(text)} is not valid "
+                                f"YAML ({problem}){hint}") from None
+            value = text  # e.g. name=a:b stays the string it reads as
         except ValueError as exc:
             raise SpecError(source, f"override of `{path.strip()}`: {exc}") from None
         try:

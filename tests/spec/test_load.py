@@ -41,6 +41,8 @@ def test_overrides_parse_yaml_values_and_indices(write_yaml):
     path = write_yaml("e.yaml", BASE)
     spec = load_spec(path, ["sim.t_final=30", "plant.mass=2", "controller.terms[0].kd=1.5"])
     assert spec.sim.t_final == 30.0 and spec.plant.mass == 2.0 and spec.controller.terms[0].kd == 1.5
+    quoted = load_spec(path, ['sweep={grid: {"controller.terms[0].kd": [1, 2]}}', "description=a [b"])
+    assert quoted.sweep.grid == {"controller.terms[0].kd": [1, 2]} and quoted.description == "a [b"
 
 
 @pytest.mark.parametrize(
@@ -51,6 +53,9 @@ def test_overrides_parse_yaml_values_and_indices(write_yaml):
         ("sim.t_final", "expected PATH=VALUE"),
         ("plant.mass.x=1", "is a value, not a mapping"),
         ("a..b=1", "malformed field path"),
+        # a list or mapping that is not YAML is reported, not passed on as a string
+        ("plant.mass=[1,", "override of `plant.mass`: the value '[1,' is not valid YAML"),
+        ("sweep={grid: {constraints[0].ppc.width: [1, 2]}}", 'quote keys holding [ ] , such as "constraints[0]'),
     ],
 )
 def test_bad_overrides_name_the_path(write_yaml, override, expected):
