@@ -240,10 +240,11 @@ def list_components():
     """Every registered component by kind, with a one-line description."""
     from pfnav.registry import KINDS, registered
 
+    width = max(len(name) for kind in KINDS for name in registered(kind))
     for kind in KINDS:
         typer.echo(f"{kind}:")
         for name, cls in registered(kind).items():
-            typer.echo(f"  {name:<22} {cls.description}")
+            typer.echo(f"  {name:<{width}}  {cls.description}")
 
 
 @app.command()
@@ -253,7 +254,7 @@ def animate(
                                                 "animation.gif) or .mp4 (needs ffmpeg).")] = None,
     fps: Annotated[int, typer.Option(help="Frames per second.")] = 15,
     max_frames: Annotated[int, typer.Option(help="At most this many frames, evenly spaced.")] = 240,
-    until: Annotated[float | None, typer.Option(help="Stop at this time [s] (default: the whole run).")] = None,
+    until: Annotated[float | None, typer.Option(help="Stop at this time in s (default: the whole run).")] = None,
 ):
     """Animate a planar-vehicle run: the robot (triangle), the moving obstacles and their security circles."""
     from pfnav.figures.animate import AnimationError, animate_run

@@ -89,7 +89,7 @@ def register(kind: str, name: str):
         if name in _REGISTRY[kind] and _REGISTRY[kind][name] is not cls:
             raise ValueError(f"{kind} {name!r} is already registered by {_REGISTRY[kind][name].__name__}")
         cls.kind = kind
-        cls.description = (cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else ""
+        cls.description = " ".join((cls.__doc__ or "").strip().split("\n\n")[0].split())  # first paragraph
         _REGISTRY[kind][name] = cls
         return cls
 

@@ -88,10 +88,19 @@ def test_list_and_schema():
     assert listed.exit_code == 0
     for name in ("point_mass_1d", "pd_goal", "position_bound", "velocity_bound", "circle", "static"):
         assert name in listed.output
+    # a docstring's first paragraph wrapped over lines is listed whole, and long names keep the column
+    assert "continuum hanging chain and the N-rod linearisation." in listed.output
+    assert "  tentacle_gravity_compensation  Gravity compensation" in listed.output
     schema = invoke("schema")
     assert schema.exit_code == 0
     data = json.loads(schema.output)
     assert "plant" in data["properties"] and "sim" in data["properties"]
+
+
+def test_animate_help_shows_the_unit_of_until():
+    """Rich markup would swallow a literal ``[s]`` in a help text."""
+    result = runner.invoke(app, ["animate", "--help"], terminal_width=200)
+    assert result.exit_code == 0 and "Stop at this time in s" in result.output
 
 
 @pytest.mark.parametrize("workers", [1, 2])
