@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import difflib
 import reprlib
+import types
+import typing
 from collections.abc import Sequence
 from typing import Any
+
+from pydantic import BaseModel
 
 
 class SpecError(Exception):
@@ -65,8 +69,54 @@ def describe(value: Any) -> str:
     return text if len(text) <= 80 else text[:77] + "..."
 
 
-def describe_validation_error(error: Any, data: Any) -> str:
-    """The errors of a pydantic ``ValidationError`` as '; '-joined sentences naming each field path."""
+def _members(annotation: Any) -> list[Any]:
+    """The types an annotation can hold: through ``Annotated``, ``X | None`` and unions."""
+    if typing.get_origin(annotation) is typing.Annotated:
+        return _members(typing.get_args(annotation)[0])
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):
+        return [m for arg in typing.get_args(annotation) if arg is not type(None) for m in _members(arg)]
+    return [annotation]
+
+
+def _step(annotation: Any, part: Any) -> Any:
+    """The annotation one element of a pydantic error location further in (a field, an item, a union's tag)."""
+    members = _members(annotation)
+    for member in members:  # a union tag: the component's `type:` name, or the class name pydantic uses
+        if isinstance(member, type) and issubclass(member, BaseModel) and len(members) > 1:
+            field = member.model_fields.get("type")
+            if part == member.__name__ or (field is not None and field.default == part):
+                return member
+    for member in members:
+        if isinstance(member, type) and issubclass(member, BaseModel) and part in member.model_fields:
+            return member.model_fields[part].annotation
+        args = typing.get_args(member)
+        if isinstance(part, int) and typing.get_origin(member) in (list, tuple, Sequence) and args:
+            return args[0]
+        if typing.get_origin(member) is dict and len(args) == 2:
+            return args[1]
+    return None
+
+
+def known_fields(model: type[BaseModel] | None, loc: Sequence[Any]) -> list[str]:
+    """The field names of the spec model at a raw pydantic error location (empty when it cannot be told)."""
+    annotation: Any = model
+    for part in loc:
+        annotation = _step(annotation, part) if annotation is not None else None
+    models = [m for m in _members(annotation) if isinstance(m, type) and issubclass(m, BaseModel)]
+    return [name for name in models[0].model_fields if name != "type"] if len(models) == 1 else []
+
+
+def _unknown_field(path: str, field: Any, fields: list[str]) -> str:
+    if not fields:
+        return f"field `{path}`: unknown field (not part of the spec here)"
+    close = difflib.get_close_matches(str(field), fields, n=1)
+    hint = f"; did you mean `{close[0]}`?" if close else ""
+    return f"field `{path}`: unknown field{hint} (expected one of {', '.join(fields)})"
+
+
+def describe_validation_error(error: Any, data: Any, model: type[BaseModel] | None = None) -> str:
+    """The errors of a pydantic ``ValidationError`` as '; '-joined sentences naming each field path (and, for an
+    unknown field, the fields ``model`` has there)."""
     sentences = []
     items = error.errors(include_url=False)
     for item in items[:MAX_REPORTED_ERRORS]:
@@ -84,7 +134,7 @@ def describe_validation_error(error: Any, data: Any) -> str:
         elif kind == "union_tag_not_found":
             sentences.append(f"field `{path}`: missing `type:`, which selects the component")
         elif kind == "extra_forbidden":
-            sentences.append(f"field `{path}`: unknown field (not part of the spec here)")
+            sentences.append(_unknown_field(path, item["loc"][-1], known_fields(model, item["loc"][:-1])))
         elif kind == "missing":
             sentences.append(f"field `{path}`: required but missing")
         elif kind in ("value_error", "assertion_error"):

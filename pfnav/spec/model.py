@@ -351,7 +351,7 @@ def validate_spec(data: dict, source: str) -> Any:
     try:
         return model.model_validate(data)
     except ValidationError as exc:
-        raise SpecError(source, "invalid experiment spec: " + describe_validation_error(exc, data)) from None
+        raise SpecError(source, "invalid experiment spec: " + describe_validation_error(exc, data, model)) from None
 
 
 def spec_to_dict(spec: BaseModel) -> dict:

@@ -73,7 +73,14 @@ def test_bad_overrides_name_the_path(write_yaml, override, expected):
         ("plant: {type: point_mas_1d}", "Did you mean 'point_mass_1d'?"),
         ("plant: {mass: 1}", "missing `type:`"),
         ("plant: {type: point_mass_1d}\nsim: {t_final: fast}", "`sim.t_final`: Input should be a valid number"),
-        ("plant: {type: point_mass_1d}\nsimm: {}", "`simm`: unknown field"),
+        ("plant: {type: point_mass_1d}\nsimm: {}", "`simm`: unknown field; did you mean `sim`?"),
+        # an unknown field names the fields the model has at that place, through lists and component unions
+        ("plant: {type: point_mass_1d}\nsim: {tfinal: 3}", "`sim.tfinal`: unknown field; did you mean `t_final`? "
+         "(expected one of t_final, dt,"),
+        ("plant: {type: point_mass_1d}\ncontroller: {terms: [{type: pd_goal, kpp: 1}]}",
+         "`controller.terms[0].kpp`: unknown field; did you mean `kp`? (expected one of name, kp, kd, space)"),
+        ("plant: {type: point_mass_1d}\nobstacles: [{shape: {type: circle, radius: 1}, motion: {type: linear, "
+         "sped: 1}}]", "`obstacles[0].motion.sped`: unknown field; did you mean `speed`?"),
         ("plant: {type: point_mass_1d}\ninitial: {y: 1}", "unknown states ['y']"),
         ("plant: {type: point_mass_1d}\ncontroller: {terms: [{type: pd_goal, kp: x}]}",
          "`controller.terms[0].kp`"),
