@@ -162,12 +162,13 @@ def validate(
     config: Annotated[Path, typer.Argument(help="Experiment spec (YAML).")],
     set_: Annotated[list[str], typer.Option("--set", help="Override a field: a.b[1].c=VALUE.")] = [],  # noqa: B006
 ):
-    """Validate a spec: exit 0, or exit 2 with the reason."""
-    from pfnav.spec.load import load_spec
+    """Validate a spec as `run` would (fields, components, a sweep's paths and points), without running it:
+    exit 0, or exit 2 with the reason."""
+    from pfnav.runner import validate_config
 
     with _errors():
-        spec = load_spec(config, set_)
-    typer.echo(f"{config}: ok ({spec.name})")
+        summary = validate_config(config, set_)
+    typer.echo(f"{config}: {summary}")
 
 
 @app.command()

@@ -117,7 +117,7 @@ def _write_run(spec, data, files, source, out, final, force, workers, backend, p
         elif spec.analysis is not None:
             metrics = spec.analysis.execute(spec, tmp)
         else:
-            metrics = _run_single(spec, tmp)
+            metrics = _run_single(spec, tmp, source)
         claims = [evaluate(claim, metrics, points, out) for claim in spec.expect]
         write_json(tmp / "metrics.json", metrics)
         write_json(tmp / "claims.json", [c.as_dict() for c in claims])
@@ -166,15 +166,42 @@ def reevaluate_claims(outcome: RunOutcome, out: str | Path) -> None:
         outcome.claims = claims
 
 
-def _run_single(spec, run_dir: Path) -> dict:
-    from pfnav.analysis.metrics import point_metrics
-    from pfnav.sim.simulate import simulate
+def _build_single(spec, source: str):
+    """The simulated system of a single run; a component that cannot be built from the spec is bad input."""
     from pfnav.sim.system import build_system
 
     try:
-        system = build_system([spec])
+        return build_system([spec])
     except ValueError as exc:
-        raise SpecError(spec.name, str(exc)) from None
+        raise SpecError(source, f"the spec cannot be built: {exc}") from None
+
+
+def validate_config(path: str | Path, overrides: list[str] | None = None) -> str:
+    """Every check ``pfnav run`` makes before it integrates (spec, components, a sweep's paths and points),
+    without running anything: raises :class:`SpecError` on bad input, else returns a one-line summary."""
+    data, _ = load_raw(path, overrides)
+    spec = validate_spec(data, str(path))
+    if spec.sweep is not None:
+        from pfnav.sweep.expand import expand_columns
+        from pfnav.sweep.plan import build_plan
+
+        n, columns = expand_columns(spec.sweep)
+        plan = build_plan(spec, data, str(path), columns, n)
+        if plan.failures:
+            first = min(plan.failures)
+            return (f"ok ({spec.name}): a sweep of {n} points, of which {len(plan.failures)} would fail "
+                    f"(point {first}: {plan.failures[first]})")
+        return f"ok ({spec.name}): a sweep of {n} points"
+    if spec.analysis is None:
+        _build_single(spec, str(path))
+    return f"ok ({spec.name})"
+
+
+def _run_single(spec, run_dir: Path, source: str) -> dict:
+    from pfnav.analysis.metrics import point_metrics
+    from pfnav.sim.simulate import simulate
+
+    system = _build_single(spec, source)
     result = simulate(system, spec.sim)
     write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
     return point_metrics(result, 0)

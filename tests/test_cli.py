@@ -77,6 +77,26 @@ def test_bad_input_exits_2_without_traceback(tmp_path, write_yaml):
     assert invoke("run", tmp_path / "missing.yaml").exit_code == 2
 
 
+def test_validate_makes_the_checks_of_run_without_running(tmp_path, write_yaml):
+    """What `run` refuses with exit 2 before integrating, `validate` refuses too (components that cannot be
+    built, a sweep path that does not resolve); a sweep point `run` would record failed is reported."""
+    duplicate = SPEC.replace("terms: [", "terms: [{type: pd_goal, name: goal, kp: 1.0}, ", 1)
+    assert duplicate != SPEC
+    config = write_yaml("dup.yaml", duplicate)
+    for command in (["validate", config], ["run", config, "--out", tmp_path / "out"]):
+        result = invoke(*command)
+        assert result.exit_code == 2 and "dup.yaml: the spec cannot be built: control terms need distinct names" \
+            in result.output, result.output
+    config = write_yaml("exp.yaml", SPEC)
+    bad_path = invoke("validate", config, "--set", "sweep={grid: {plant.mas: [1, 2]}}")
+    assert bad_path.exit_code == 2 and "`plant.mas`: unknown field; did you mean `mass`?" in bad_path.output
+    points = invoke("validate", config, "--set", "sweep={grid: {plant.mass: [1, -2, 3]}}")
+    assert points.exit_code == 0, points.output
+    assert "a sweep of 3 points, of which 1 would fail (point 1:" in points.output
+    assert "`plant.mass`: Input should be greater than 0" in points.output
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+
+
 def test_failed_claim_exits_1(tmp_path, write_yaml):
     config = write_yaml("exp.yaml", SPEC.replace("value: 0.0, claim", "value: 0.5, claim"))
     result = invoke("run", config, "--out", tmp_path)
