@@ -192,7 +192,7 @@ def validate_config(path: str | Path, overrides: list[str] | None = None) -> str
             return (f"ok ({spec.name}): a sweep of {n} points, of which {len(plan.failures)} would fail "
                     f"(point {first}: {plan.failures[first]})")
         return f"ok ({spec.name}): a sweep of {n} points"
-    if spec.analysis is None:
+    if spec.plant is not None:  # an analysis builds its system itself, from the same components
         _build_single(spec, str(path))
     return f"ok ({spec.name})"
 

@@ -101,6 +101,7 @@ def test_lsoda_agrees_with_fine_fixed_step_rk4():
 
 
 def test_a_tentacle_term_on_another_plant_is_one_spec_error(write_yaml, tmp_path):
+    from pfnav.runner import validate_config
     from pfnav.spec.errors import SpecError
 
     path = write_yaml("bad.yaml", "name: bad\nplant: {type: point_mass_2d}\n"
@@ -108,6 +109,8 @@ def test_a_tentacle_term_on_another_plant_is_one_spec_error(write_yaml, tmp_path
                       "analysis: {type: tentacle_motion}\n")
     with pytest.raises(SpecError, match="acts on a tentacle_arm plant"):
         run_config(path, out=tmp_path / "out", progress=False, draw=False)
+    with pytest.raises(SpecError, match="bad.yaml: the spec cannot be built: tentacle_shape_pd acts on a tentacle_arm"):
+        validate_config(path)  # `pfnav validate` says so too, without running
 
 
 def test_an_unstable_fixed_step_is_reported_failed_with_the_reason(tmp_path):
