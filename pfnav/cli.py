@@ -121,8 +121,13 @@ def _configs_for(target: str, configs: Path) -> list[Path]:
         raise SpecError(str(configs), "no configs folder here (run from the project root or pass --configs)")
     papers = sorted(p for p in configs.iterdir() if p.is_dir()) if target == "all" else [configs / target]
     if not papers[0].is_dir() if papers else True:
-        known = ", ".join(sorted(p.name for p in configs.iterdir() if p.is_dir()))
-        raise SpecError(target, f"unknown paper; configs exist for: {known}, or use `all`")
+        import difflib
+
+        names = sorted(p.name for p in configs.iterdir() if p.is_dir())
+        close = difflib.get_close_matches(Path(target).name, names, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise SpecError(target, f"unknown paper{hint} (configs exist for: {', '.join(names)}; or use `all`, or "
+                        f"give a config file)")
     return [f for paper in papers for f in sorted(paper.glob("*.yaml")) if not f.name.startswith("_")]
 
 
@@ -190,7 +195,7 @@ def check(
 
 @app.command()
 def reproduce(
-    target: Annotated[str, typer.Argument(help="A paper's short name, or `all`.")] = "all",
+    target: Annotated[str, typer.Argument(help="A paper's short name, `all`, or a config file.")] = "all",
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,

@@ -97,6 +97,17 @@ def test_validate_makes_the_checks_of_run_without_running(tmp_path, write_yaml):
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
 
 
+def test_an_unknown_paper_names_the_known_ones(tmp_path):
+    configs = tmp_path / "configs"
+    (configs / "vector_potential").mkdir(parents=True)
+    (configs / "tentacle").mkdir()
+    for command in ("check", "reproduce"):
+        result = invoke(command, "vector_potentail", "--configs", configs, "--out", tmp_path / "out")
+        assert result.exit_code == 2, result.output
+        assert "vector_potentail: unknown paper; did you mean 'vector_potential'? (configs exist for: tentacle, " \
+            "vector_potential; or use `all`, or give a config file)" in " ".join(result.output.split())
+
+
 def test_failed_claim_exits_1(tmp_path, write_yaml):
     config = write_yaml("exp.yaml", SPEC.replace("value: 0.0, claim", "value: 0.5, claim"))
     result = invoke("run", config, "--out", tmp_path)
