@@ -29,6 +29,12 @@ RESULT = {
 }
 
 
+def _measured(note) -> str:
+    """A finding's note after "Measured:", unless the note says "Measured ..." itself."""
+    text = _cell(note)
+    return text if text.lower().startswith("measured") else f"Measured: {text}"
+
+
 def summary_line(claims) -> str:
     counts = summarise(claims)
     text = (f"paper statements reproduced {counts['paper_reproduced']}/{counts['paper_stated']} "
@@ -84,7 +90,7 @@ def write_report(outcomes, out: Path) -> Path:
             lines += ["### Not reproduced (findings)", ""]
             for outcome, c in findings:
                 lines.append(f"- **{_cell(c.claim)}** (`{outcome.name}`{', ' + c.figure if c.figure else ''}). "
-                             f"Paper: \"{_cell(c.quote)}\" Measured: {_cell(c.note)} "
+                             f"Paper: \"{_cell(c.quote)}\" {_measured(c.note)} "
                              f"(`{c.metric}` = {_cell(c.measured)}, pinned {_cell(c.expected)})")
             lines.append("")
         lines += ["### Claims", "", "| run | kind | claim | metric | measured | expected | result |"]

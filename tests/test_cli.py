@@ -255,7 +255,11 @@ expect:
     report = (tmp_path / "out" / "REPORT.md").read_text()
     assert "Summary: paper statements reproduced 1/2" in report
     assert "| partly (1/2 statements) |" in report
-    assert "Not reproduced (findings)" in report and "it takes seconds" in report
+    assert "Not reproduced (findings)" in report and "\" Measured: it takes seconds (`final_time`" in report
+    write_yaml("configs/demo/a.yaml", SPEC.split("expect:")[0] + claims.replace("note: \"it", "note: \"Measured: it"))
+    assert invoke("reproduce", "demo", "--configs", tmp_path / "configs", "--out", tmp_path / "out").exit_code == 0
+    report = (tmp_path / "out" / "REPORT.md").read_text()
+    assert "\" Measured: it takes seconds (`final_time`" in report and "Measured: Measured" not in report
     kinds = [c["kind"] for c in json.loads((tmp_path / "out" / "demo" / "a" / "claims.json").read_text())]
     assert kinds == ["paper", "finding", "check"]
     broken = SPEC.split("expect:")[0].replace("gain: 2.0", "gain: 0.0") + claims  # PPC off: x goes negative
