@@ -59,7 +59,7 @@ class _errors:
             _fail(str(exc))
         if isinstance(exc, KeyboardInterrupt):
             _fail("interrupted; the run directory being written was discarded, earlier ones are unchanged", 130)
-        if exc is None or not isinstance(exc, Exception) or isinstance(exc, (click.exceptions.Exit,
+        if exc is None or not isinstance(exc, Exception) or isinstance(exc, (typer.Exit, click.exceptions.Exit,
                                                                               click.ClickException)):
             return False
         summary = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
@@ -265,10 +265,11 @@ def animate(
     """Animate a planar-vehicle run: the robot (triangle), the moving obstacles and their security circles."""
     from pfnav.figures.animate import AnimationError, animate_run
 
-    try:
-        path = animate_run(run_dir, output, fps=fps, max_frames=max_frames, until=until)
-    except AnimationError as exc:
-        _fail(str(exc))
+    with _errors():  # anything unexpected: exit 3 with a log file, never a traceback
+        try:
+            path = animate_run(run_dir, output, fps=fps, max_frames=max_frames, until=until)
+        except AnimationError as exc:
+            _fail(str(exc))
     typer.echo(f"wrote {path}")
 
 

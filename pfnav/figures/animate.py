@@ -56,12 +56,20 @@ def animate_run(run_dir: str | Path, output: str | Path | None = None, fps: int 
 
     from pfnav.figures.harmonic_smc import _obstacles, _outline, _triangle, grown_outline, shape_ref
 
+    if fps < 1:
+        raise AnimationError(f"--fps: expected at least 1 frame per second, got {fps}")
+    if max_frames < 1:
+        raise AnimationError(f"--max-frames: expected at least 1 frame, got {max_frames}")
     run_dir = Path(run_dir)
     config, series, reference = _load(run_dir)
     output = Path(output) if output else run_dir / "figures" / "animation.gif"
     if output.suffix not in (".gif", ".mp4"):
         raise AnimationError(f"{output}: the output must end in .gif or .mp4")
+    if output.suffix == ".mp4" and not animation.FFMpegWriter.isAvailable():
+        raise AnimationError("no ffmpeg on PATH for an .mp4: write a .gif instead")
     t, x, y, phi = (np.asarray(series[c], dtype=float) for c in ("t", "x", "y", "phi"))
+    if until is not None and not (np.isfinite(until) and until >= t[0]):
+        raise AnimationError(f"--until: expected a time from the run's start t = {t[0]:g} s on, got {until}")
     obstacles = _obstacles(config)
     goal = (config.get("controller") or {}).get("goal") or [0.0, 0.0]
     if extent is None:  # the run's trajectory figure's, else the robot's and the obstacles' paths
@@ -89,7 +97,8 @@ def animate_run(run_dir: str | Path, output: str | Path | None = None, fps: int 
         rims.append(ax.plot([], [], "-", color=colour, lw=0.6)[0])
         circles.append(ax.plot([], [], "--", color=colour, lw=0.8)[0])
     title = ax.set_title("")
-    ax.legend(loc="lower right", fontsize=8)
+    if obstacles:  # the legend names them (matplotlib warns on an empty one)
+        ax.legend(loc="lower right", fontsize=8)
     size = 0.5
     angles = np.linspace(0, 2 * np.pi, 90)
 
@@ -113,13 +122,7 @@ def animate_run(run_dir: str | Path, output: str | Path | None = None, fps: int 
     frames = frame_indices(last, max_frames)
     movie = animation.FuncAnimation(fig, draw, frames=frames, blit=False)
     output.parent.mkdir(parents=True, exist_ok=True)
-    if output.suffix == ".gif":
-        writer = animation.PillowWriter(fps=fps)
-    else:
-        if not animation.FFMpegWriter.isAvailable():
-            plt.close(fig)
-            raise AnimationError("no ffmpeg on PATH for an .mp4: write a .gif instead")
-        writer = animation.FFMpegWriter(fps=fps)
+    writer = animation.PillowWriter(fps=fps) if output.suffix == ".gif" else animation.FFMpegWriter(fps=fps)
     movie.save(output, writer=writer)
     plt.close(fig)
     return output

@@ -41,3 +41,22 @@ def test_animate_rejects_what_is_not_a_run(tmp_path):
     result = runner.invoke(app, ["animate", str(tmp_path)])
     assert result.exit_code == 2
     assert "no config.yaml" in result.output and "Traceback" not in result.output
+
+
+def test_animate_bad_options_are_one_line_exit_2(tmp_path):
+    """fps 0 divided by zero and 0 frames indexed an empty list in matplotlib: both were tracebacks."""
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    (run_dir / "config.yaml").write_text("name: run\n")
+    (run_dir / "timeseries.csv").write_text("t,x,y,phi\n0,0,0,0\n1,1,0,0\n")
+    for options, expected in ((["--fps", "0"], "--fps: expected at least 1 frame per second, got 0"),
+                              (["--max-frames", "0"], "--max-frames: expected at least 1 frame, got 0"),
+                              (["--until", "-5"], "--until: expected a time from the run's start t = 0 s on")):
+        result = runner.invoke(app, ["animate", str(run_dir), *options])
+        assert result.exit_code == 2, result.output
+        assert expected in result.output and "Traceback" not in result.output
+    assert not (run_dir / "figures").exists()
+    drawn = runner.invoke(app, ["animate", str(run_dir), "--output", str(tmp_path / "a.gif"), "--until", "0"])
+    assert drawn.exit_code == 0, drawn.output
+    with Image.open(tmp_path / "a.gif") as image:
+        assert image.n_frames == 1
