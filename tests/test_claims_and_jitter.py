@@ -50,3 +50,22 @@ def test_a_claim_needs_exactly_one_value():
         claim()
     with pytest.raises(ValidationError, match="exactly one"):
         claim(value=1.0, value_from={"run": "a"})
+
+
+def test_a_metric_that_is_not_measured_fails_saying_so():
+    """A misspelt metric names the closest one; on a sweep, a rate with only `max_rate` does not pass on
+    nothing (it did: 0/n points hold, <= 10 %)."""
+    metrics = {"final_time": 5.0, "state_min": {"x": 0.1, "y": -0.2}, "heading_variation": None}
+    typo = evaluate(ClaimSpec(kind="check", metric="final_tim", op="ge", value=1, claim="c"), metrics)
+    assert not typo.passed and typo.measured == "no metric `final_tim`; did you mean `final_time`?"
+    nested = evaluate(ClaimSpec(kind="check", metric="state_min.z", op="ge", value=0, claim="c"), metrics)
+    assert not nested.passed and nested.measured.startswith("no metric `state_min.z`; did you mean `state_min.")
+    null = evaluate(ClaimSpec(kind="check", metric="heading_variation", op="ge", value=0, claim="c"), metrics)
+    assert not null.passed and null.measured is None  # present but undefined for this run: a plain failure
+    points = [{"status": "ok", "final_time": 5.0}, {"status": "ok", "final_time": 6.0}]
+    rate = ClaimSpec(kind="check", metric="final_tim", op="ge", value=1, claim="c", over="rate", max_rate=0.1)
+    result = evaluate(rate, {}, points)
+    assert not result.passed and result.measured == "no point has a value for `final_tim`"
+    held = evaluate(ClaimSpec(kind="check", metric="final_time", op="ge", value=5.5, claim="c", over="rate",
+                              max_rate=0.5), {}, points)
+    assert held.passed and held.measured.startswith("1/2 = 50%")

@@ -46,6 +46,43 @@ def lookup(metrics: dict, path: str) -> Any:
     return node
 
 
+def _has(metrics: Any, path: str) -> bool:
+    node = metrics
+    for part in path.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return False
+        node = node[part]
+    return True
+
+
+def _paths(metrics: dict, prefix: str = "") -> list[str]:
+    """Every dotted metric path of a metrics record (``state_min.x``)."""
+    paths = []
+    for key, value in metrics.items():
+        paths += _paths(value, f"{prefix}{key}.") if isinstance(value, dict) else [f"{prefix}{key}"]
+    return paths
+
+
+def missing_metric(metric: str, records: list[dict]) -> str | None:
+    """Why a claim's metric cannot be measured when no record has it (a typo, say), naming the closest one;
+    None when some record has it (a null value, e.g. a metric the run does not define, stays a failure)."""
+    import difflib
+
+    if not records or any(_has(r, metric) for r in records):
+        return None
+    known = sorted({p for r in records for p in _paths(r)})
+    close = difflib.get_close_matches(metric, known, n=1)
+    return f"no metric `{metric}`" + (f"; did you mean `{close[0]}`?" if close else "")
+
+
+def unmeasured_points(metric: str, points: list[dict]) -> str | None:
+    """Why a sweep claim cannot be measured when no point has a value for its metric (a typo, say): a rate
+    with only a `max_rate` would otherwise pass on nothing. None when some point has a value."""
+    if not points or any(lookup(p, metric) is not None for p in points):
+        return None
+    return f"no point has a value for `{metric}`"
+
+
 def compare(measured: Any, op: str, value: Any, rel: float, abs_tol: float) -> bool:
     if measured is None or (isinstance(measured, float) and math.isnan(measured)):
         return False
@@ -184,6 +221,11 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
     if claim.distance_from and paired is None:  # nothing to compare: fail, saying why
         return ClaimResult(claim.claim, claim.metric, None, f"{pair_text} {expected_text(claim, value_text)}",
                            False, claim.figure, claim.kind, claim.quote, claim.note)
+    absent = None if claim.distance_from else missing_metric(claim.metric, [metrics]) if claim.over is None \
+        else unmeasured_points(claim.metric, points or [])
+    if absent:  # nothing to measure: fail, saying why
+        return ClaimResult(claim.claim, claim.metric, absent, expected_text(claim, value_text), False,
+                           claim.figure, claim.kind, claim.quote, claim.note)
     if claim.over is None:
         measured = paired if claim.distance_from else lookup(metrics, claim.metric)
         passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
