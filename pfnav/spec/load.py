@@ -142,15 +142,19 @@ def read_yaml(path: Path, budget: int = MAX_CONFIG_BYTES) -> tuple[dict, int]:
     return data, len(text.encode("utf-8"))
 
 
-def deep_merge(base: dict, override: dict) -> dict:
+def deep_merge(base: dict, override: dict, inherited: bool = False, _at: tuple = ()) -> dict:
     """``override`` on top of ``base``: mappings merge recursively, anything else is replaced, and a
-    ``null`` deletes the inherited key (like Hydra's ``~key``: ``sweep: {grid: null}`` drops the base's grid)."""
+    ``null`` deletes the inherited key (like Hydra's ``~key``: ``sweep: {grid: null}`` drops the base's grid).
+    With ``inherited`` (``override`` extends ``base``), a ``null`` for a key the base does not have is a
+    ValueError naming it: a misspelt deletion would otherwise keep what it meant to delete."""
     merged = copy.deepcopy(base)
     for key, value in override.items():
         if value is None:
+            if inherited and key not in merged:
+                raise ValueError(format_path((*_at, key)))
             merged.pop(key, None)
         elif isinstance(value, dict) and isinstance(merged.get(key), dict):
-            merged[key] = deep_merge(merged[key], value)
+            merged[key] = deep_merge(merged[key], value, inherited, (*_at, key))
         else:
             merged[key] = copy.deepcopy(value)
     return merged
@@ -190,8 +194,13 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
             raise SpecError(str(resolved), f"field `extends`: base file {describe(base_name)} not found (looked at "
                                            f"{describe(str(current))})")
     merged: dict = {}
-    for data in reversed(layers):
-        merged = deep_merge(merged, data)
+    for depth, (data, file) in enumerate(zip(reversed(layers), reversed(chain), strict=True)):
+        try:
+            merged = deep_merge(merged, data, inherited=depth > 0)
+        except ValueError as exc:
+            bases = ", ".join(p.name for p in reversed(chain[len(chain) - depth:]))
+            raise SpecError(str(file if depth < len(chain) - 1 else path), f"field `{exc}`: `null` deletes an "
+                            f"inherited key, but the bases ({bases}) have no `{exc}`") from None
     return merged, [str(p) for p in reversed(chain)]
 
 

@@ -38,3 +38,24 @@ def test_null_deletes_a_whole_section(write_yaml):
     data, _ = load_raw(child)
     assert "sweep" not in data
     assert validate_spec(data, str(child)).sweep is None
+
+
+def test_a_null_for_a_key_no_base_has_is_refused(write_yaml):
+    """A misspelt deletion (`gird: null`) used to pass silently, keeping the grid it meant to delete."""
+    import pytest
+
+    from pfnav.spec.errors import SpecError
+
+    write_yaml("base.yaml", BASE)
+    child = write_yaml("child.yaml", "extends: base.yaml\nsweep: {gird: null}\n")
+    with pytest.raises(SpecError) as info:
+        load_raw(child)
+    assert str(info.value) == (f"{child}: field `sweep.gird`: `null` deletes an inherited key, but the bases "
+                               "(base.yaml) have no `sweep.gird`")
+    middle = write_yaml("middle.yaml", "extends: base.yaml\nplant: {mass: 3.0}\n")
+    top = write_yaml("top.yaml", "extends: middle.yaml\nplant: {mas: null}\n")
+    with pytest.raises(SpecError, match=r"`plant.mas`: .* the bases \(base.yaml, middle.yaml\) have no `plant.mas`"):
+        load_raw(top)
+    assert middle.exists()
+    alone = write_yaml("alone.yaml", BASE + "description: null\n")  # no base: null is the default
+    assert "description" not in load_raw(alone)[0]
