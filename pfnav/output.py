@@ -191,7 +191,9 @@ def git_commit() -> str | None:
     return out.stdout.strip() or None
 
 
-def manifest(spec_data: dict, seed: int, wall_time: float, files: list[str], workers: int | None = None) -> dict:
+def manifest(spec_data: dict, seed: int, wall_time: float, files: list[str], workers: int | None = None,
+             overrides: list[str] | None = None) -> dict:
+    """Provenance of a run: versions, spec hash, the spec files and the ``--set`` overrides applied on them."""
     versions = {}
     for name in PACKAGES:
         with contextlib.suppress(metadata.PackageNotFoundError):
@@ -205,5 +207,6 @@ def manifest(spec_data: dict, seed: int, wall_time: float, files: list[str], wor
         "wall_time_s": round(wall_time, 3),
         "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "spec_files": files,
+        "overrides": list(overrides or []),
         "workers": workers,
     }

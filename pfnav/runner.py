@@ -95,7 +95,7 @@ def run_config(
         hint = " ".join(["pfnav run", str(path), *(f"--set {o!r}" for o in overrides or []), "--out", str(out),
                          *(["--force"] if force else []), "--resume"])
         outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
-                             started, hint)
+                             started, hint, overrides)
         if draw:
             from pfnav.figures.base import draw_figures
 
@@ -104,7 +104,7 @@ def run_config(
 
 
 def _write_run(spec, data, files, source, out, final, force, workers, backend, progress, started,
-               resume_hint) -> RunOutcome:
+               resume_hint, overrides=None) -> RunOutcome:
     """Write the run directory ``final`` (the caller holds its lock): config, results, metrics, claims."""
     resolved = spec_to_dict(spec)
     journal = None
@@ -122,7 +122,8 @@ def _write_run(spec, data, files, source, out, final, force, workers, backend, p
         write_json(tmp / "metrics.json", metrics)
         write_json(tmp / "claims.json", [c.as_dict() for c in claims])
         wall_time = time.perf_counter() - started
-        write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers))
+        write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers,
+                                                          overrides))
     if journal is not None:
         journal.remove()
     return RunOutcome(spec.name, final, spec, metrics, points, claims)

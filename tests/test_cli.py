@@ -51,6 +51,7 @@ def test_run_writes_a_complete_run_dir(tmp_path, write_yaml):
         assert key in metrics
     manifest = json.loads((run_dir / "manifest.json").read_text())
     assert {"pfnav_version", "spec_hash", "seed", "git_commit", "packages", "wall_time_s"} <= set(manifest)
+    assert manifest["overrides"] == []
     assert (tmp_path / "out" / "demo" / "figures" / "figA.png").exists()
 
 
@@ -64,6 +65,8 @@ def test_existing_run_dir_is_kept_unless_force(tmp_path, write_yaml):
     forced = invoke("run", config, "--out", tmp_path, "--set", "sim.t_final=4", "--force")
     assert forced.exit_code == 0
     assert (tmp_path / "exp" / "timeseries.csv").read_bytes() != before
+    manifest = json.loads((tmp_path / "exp" / "manifest.json").read_text())
+    assert manifest["overrides"] == ["sim.t_final=4"] and manifest["spec_files"] == [str(config.resolve())]
 
 
 def test_bad_input_exits_2_without_traceback(tmp_path, write_yaml):
