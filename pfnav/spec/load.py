@@ -193,6 +193,9 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
         if not found:
             raise SpecError(str(resolved), f"field `extends`: base file {describe(base_name)} not found (looked at "
                                            f"{describe(str(current))})")
+        if not current.is_file():
+            raise SpecError(str(resolved), f"field `extends`: expected a YAML file, but {describe(str(current))} is "
+                                           "a directory or special file")
     merged: dict = {}
     for depth, (data, file) in enumerate(zip(reversed(layers), reversed(chain), strict=True)):
         try:

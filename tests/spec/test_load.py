@@ -97,6 +97,14 @@ def test_bad_specs_give_one_paragraph(write_yaml, text, expected):
     assert str(path) in message and "\n" not in message and "Traceback" not in message
 
 
+def test_extends_of_a_directory_names_the_file_and_field(write_yaml, tmp_path):
+    (tmp_path / "bases").mkdir()
+    path = write_yaml("e.yaml", "extends: bases\n")
+    with pytest.raises(SpecError) as info:
+        load_spec(path)
+    assert str(info.value).startswith(f"{path}: field `extends`: expected a YAML file, but '{tmp_path / 'bases'}'")
+
+
 def test_missing_file(tmp_path):
     with pytest.raises(SpecError, match="no such file"):
         load_spec(tmp_path / "nope.yaml")
