@@ -194,8 +194,8 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
             raise SpecError(str(resolved), f"field `extends`: base file {describe(base_name)} not found (looked at "
                                            f"{str(current)[:400]!r})")
         if not current.is_file():
-            raise SpecError(str(resolved), f"field `extends`: expected a YAML file, but {str(current)[:400]!r} is "
-                                           "a directory or special file")
+            raise SpecError(str(resolved), f"field `extends`: expected a regular YAML file, but "
+                                           f"{str(current)[:400]!r} is a directory or special file")
     merged: dict = {}
     for depth, (data, file) in enumerate(zip(reversed(layers), reversed(chain), strict=True)):
         try:

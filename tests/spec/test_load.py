@@ -102,7 +102,8 @@ def test_extends_of_a_directory_names_the_file_and_field(write_yaml, tmp_path):
     path = write_yaml("e.yaml", "extends: bases\n")
     with pytest.raises(SpecError) as info:
         load_spec(path)
-    assert str(info.value).startswith(f"{path}: field `extends`: expected a YAML file, but '{tmp_path / 'bases'}'")
+    expected = f"{path}: field `extends`: expected a regular YAML file, but '{tmp_path / 'bases'}'"
+    assert str(info.value).startswith(expected)
 
 
 def test_missing_file(tmp_path):
