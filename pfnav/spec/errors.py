@@ -114,14 +114,63 @@ def _unknown_field(path: str, field: Any, fields: list[str]) -> str:
     return f"field `{path}`: unknown field{hint} (expected one of {', '.join(fields)})"
 
 
+_PRIMITIVE_FORMS = ("bool", "int", "float", "str", "list", "dict")
+
+
+def strip_branches(model: type[BaseModel] | None, loc: Sequence[Any]) -> tuple[list[Any], bool]:
+    """An error location without the branch names of plain (not ``type:``-tagged) unions, and whether it had
+    any. For ``save_timeseries: all | none | bool | {first: K}`` pydantic reports one error per form under
+    names like ``bool``, ``literal['all','none']`` or ``FirstPoints``, which are not part of the spec's path."""
+    annotation: Any = model
+    kept: list[Any] = []
+    branched = False
+    for part in loc:
+        members = _members(annotation) if annotation is not None else []
+        if len(members) > 1 and isinstance(part, str):
+            fields = any(isinstance(m, type) and issubclass(m, BaseModel) and part in m.model_fields for m in members)
+            named = [m for m in members if getattr(m, "__name__", None) == part]
+            if not fields and (named or "[" in part or part in _PRIMITIVE_FORMS):
+                branched = True
+                annotation = named[0] if named else None
+                continue
+        kept.append(part)
+        annotation = _step(annotation, part) if annotation is not None else None
+    return kept, branched
+
+
+def _union_forms(items: list[dict], model, data) -> list[dict]:
+    """Errors of the forms of a plain union at one field merged into one (the field's path, each form's
+    message), so that the path a user sees is the field's, not pydantic's branch names."""
+    merged: list[dict] = []
+    by_path: dict[str, dict] = {}
+    for item in items:
+        loc, branched = strip_branches(model, item["loc"]) if model is not None else (item["loc"], False)
+        if not branched:
+            merged.append(item)
+        elif item["type"] in ("missing", "extra_forbidden"):  # inside a form that is a mapping: its own field
+            merged.append({**item, "shown": loc})
+        else:
+            key = format_path(clean_loc(loc, data))
+            if key in by_path:
+                by_path[key]["forms"].append(item["msg"])
+                continue
+            by_path[key] = {**item, "shown": loc, "type": "union_forms", "forms": [item["msg"]]}
+            merged.append(by_path[key])
+    return merged
+
+
 def describe_validation_error(error: Any, data: Any, model: type[BaseModel] | None = None) -> str:
     """The errors of a pydantic ``ValidationError`` as '; '-joined sentences naming each field path (and, for an
     unknown field, the fields ``model`` has there)."""
     sentences = []
-    items = error.errors(include_url=False)
+    items = _union_forms(error.errors(include_url=False), model, data)
     for item in items[:MAX_REPORTED_ERRORS]:
-        path = format_path(clean_loc(item["loc"], data))
+        path = format_path(clean_loc(item.get("shown", item["loc"]), data))
         kind = item["type"]
+        if kind == "union_forms":
+            forms = " | ".join(dict.fromkeys(m.removeprefix("Input should be ") for m in item["forms"]))
+            sentences.append(f"field `{path}`: expected one of its forms: {forms} (got {describe(item.get('input'))})")
+            continue
         ctx = item.get("ctx") or {}
         if kind == "union_tag_invalid":
             tags = [t.strip(" '") for t in str(ctx.get("expected_tags", "")).split(",") if t.strip(" '")]

@@ -84,6 +84,12 @@ def test_bad_overrides_name_the_path(write_yaml, override, expected):
         ("plant: {type: point_mass_1d}\ninitial: {y: 1}", "unknown states ['y']"),
         ("plant: {type: point_mass_1d}\ncontroller: {terms: [{type: pd_goal, kp: x}]}",
          "`controller.terms[0].kp`"),
+        # a plain union of forms is one sentence at the field's own path (not pydantic's `.bool`, `.FirstPoints`)
+        ("plant: {type: point_mass_1d}\nsweep: {grid: {plant.mass: [1]}, save_timeseries: some}",
+         "field `sweep.save_timeseries`: expected one of its forms: a valid boolean, unable to interpret input | "
+         "'all' or 'none' | a valid dictionary"),
+        ("plant: {type: point_mass_1d}\nsweep: {grid: {plant.mass: [1]}, save_timeseries: {firts: 1}}",
+         "field `sweep.save_timeseries.firts`: unknown field; did you mean `first`?"),
         ("plant: [1, 2", "YAML syntax error at line "),  # libyaml marks the end of the stream
         ("- 1\n- 2", "expected a mapping"),
     ],
