@@ -86,9 +86,24 @@ def _check_node_graph(root: yaml.Node) -> None:
             raise ValueError("a YAML alias refers to a node that contains it (a recursive structure)")
         if depth > MAX_YAML_DEPTH:
             raise ValueError(f"mappings/lists nested more than {MAX_YAML_DEPTH} levels deep")
+        if isinstance(node, yaml.MappingNode):
+            _refuse_duplicate_keys(node)
         on_path.add(key)
         stack.append((node, depth, True))
         stack.extend((child, depth + 1, False) for child in _children(node) if id(child) not in size)
+
+
+def _refuse_duplicate_keys(node: yaml.MappingNode) -> None:
+    """A key given twice in one mapping (two `sim:` sections, say): YAML would keep the last one silently."""
+    seen: dict[str, yaml.Node] = {}
+    for key_node, _ in node.value:
+        if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
+            continue
+        if key_node.value in seen:
+            first, again = seen[key_node.value].start_mark.line + 1, key_node.start_mark.line + 1
+            raise ValueError(f"key {key_node.value[:100]!r} appears twice in one mapping (lines {first} and "
+                             f"{again}); YAML would keep only the second: merge them into one")
+        seen[key_node.value] = key_node
 
 
 def _children(node: yaml.Node) -> list[yaml.Node]:

@@ -90,6 +90,9 @@ def test_bad_overrides_name_the_path(write_yaml, override, expected):
          "'all' or 'none' | a valid dictionary"),
         ("plant: {type: point_mass_1d}\nsweep: {grid: {plant.mass: [1]}, save_timeseries: {firts: 1}}",
          "field `sweep.save_timeseries.firts`: unknown field; did you mean `first`?"),
+        ("plant: {type: point_mass_1d}\nsim: {t_final: 3}\nsim: {dt: 0.1}",
+         "key 'sim' appears twice in one mapping (lines 2 and 3); YAML would keep only the second"),
+        ("plant: {type: point_mass_1d}\nsim: {dt: 0.1, dt: 0.2}", "key 'dt' appears twice in one mapping"),
         ("plant: [1, 2", "YAML syntax error at line "),  # libyaml marks the end of the stream
         ("- 1\n- 2", "expected a mapping"),
     ],
