@@ -159,6 +159,13 @@ def _union_forms(items: list[dict], model, data) -> list[dict]:
     return merged
 
 
+def _kinds_of(name: str) -> list[str]:
+    """The component kinds that register ``name`` (read from the source index, nothing imported)."""
+    from pfnav.registry import component_index
+
+    return sorted({kind for kind, registered in component_index() if registered == name})
+
+
 def describe_validation_error(error: Any, data: Any, model: type[BaseModel] | None = None) -> str:
     """The errors of a pydantic ``ValidationError`` as '; '-joined sentences naming each field path (and, for an
     unknown field, the fields ``model`` has there)."""
@@ -177,6 +184,10 @@ def describe_validation_error(error: Any, data: Any, model: type[BaseModel] | No
             tags = [t for t in tags if t != "__never__"]
             close = difflib.get_close_matches(str(ctx.get("tag")), tags, n=1)
             hint = f" Did you mean {close[0]!r}?" if close else ""
+            elsewhere = _kinds_of(str(ctx.get("tag")))
+            if elsewhere:  # a component of another kind in the wrong place (a term given as the plant, say)
+                kinds = " and ".join(("an " if k[0] in "aeiou" else "a ") + k for k in elsewhere)
+                hint = f" ({ctx.get('tag')!r} is {kinds}, which does not belong here.){hint}"
             sentences.append(
                 f"field `{path}`: unknown type {describe(ctx.get('tag'))}; expected one of {', '.join(tags)}.{hint}"
             )
