@@ -188,10 +188,20 @@ def validate_config(path: str | Path, overrides: list[str] | None = None) -> str
 
         n, columns = expand_columns(spec.sweep)
         plan = build_plan(spec, data, str(path), columns, n)
-        if plan.failures:
-            first = min(plan.failures)
-            return (f"ok ({spec.name}): a sweep of {n} points, of which {len(plan.failures)} would fail "
-                    f"(point {first}: {plan.failures[first]})")
+        failures = dict(plan.failures)
+        if spec.analysis is None:  # each group's components, as its chunks will build them
+            for group in plan.groups:
+                try:
+                    _build_single(group.spec, str(path))
+                except SpecError as exc:
+                    failures.update({int(i): exc.message for i in group.indices})
+        if len(failures) == n:
+            first = min(failures)
+            raise SpecError(str(path), f"every point of the sweep would fail (point {first}: {failures[first]})")
+        if failures:
+            first = min(failures)
+            return (f"ok ({spec.name}): a sweep of {n} points, of which {len(failures)} would fail "
+                    f"(point {first}: {failures[first]})")
         return f"ok ({spec.name}): a sweep of {n} points"
     if spec.plant is not None:  # an analysis builds its system itself, from the same components
         _build_single(spec, str(path))

@@ -97,6 +97,12 @@ def test_validate_makes_the_checks_of_run_without_running(tmp_path, write_yaml):
     assert points.exit_code == 0, points.output
     assert "a sweep of 3 points, of which 1 would fail (point 1:" in points.output
     assert "`plant.mass`: Input should be greater than 0" in points.output
+    every = invoke("validate", config, "--set", "sweep={grid: {plant.mass: [-1, -2]}}")
+    assert every.exit_code == 2 and "every point of the sweep would fail (point 0:" in every.output
+    swept = invoke("validate", write_yaml("dup.yaml", duplicate), "--set", "sweep={grid: {plant.mass: [1, 2]}}")
+    assert swept.exit_code == 2, swept.output  # run: exit 3, every point failed on the build
+    assert "every point of the sweep would fail (point 0: the spec cannot be built: control terms need" \
+        in " ".join(swept.output.split())
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
 
 
