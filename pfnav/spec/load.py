@@ -248,7 +248,8 @@ def set_path(data: dict, path: str, value: Any) -> None:
             if not isinstance(node, list):
                 raise ValueError(f"`{format_path(tokens[:depth])}` is not a list, so `{here}` has no index")
             if not -len(node) <= token < len(node):
-                raise ValueError(f"`{here}`: index {token} out of range (the list has {len(node)} items)")
+                size = f"has {len(node)} item{'s' if len(node) != 1 else ''}" if node else "is empty"
+                raise ValueError(f"`{here}`: index {token} out of range (the list {size})")
         elif not isinstance(node, dict):
             raise ValueError(f"`{format_path(tokens[:depth])}` is a value, not a mapping, so `{here}` does not exist")
         if last:

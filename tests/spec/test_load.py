@@ -49,7 +49,7 @@ def test_overrides_parse_yaml_values_and_indices(write_yaml):
     "override, expected",
     [
         ("sim.t_finl=3", "sim.t_finl"),
-        ("controller.terms[4].kd=1", "index 4 out of range"),
+        ("controller.terms[4].kd=1", "`controller.terms[4]`: index 4 out of range (the list has 1 item)"),
         ("sim.t_final", "expected PATH=VALUE"),
         ("plant.mass.x=1", "is a value, not a mapping"),
         ("a..b=1", "malformed field path"),
