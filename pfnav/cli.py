@@ -59,7 +59,7 @@ class _errors:
             _fail(str(exc))
         if isinstance(exc, KeyboardInterrupt):
             _fail("interrupted; the run directory being written was discarded, earlier ones are unchanged", 130)
-        if exc is None or not isinstance(exc, Exception) or isinstance(exc, (click.exceptions.Exit,
+        if exc is None or not isinstance(exc, Exception) or isinstance(exc, (typer.Exit, click.exceptions.Exit,
                                                                               click.ClickException)):
             return False
         summary = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
@@ -121,8 +121,13 @@ def _configs_for(target: str, configs: Path) -> list[Path]:
         raise SpecError(str(configs), "no configs folder here (run from the project root or pass --configs)")
     papers = sorted(p for p in configs.iterdir() if p.is_dir()) if target == "all" else [configs / target]
     if not papers[0].is_dir() if papers else True:
-        known = ", ".join(sorted(p.name for p in configs.iterdir() if p.is_dir()))
-        raise SpecError(target, f"unknown paper; configs exist for: {known}, or use `all`")
+        import difflib
+
+        names = sorted(p.name for p in configs.iterdir() if p.is_dir())
+        close = difflib.get_close_matches(Path(target).name, names, n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise SpecError(target, f"unknown paper{hint} (configs exist for: {', '.join(names)}; or use `all`, or "
+                        f"give a config file)")
     return [f for paper in papers for f in sorted(paper.glob("*.yaml")) if not f.name.startswith("_")]
 
 
@@ -162,12 +167,13 @@ def validate(
     config: Annotated[Path, typer.Argument(help="Experiment spec (YAML).")],
     set_: Annotated[list[str], typer.Option("--set", help="Override a field: a.b[1].c=VALUE.")] = [],  # noqa: B006
 ):
-    """Validate a spec: exit 0, or exit 2 with the reason."""
-    from pfnav.spec.load import load_spec
+    """Validate a spec as `run` would (fields, components, a sweep's paths and points), without running it:
+    exit 0, or exit 2 with the reason."""
+    from pfnav.runner import validate_config
 
     with _errors():
-        spec = load_spec(config, set_)
-    typer.echo(f"{config}: ok ({spec.name})")
+        summary = validate_config(config, set_)
+    typer.echo(f"{config}: {summary}")
 
 
 @app.command()
@@ -189,7 +195,7 @@ def check(
 
 @app.command()
 def reproduce(
-    target: Annotated[str, typer.Argument(help="A paper's short name, or `all`.")] = "all",
+    target: Annotated[str, typer.Argument(help="A paper's short name, `all`, or a config file.")] = "all",
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
@@ -240,10 +246,11 @@ def list_components():
     """Every registered component by kind, with a one-line description."""
     from pfnav.registry import KINDS, registered
 
+    width = max(len(name) for kind in KINDS for name in registered(kind))
     for kind in KINDS:
         typer.echo(f"{kind}:")
         for name, cls in registered(kind).items():
-            typer.echo(f"  {name:<22} {cls.description}")
+            typer.echo(f"  {name:<{width}}  {cls.description}")
 
 
 @app.command()
@@ -253,15 +260,16 @@ def animate(
                                                 "animation.gif) or .mp4 (needs ffmpeg).")] = None,
     fps: Annotated[int, typer.Option(help="Frames per second.")] = 15,
     max_frames: Annotated[int, typer.Option(help="At most this many frames, evenly spaced.")] = 240,
-    until: Annotated[float | None, typer.Option(help="Stop at this time [s] (default: the whole run).")] = None,
+    until: Annotated[float | None, typer.Option(help="Stop at this time in s (default: the whole run).")] = None,
 ):
     """Animate a planar-vehicle run: the robot (triangle), the moving obstacles and their security circles."""
     from pfnav.figures.animate import AnimationError, animate_run
 
-    try:
-        path = animate_run(run_dir, output, fps=fps, max_frames=max_frames, until=until)
-    except AnimationError as exc:
-        _fail(str(exc))
+    with _errors():  # anything unexpected: exit 3 with a log file, never a traceback
+        try:
+            path = animate_run(run_dir, output, fps=fps, max_frames=max_frames, until=until)
+        except AnimationError as exc:
+            _fail(str(exc))
     typer.echo(f"wrote {path}")
 
 

@@ -86,9 +86,24 @@ def _check_node_graph(root: yaml.Node) -> None:
             raise ValueError("a YAML alias refers to a node that contains it (a recursive structure)")
         if depth > MAX_YAML_DEPTH:
             raise ValueError(f"mappings/lists nested more than {MAX_YAML_DEPTH} levels deep")
+        if isinstance(node, yaml.MappingNode):
+            _refuse_duplicate_keys(node)
         on_path.add(key)
         stack.append((node, depth, True))
         stack.extend((child, depth + 1, False) for child in _children(node) if id(child) not in size)
+
+
+def _refuse_duplicate_keys(node: yaml.MappingNode) -> None:
+    """A key given twice in one mapping (two `sim:` sections, say): YAML would keep the last one silently."""
+    seen: dict[str, yaml.Node] = {}
+    for key_node, _ in node.value:
+        if not isinstance(key_node, yaml.ScalarNode) or key_node.tag == "tag:yaml.org,2002:merge":
+            continue
+        if key_node.value in seen:
+            first, again = seen[key_node.value].start_mark.line + 1, key_node.start_mark.line + 1
+            raise ValueError(f"key {key_node.value[:100]!r} appears twice in one mapping (lines {first} and "
+                             f"{again}); YAML would keep only the second: merge them into one")
+        seen[key_node.value] = key_node
 
 
 def _children(node: yaml.Node) -> list[yaml.Node]:
@@ -142,15 +157,19 @@ def read_yaml(path: Path, budget: int = MAX_CONFIG_BYTES) -> tuple[dict, int]:
     return data, len(text.encode("utf-8"))
 
 
-def deep_merge(base: dict, override: dict) -> dict:
+def deep_merge(base: dict, override: dict, inherited: bool = False, _at: tuple = ()) -> dict:
     """``override`` on top of ``base``: mappings merge recursively, anything else is replaced, and a
-    ``null`` deletes the inherited key (like Hydra's ``~key``: ``sweep: {grid: null}`` drops the base's grid)."""
+    ``null`` deletes the inherited key (like Hydra's ``~key``: ``sweep: {grid: null}`` drops the base's grid).
+    With ``inherited`` (``override`` extends ``base``), a ``null`` for a key the base does not have is a
+    ValueError naming it: a misspelt deletion would otherwise keep what it meant to delete."""
     merged = copy.deepcopy(base)
     for key, value in override.items():
         if value is None:
+            if inherited and key not in merged:
+                raise ValueError(format_path((*_at, key)))
             merged.pop(key, None)
         elif isinstance(value, dict) and isinstance(merged.get(key), dict):
-            merged[key] = deep_merge(merged[key], value)
+            merged[key] = deep_merge(merged[key], value, inherited, (*_at, key))
         else:
             merged[key] = copy.deepcopy(value)
     return merged
@@ -188,10 +207,18 @@ def resolve_extends(path: Path) -> tuple[dict, list[str]]:
                                            f"({exc.strerror})") from None
         if not found:
             raise SpecError(str(resolved), f"field `extends`: base file {describe(base_name)} not found (looked at "
-                                           f"{describe(str(current))})")
+                                           f"{str(current)[:400]!r})")
+        if not current.is_file():
+            raise SpecError(str(resolved), f"field `extends`: expected a regular YAML file, but "
+                                           f"{str(current)[:400]!r} is a directory or special file")
     merged: dict = {}
-    for data in reversed(layers):
-        merged = deep_merge(merged, data)
+    for depth, (data, file) in enumerate(zip(reversed(layers), reversed(chain), strict=True)):
+        try:
+            merged = deep_merge(merged, data, inherited=depth > 0)
+        except ValueError as exc:
+            bases = ", ".join(p.name for p in reversed(chain[len(chain) - depth:]))
+            raise SpecError(str(file if depth < len(chain) - 1 else path), f"field `{exc}`: `null` deletes an "
+                            f"inherited key, but the bases ({bases}) have no `{exc}`") from None
     return merged, [str(p) for p in reversed(chain)]
 
 
@@ -221,7 +248,8 @@ def set_path(data: dict, path: str, value: Any) -> None:
             if not isinstance(node, list):
                 raise ValueError(f"`{format_path(tokens[:depth])}` is not a list, so `{here}` has no index")
             if not -len(node) <= token < len(node):
-                raise ValueError(f"`{here}`: index {token} out of range (the list has {len(node)} items)")
+                size = f"has {len(node)} item{'s' if len(node) != 1 else ''}" if node else "is empty"
+                raise ValueError(f"`{here}`: index {token} out of range (the list {size})")
         elif not isinstance(node, dict):
             raise ValueError(f"`{format_path(tokens[:depth])}` is a value, not a mapping, so `{here}` does not exist")
         if last:
@@ -250,8 +278,14 @@ def apply_overrides(data: dict, overrides: list[str], source: str) -> dict:
             raise SpecError(source, f"override of `{path.strip()}`: the value has more than {MAX_CONFIG_BYTES:,} bytes")
         try:
             value = parse_yaml(text) if text.strip() else None
-        except yaml.YAMLError:
-            value = text
+        except yaml.YAMLError as exc:
+            if text.lstrip()[:1] in ("[", "{"):  # meant as a list or mapping: a plain string would mislead later
+                problem = getattr(exc, "problem", None) or _one_line(str(exc))
+                hint = ('; inside {...} quote keys holding [ ] , such as "constraints[0].ppc.width"'
+                        if text.lstrip().startswith("{") else "")
+                raise SpecError(source, f"override of `{path.strip()}`: the value {describe(text)} is not valid "
+                                f"YAML ({problem}){hint}") from None
+            value = text  # e.g. name=a:b stays the string it reads as
         except ValueError as exc:
             raise SpecError(source, f"override of `{path.strip()}`: {exc}") from None
         try:
