@@ -159,6 +159,9 @@ def run(
     if outcome.failure:
         _fail(f"run {outcome.name} failed: {outcome.failure}; its results are in {outcome.run_dir}", 3)
     typer.echo(f"wrote {outcome.run_dir}")
+    if set_ and outcome.figures:
+        typer.echo(f"note: a run with --set overrides keeps its figures in {outcome.run_dir / 'figures'} (the "
+                   "paper's figures are not replaced)", err=True)
     raise typer.Exit(1 if failed else 0)
 
 

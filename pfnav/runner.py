@@ -99,7 +99,7 @@ def run_config(
         if draw:
             from pfnav.figures.base import draw_figures
 
-            outcome.figures = draw_figures(spec, final, Path(out))
+            outcome.figures = draw_figures(spec, final, Path(out), share=not overrides)
     return outcome
 
 

@@ -55,6 +55,18 @@ def test_run_writes_a_complete_run_dir(tmp_path, write_yaml):
     assert (tmp_path / "out" / "demo" / "figures" / "figA.png").exists()
 
 
+def test_a_run_with_overrides_never_replaces_the_papers_figures(tmp_path, write_yaml):
+    config = write_yaml("exp.yaml", SPEC)
+    assert invoke("run", config, "--out", tmp_path / "out").exit_code == 0
+    shared = tmp_path / "out" / "demo" / "figures" / "figA.png"
+    before = shared.read_bytes()
+    result = invoke("run", config, "--out", tmp_path / "out", "--force", "--set", "controller.terms[0].kd=3.0")
+    assert result.exit_code == 0, result.output
+    assert shared.read_bytes() == before
+    assert (tmp_path / "out" / "exp" / "figures" / "figA.png").read_bytes() != before  # the overridden run's own
+    assert "paper's figures are not replaced" in result.stderr
+
+
 def test_existing_run_dir_is_kept_unless_force(tmp_path, write_yaml):
     config = write_yaml("exp.yaml", SPEC)
     assert invoke("run", config, "--out", tmp_path).exit_code == 0

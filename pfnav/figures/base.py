@@ -113,8 +113,11 @@ def paper_figures_dir(out: Path, spec) -> Path:
     return Path(out) / paper / "figures"
 
 
-def draw_figures(spec, run_dir: Path, out: Path) -> list[Path]:
-    """Draw every figure of ``spec``; a figure whose inputs are missing is skipped with a warning."""
+def draw_figures(spec, run_dir: Path, out: Path, share: bool = True) -> list[Path]:
+    """Draw every figure of ``spec`` into ``run_dir/figures`` and (``share``) copy it to the paper's figures
+    (``OUT/<paper>/figures``); a figure whose inputs are missing is skipped with a warning. A run made with
+    ``--set`` overrides does not share: it is not the paper's configuration, so it never replaces a paper
+    figure."""
     written = []
     for figure in spec.figures:
         ctx = FigureContext(run_dir, out)
@@ -130,6 +133,9 @@ def draw_figures(spec, run_dir: Path, out: Path) -> list[Path]:
             fig.suptitle(figure.title)
         target = run_dir / "figures" / f"{figure.id}.png"
         save(fig, target)
+        if not share:
+            written.append(target)
+            continue
         shared = paper_figures_dir(out, spec) / target.name
         shared.parent.mkdir(parents=True, exist_ok=True)
         tmp = shared.with_name(f".{shared.name}.tmp-{os.getpid()}")
