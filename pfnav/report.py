@@ -36,7 +36,11 @@ def _measured(note) -> str:
 
 
 def summary_line(claims) -> str:
-    counts = summarise(claims)
+    return summary_text(summarise(claims))
+
+
+def summary_text(counts: dict) -> str:
+    """One line from :func:`~pfnav.analysis.claims.summarise`'s counts."""
     text = (f"paper statements reproduced {counts['paper_reproduced']}/{counts['paper_stated']} "
             f"({counts['findings']} not reproduced: findings); checks {counts['checks'] - counts['checks_failed']}"
             f"/{counts['checks']} ok")
@@ -69,39 +73,69 @@ def _figure_rows(runs, out: Path) -> list[str]:
     return lines
 
 
+SECTION, COUNTS = "report_section.md", "report_counts.json"
+
+
 def write_report(outcomes, out: Path) -> Path:
+    """Write each reproduced paper's section (``OUT/<paper>/report_section.md`` and its claim counts), then
+    ``OUT/REPORT.md`` from every paper section under OUT: reproducing papers one at a time into one OUT
+    gives the report of all of them, each section saying when it was made."""
+    import json
+    import time
+
+    from pfnav import __version__
+    from pfnav.output import git_commit
+
     out = Path(out)
     papers: dict[str, list] = {}
     for outcome in outcomes:
         papers.setdefault(outcome.spec.paper or outcome.name.split("/")[0], []).append(outcome)
-    every = [c for o in outcomes for c in o.claims]
-    lines = ["# pfnav reproduction report", "", f"All papers: {summary_line(every)}.", "",
+    stamp = {"written": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "pfnav": __version__,
+             "commit": git_commit()}
+    for paper, runs in papers.items():
+        counts = summarise([c for o in runs for c in o.claims])
+        write_text_atomic(out / paper / SECTION, "\n".join(_paper_section(paper, runs, out, counts)))
+        write_text_atomic(out / paper / COUNTS, json.dumps({**stamp, "counts": counts}, indent=2))
+    sections = []
+    for section in sorted(out.glob(f"*/{SECTION}"), key=lambda p: _natural(p.parent.name)):
+        try:
+            record = json.loads((section.parent / COUNTS).read_text())
+            sections.append((section.read_text(), record))
+        except (OSError, ValueError, KeyError):  # a section without its counts is not reported
+            continue
+    totals = {key: sum(r["counts"][key] for _, r in sections) for key in summarise([])}
+    lines = ["# pfnav reproduction report", "", f"All papers: {summary_text(totals)}.", "",
              "Kinds: *paper* = a statement of the paper tested from simulated data (threshold from the paper or "
              "physics); *finding* = a paper statement this reproduction does not reproduce, the measured behaviour "
              "pinned as a regression guard; *check* = a sanity or construction property, not counted as "
              "reproduction.", ""]
-    for paper, runs in papers.items():
-        claims = [c for o in runs for c in o.claims]
-        lines += [f"## {paper}", "", f"Summary: {summary_line(claims)}.", "", "### Figures", ""]
-        lines += _figure_rows(runs, out)
-        lines.append("")
-        findings = [(o, c) for o in runs for c in o.claims if c.kind == "finding"]
-        if findings:
-            lines += ["### Not reproduced (findings)", ""]
-            for outcome, c in findings:
-                lines.append(f"- **{_cell(c.claim)}** (`{outcome.name}`{', ' + c.figure if c.figure else ''}). "
-                             f"Paper: \"{_cell(c.quote)}\" {_measured(c.note)} "
-                             f"(`{c.metric}` = {_cell(c.measured)}, pinned {_cell(c.expected)})")
-            lines.append("")
-        lines += ["### Claims", "", "| run | kind | claim | metric | measured | expected | result |"]
-        lines.append("|---|---|---|---|---|---|---|")
-        for outcome in runs:
-            for c in outcome.claims:
-                lines.append(
-                    f"| {outcome.name} | {c.kind or '-'} | {_cell(c.claim)} | `{c.metric}` | {_cell(c.measured)} "
-                    f"| {_cell(c.expected)} | {RESULT[(c.kind, c.passed)]} |"
-                )
-        lines.append("")
+    for text, record in sections:
+        head, _, rest = text.partition("\n")
+        commit = f", commit {record['commit'][:12]}" if record.get("commit") else ""
+        lines += [head, "", f"Reproduced {record['written']} (pfnav {record['pfnav']}{commit}).", rest, ""]
     path = out / "REPORT.md"
     write_text_atomic(path, "\n".join(lines))
     return path
+
+
+def _paper_section(paper: str, runs, out: Path, counts: dict) -> list[str]:
+    lines = [f"## {paper}", "", f"Summary: {summary_text(counts)}.", "", "### Figures", ""]
+    lines += _figure_rows(runs, out)
+    lines.append("")
+    findings = [(o, c) for o in runs for c in o.claims if c.kind == "finding"]
+    if findings:
+        lines += ["### Not reproduced (findings)", ""]
+        for outcome, c in findings:
+            lines.append(f"- **{_cell(c.claim)}** (`{outcome.name}`{', ' + c.figure if c.figure else ''}). "
+                         f"Paper: \"{_cell(c.quote)}\" {_measured(c.note)} "
+                         f"(`{c.metric}` = {_cell(c.measured)}, pinned {_cell(c.expected)})")
+        lines.append("")
+    lines += ["### Claims", "", "| run | kind | claim | metric | measured | expected | result |"]
+    lines.append("|---|---|---|---|---|---|---|")
+    for outcome in runs:
+        for c in outcome.claims:
+            lines.append(
+                f"| {outcome.name} | {c.kind or '-'} | {_cell(c.claim)} | `{c.metric}` | {_cell(c.measured)} "
+                f"| {_cell(c.expected)} | {RESULT[(c.kind, c.passed)]} |"
+            )
+    return lines

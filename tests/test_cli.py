@@ -223,6 +223,21 @@ def test_check_runs_a_paper_and_reports(tmp_path, write_yaml):
     assert "demo caption" in report and "figures/figA.png" in report
 
 
+def test_reproducing_papers_one_at_a_time_reports_all_of_them(tmp_path, write_yaml):
+    configs = tmp_path / "configs"
+    write_yaml("configs/demo/a.yaml", SPEC)
+    write_yaml("configs/other/a.yaml", SPEC.replace("paper: demo", "paper: other").replace(
+        "op: ge, value: 0.0", "op: ge, value: 5.0"))  # its claim fails: exit 1, still reported
+    assert invoke("reproduce", "demo", "--configs", configs, "--out", tmp_path / "out").exit_code == 0
+    assert invoke("reproduce", "other", "--configs", configs, "--out", tmp_path / "out").exit_code == 1
+    report = (tmp_path / "out" / "REPORT.md").read_text()
+    assert "## demo" in report and "## other" in report
+    assert "All papers: paper statements reproduced 0/0 (0 not reproduced: findings); checks 1/2 ok." in report
+    assert report.count("Reproduced 20") == 2  # each section says when it was made
+    assert invoke("reproduce", "demo", "--configs", configs, "--out", tmp_path / "out").exit_code == 0
+    assert (tmp_path / "out" / "REPORT.md").read_text().count("## demo") == 1  # replaced, not repeated
+
+
 def test_cross_run_claims_do_not_depend_on_run_order(tmp_path, write_yaml):
     """`a_compare` sorts (and runs) before the run it compares with; check re-evaluates it afterwards."""
     configs = tmp_path / "configs"
