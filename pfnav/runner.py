@@ -109,13 +109,13 @@ def _run_config(path, overrides, out, force, workers, backend, progress, draw, r
                          *(["--force"] if force else []), "--resume"])
         warm_up = _FigureWarmUp() if draw and spec.figures and spec.sweep is not None else None
         outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
-                             started, hint, preload=warm_up, session=session)
+                             started, hint, overrides, preload=warm_up, session=session)
         if draw:
             from pfnav.figures.base import draw_figures
 
             if warm_up is not None:
                 warm_up.wait()
-            outcome.figures = draw_figures(spec, final, Path(out))
+            outcome.figures = draw_figures(spec, final, Path(out), share=not overrides)
     return outcome
 
 
@@ -154,7 +154,7 @@ class _FigureWarmUp:
 
 
 def _write_run(spec, data, files, source, out, final, force, workers, backend, progress, started,
-               resume_hint, preload=None, session=None) -> RunOutcome:
+               resume_hint, overrides=None, preload=None, session=None) -> RunOutcome:
     """Write the run directory ``final`` (the caller holds its lock): config, results, metrics, claims."""
     resolved = spec_to_dict(spec)
     journal = None
@@ -167,12 +167,13 @@ def _write_run(spec, data, files, source, out, final, force, workers, backend, p
         elif spec.analysis is not None:
             metrics = spec.analysis.execute(spec, tmp)
         else:
-            metrics = _run_single(spec, tmp)
+            metrics = _run_single(spec, tmp, source)
         claims = [evaluate(claim, metrics, points, out) for claim in spec.expect]
         write_json(tmp / "metrics.json", metrics)
         write_json(tmp / "claims.json", [c.as_dict() for c in claims])
         wall_time = time.perf_counter() - started
-        write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers))
+        write_json(tmp / "manifest.json", manifest(resolved, spec.sim.seed, wall_time, files, workers,
+                                                          overrides))
     if journal is not None:
         journal.remove()
     return RunOutcome(spec.name, final, spec, metrics, points, claims)
@@ -216,15 +217,52 @@ def reevaluate_claims(outcome: RunOutcome, out: str | Path) -> None:
         outcome.claims = claims
 
 
-def _run_single(spec, run_dir: Path) -> dict:
-    from pfnav.analysis.metrics import point_metrics
-    from pfnav.sim.simulate import simulate
+def _build_single(spec, source: str):
+    """The simulated system of a single run; a component that cannot be built from the spec is bad input."""
     from pfnav.sim.system import build_system
 
     try:
-        system = build_system([spec])
+        return build_system([spec])
     except ValueError as exc:
-        raise SpecError(spec.name, str(exc)) from None
+        raise SpecError(source, f"the spec cannot be built: {exc}") from None
+
+
+def validate_config(path: str | Path, overrides: list[str] | None = None) -> str:
+    """Every check ``pfnav run`` makes before it integrates (spec, components, a sweep's paths and points),
+    without running anything: raises :class:`SpecError` on bad input, else returns a one-line summary."""
+    data, _ = load_raw(path, overrides)
+    spec = validate_spec(data, str(path))
+    if spec.sweep is not None:
+        from pfnav.sweep.expand import expand_columns
+        from pfnav.sweep.plan import build_plan
+
+        n, columns = expand_columns(spec.sweep)
+        plan = build_plan(spec, data, str(path), columns, n)
+        failures = dict(plan.failures)
+        if spec.analysis is None:  # each group's components, as its chunks will build them
+            for group in plan.groups:
+                try:
+                    _build_single(group.spec, str(path))
+                except SpecError as exc:
+                    failures.update({int(i): exc.message for i in group.indices})
+        if len(failures) == n:
+            first = min(failures)
+            raise SpecError(str(path), f"every point of the sweep would fail (point {first}: {failures[first]})")
+        if failures:
+            first = min(failures)
+            return (f"ok ({spec.name}): a sweep of {n} points, of which {len(failures)} would fail "
+                    f"(point {first}: {failures[first]})")
+        return f"ok ({spec.name}): a sweep of {n} points"
+    if spec.plant is not None:  # an analysis builds its system itself, from the same components
+        _build_single(spec, str(path))
+    return f"ok ({spec.name})"
+
+
+def _run_single(spec, run_dir: Path, source: str) -> dict:
+    from pfnav.analysis.metrics import point_metrics
+    from pfnav.sim.simulate import simulate
+
+    system = _build_single(spec, source)
     result = simulate(system, spec.sim)
     write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
     return point_metrics(result, 0)

@@ -51,7 +51,20 @@ def test_run_writes_a_complete_run_dir(tmp_path, write_yaml):
         assert key in metrics
     manifest = json.loads((run_dir / "manifest.json").read_text())
     assert {"pfnav_version", "spec_hash", "seed", "git_commit", "packages", "wall_time_s"} <= set(manifest)
+    assert manifest["overrides"] == []
     assert (tmp_path / "out" / "demo" / "figures" / "figA.png").exists()
+
+
+def test_a_run_with_overrides_never_replaces_the_papers_figures(tmp_path, write_yaml):
+    config = write_yaml("exp.yaml", SPEC)
+    assert invoke("run", config, "--out", tmp_path / "out").exit_code == 0
+    shared = tmp_path / "out" / "demo" / "figures" / "figA.png"
+    before = shared.read_bytes()
+    result = invoke("run", config, "--out", tmp_path / "out", "--force", "--set", "controller.terms[0].kd=3.0")
+    assert result.exit_code == 0, result.output
+    assert shared.read_bytes() == before
+    assert (tmp_path / "out" / "exp" / "figures" / "figA.png").read_bytes() != before  # the overridden run's own
+    assert "paper's figures are not replaced" in result.stderr
 
 
 def test_existing_run_dir_is_kept_unless_force(tmp_path, write_yaml):
@@ -64,6 +77,8 @@ def test_existing_run_dir_is_kept_unless_force(tmp_path, write_yaml):
     forced = invoke("run", config, "--out", tmp_path, "--set", "sim.t_final=4", "--force")
     assert forced.exit_code == 0
     assert (tmp_path / "exp" / "timeseries.csv").read_bytes() != before
+    manifest = json.loads((tmp_path / "exp" / "manifest.json").read_text())
+    assert manifest["overrides"] == ["sim.t_final=4"] and manifest["spec_files"] == [str(config.resolve())]
 
 
 def test_bad_input_exits_2_without_traceback(tmp_path, write_yaml):
@@ -77,6 +92,43 @@ def test_bad_input_exits_2_without_traceback(tmp_path, write_yaml):
     assert invoke("run", tmp_path / "missing.yaml").exit_code == 2
 
 
+def test_validate_makes_the_checks_of_run_without_running(tmp_path, write_yaml):
+    """What `run` refuses with exit 2 before integrating, `validate` refuses too (components that cannot be
+    built, a sweep path that does not resolve); a sweep point `run` would record failed is reported."""
+    duplicate = SPEC.replace("terms: [", "terms: [{type: pd_goal, name: goal, kp: 1.0}, ", 1)
+    assert duplicate != SPEC
+    config = write_yaml("dup.yaml", duplicate)
+    for command in (["validate", config], ["run", config, "--out", tmp_path / "out"]):
+        result = invoke(*command)
+        assert result.exit_code == 2 and "dup.yaml: the spec cannot be built: control terms need distinct names" \
+            in result.output, result.output
+    config = write_yaml("exp.yaml", SPEC)
+    bad_path = invoke("validate", config, "--set", "sweep={grid: {plant.mas: [1, 2]}}")
+    assert bad_path.exit_code == 2 and "`plant.mas`: unknown field; did you mean `mass`?" in bad_path.output
+    points = invoke("validate", config, "--set", "sweep={grid: {plant.mass: [1, -2, 3]}}")
+    assert points.exit_code == 0, points.output
+    assert "a sweep of 3 points, of which 1 would fail (point 1:" in points.output
+    assert "`plant.mass`: Input should be greater than 0" in points.output
+    every = invoke("validate", config, "--set", "sweep={grid: {plant.mass: [-1, -2]}}")
+    assert every.exit_code == 2 and "every point of the sweep would fail (point 0:" in every.output
+    swept = invoke("validate", write_yaml("dup.yaml", duplicate), "--set", "sweep={grid: {plant.mass: [1, 2]}}")
+    assert swept.exit_code == 2, swept.output  # run: exit 3, every point failed on the build
+    assert "every point of the sweep would fail (point 0: the spec cannot be built: control terms need" \
+        in " ".join(swept.output.split())
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+
+
+def test_an_unknown_paper_names_the_known_ones(tmp_path):
+    configs = tmp_path / "configs"
+    (configs / "vector_potential").mkdir(parents=True)
+    (configs / "tentacle").mkdir()
+    for command in ("check", "reproduce"):
+        result = invoke(command, "vector_potentail", "--configs", configs, "--out", tmp_path / "out")
+        assert result.exit_code == 2, result.output
+        assert "vector_potentail: unknown paper; did you mean 'vector_potential'? (configs exist for: tentacle, " \
+            "vector_potential; or use `all`, or give a config file)" in " ".join(result.output.split())
+
+
 def test_failed_claim_exits_1(tmp_path, write_yaml):
     config = write_yaml("exp.yaml", SPEC.replace("value: 0.0, claim", "value: 0.5, claim"))
     result = invoke("run", config, "--out", tmp_path)
@@ -88,10 +140,19 @@ def test_list_and_schema():
     assert listed.exit_code == 0
     for name in ("point_mass_1d", "pd_goal", "position_bound", "velocity_bound", "circle", "static"):
         assert name in listed.output
+    # a docstring's first paragraph wrapped over lines is listed whole, and long names keep the column
+    assert "continuum hanging chain and the N-rod linearisation." in listed.output
+    assert "  tentacle_gravity_compensation  Gravity compensation" in listed.output
     schema = invoke("schema")
     assert schema.exit_code == 0
     data = json.loads(schema.output)
     assert "plant" in data["properties"] and "sim" in data["properties"]
+
+
+def test_animate_help_shows_the_unit_of_until():
+    """Rich markup would swallow a literal ``[s]`` in a help text."""
+    result = runner.invoke(app, ["animate", "--help"], terminal_width=200)
+    assert result.exit_code == 0 and "Stop at this time in s" in result.output
 
 
 @pytest.mark.parametrize("workers", [1, 2])
@@ -162,6 +223,21 @@ def test_check_runs_a_paper_and_reports(tmp_path, write_yaml):
     assert "demo caption" in report and "figures/figA.png" in report
 
 
+def test_reproducing_papers_one_at_a_time_reports_all_of_them(tmp_path, write_yaml):
+    configs = tmp_path / "configs"
+    write_yaml("configs/demo/a.yaml", SPEC)
+    write_yaml("configs/other/a.yaml", SPEC.replace("paper: demo", "paper: other").replace(
+        "op: ge, value: 0.0", "op: ge, value: 5.0"))  # its claim fails: exit 1, still reported
+    assert invoke("reproduce", "demo", "--configs", configs, "--out", tmp_path / "out").exit_code == 0
+    assert invoke("reproduce", "other", "--configs", configs, "--out", tmp_path / "out").exit_code == 1
+    report = (tmp_path / "out" / "REPORT.md").read_text()
+    assert "## demo" in report and "## other" in report
+    assert "All papers: paper statements reproduced 0/0 (0 not reproduced: findings); checks 1/2 ok." in report
+    assert report.count("Reproduced 20") == 2  # each section says when it was made
+    assert invoke("reproduce", "demo", "--configs", configs, "--out", tmp_path / "out").exit_code == 0
+    assert (tmp_path / "out" / "REPORT.md").read_text().count("## demo") == 1  # replaced, not repeated
+
+
 def test_cross_run_claims_do_not_depend_on_run_order(tmp_path, write_yaml):
     """`a_compare` sorts (and runs) before the run it compares with; check re-evaluates it afterwards."""
     configs = tmp_path / "configs"
@@ -215,7 +291,11 @@ expect:
     report = (tmp_path / "out" / "REPORT.md").read_text()
     assert "Summary: paper statements reproduced 1/2" in report
     assert "| partly (1/2 statements) |" in report
-    assert "Not reproduced (findings)" in report and "it takes seconds" in report
+    assert "Not reproduced (findings)" in report and "\" Measured: it takes seconds (`final_time`" in report
+    write_yaml("configs/demo/a.yaml", SPEC.split("expect:")[0] + claims.replace("note: \"it", "note: \"Measured: it"))
+    assert invoke("reproduce", "demo", "--configs", tmp_path / "configs", "--out", tmp_path / "out").exit_code == 0
+    report = (tmp_path / "out" / "REPORT.md").read_text()
+    assert "\" Measured: it takes seconds (`final_time`" in report and "Measured: Measured" not in report
     kinds = [c["kind"] for c in json.loads((tmp_path / "out" / "demo" / "a" / "claims.json").read_text())]
     assert kinds == ["paper", "finding", "check"]
     broken = SPEC.split("expect:")[0].replace("gain: 2.0", "gain: 0.0") + claims  # PPC off: x goes negative
