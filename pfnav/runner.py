@@ -321,6 +321,9 @@ def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend
 
     n, columns = expand_columns(spec.sweep)
     plan = build_plan(spec, data, source, columns, n)
+    if n and len(plan.failures) == n:  # bad input, as `pfnav validate` says (exit 2, nothing written)
+        first = min(plan.failures)
+        raise SpecError(source, f"every point of the sweep is invalid (point {first}: {plan.failures[first]})")
     kept = spec.sweep.kept_points(n)
     fingerprint = spec_hash({"spec": spec_to_dict(spec), "pfnav": __version__, "commit": git_commit()})
     journal = Journal(final, fingerprint)

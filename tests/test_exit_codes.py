@@ -60,6 +60,15 @@ def test_a_sweep_whose_every_point_fails_exits_3(tmp_path, write_yaml):
     assert_run_failed(result, "every one of its 2 sweep points failed")
 
 
+def test_a_sweep_whose_every_point_is_invalid_is_bad_input(tmp_path, write_yaml):
+    """Exit 2 as for a single run with the same value (it was 3, a failed run), and nothing is written."""
+    sweep = SPEC + "sweep:\n  grid:\n    plant.mass: [-1.0, -2.0]\n"
+    result = invoke("run", write_yaml("bad.yaml", sweep), "--out", tmp_path / "out", "--workers", 1)
+    assert result.exit_code == 2, result.output
+    assert "every point of the sweep is invalid (point 0:" in result.stderr and "Traceback" not in result.output
+    assert not (tmp_path / "out" / "bad").exists()
+
+
 def test_a_sweep_with_one_good_point_is_not_a_failed_run(tmp_path, write_yaml):
     sweep = DIVERGING.split("expect:")[0] + "sweep:\n  grid:\n    controller.terms[0].kp: [1.0e+6, 1.0]\n"
     result = invoke("run", write_yaml("sweep.yaml", sweep), "--out", tmp_path, "--workers", 1)

@@ -100,15 +100,14 @@ def test_idle_work_runs_in_a_parent_thread_and_its_failure_does_not_stop_the_poo
 
 
 def test_the_figure_warm_up_renders_without_pyplot_state_and_drawing_waits_for_it():
-    import sys
+    import matplotlib.pyplot as plt
 
     from pfnav.runner import _FigureWarmUp
 
+    before = plt.get_fignums()  # other tests may have left pyplot figures open
     warm = _FigureWarmUp()
     warm.wait()  # never started (no idle parent): returns at once
     assert not warm.done.is_set()
     warm()  # raises if the render fails
-    assert warm.done.is_set() and "matplotlib.pyplot" in sys.modules
-    import matplotlib.pyplot as plt
-
-    assert plt.get_fignums() == []  # pyplot's figures untouched (the main thread may draw meanwhile)
+    assert warm.done.is_set()
+    assert plt.get_fignums() == before  # pyplot's figures untouched (the main thread may draw meanwhile)
