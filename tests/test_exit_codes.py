@@ -69,6 +69,14 @@ def test_a_sweep_whose_every_point_is_invalid_is_bad_input(tmp_path, write_yaml)
     assert not (tmp_path / "out" / "bad").exists()
 
 
+def test_an_invalid_point_names_its_value_as_written(tmp_path, write_yaml):
+    sweep = SPEC.split("expect:")[0] + "sweep:\n  grid:\n    plant.mass: [-2.0, 1.0]\n"
+    result = invoke("run", write_yaml("some.yaml", sweep), "--out", tmp_path, "--workers", 1)
+    assert result.exit_code == 0, result.output
+    assert "field `plant.mass`: Input should be greater than 0 (got -2.0)" in result.stderr, result.stderr
+    assert "np.float64" not in (tmp_path / "some" / "sweep.csv").read_text()
+
+
 def test_a_sweep_with_one_good_point_is_not_a_failed_run(tmp_path, write_yaml):
     sweep = DIVERGING.split("expect:")[0] + "sweep:\n  grid:\n    controller.terms[0].kp: [1.0e+6, 1.0]\n"
     result = invoke("run", write_yaml("sweep.yaml", sweep), "--out", tmp_path, "--workers", 1)

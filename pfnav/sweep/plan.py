@@ -143,7 +143,7 @@ def build_plan(spec, data: dict, source: str, columns: dict[str, np.ndarray], n:
         resolved = spec_to_dict(group_spec)
         key = hashlib.sha256(json.dumps(resolved, sort_keys=True).encode()).hexdigest()
         remaining = indices[~np.isin(indices, rejected)]
-        failures = check_values(group_spec, plan, remaining)
+        failures = check_values(group_spec, plan, remaining, source)
         plan.failures.update(failures)
         valid = remaining[~np.isin(remaining, list(failures))]
         plan.groups.append(Group(group_spec, resolved, key, valid))
@@ -201,7 +201,7 @@ def _field_info(component, name: str):
     return type(owner).model_fields.get(leaf)
 
 
-def check_values(spec, plan: SweepPlan, indices: np.ndarray) -> dict[int, str]:
+def check_values(spec, plan: SweepPlan, indices: np.ndarray, source: str = "sweep") -> dict[int, str]:
     """Failed points of a group (index -> reason) from their array-path values."""
     from pydantic import TypeAdapter, ValidationError
 
@@ -223,7 +223,7 @@ def check_values(spec, plan: SweepPlan, indices: np.ndarray) -> dict[int, str]:
             continue
         component, prefix, name = target
         if name not in type(component).batch_fields:
-            raise SpecError(path, f"field `sweep`: `{path}` is not a batch field of {type(component).__name__}")
+            raise SpecError(source, f"field `sweep`: `{path}` is not a batch field of {type(component).__name__}")
         by_component.setdefault(prefix, []).append(path)
         info = _field_info(component, name)
         if info is None:
@@ -237,7 +237,7 @@ def check_values(spec, plan: SweepPlan, indices: np.ndarray) -> dict[int, str]:
             for error in exc.errors(include_url=False):
                 k = error["loc"][0]
                 points = indices[np.asarray(inverse).ravel() == k]
-                fail(points, f"field `{path}`: {error['msg']} (got {unique[k]!r})")
+                fail(points, f"field `{path}`: {error['msg']} (got {unique.tolist()[k]!r})")
     for prefix, paths in by_component.items():
         component, _, _ = _component(spec, paths[0])
         _check_combinations(spec, plan, indices, prefix, component, paths, fail)
