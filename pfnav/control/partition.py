@@ -65,6 +65,9 @@ def goal_static_force(plant, points: np.ndarray, goal: np.ndarray, space: str) -
     return force.reshape(B, K, 2), 0.5 * np.sum(error**2, axis=1).reshape(B, K)
 
 
+PATH_BLOCK = 400_000  # path samples per block of path_clear (~50 MB of temporaries)
+
+
 def path_clear(plant, shape, points: np.ndarray, goal: np.ndarray, space: str, samples: int = 40) -> np.ndarray:
     """``(B, K)``: the straight segment from each of ``points (B, K, 2)`` to its row's goal in u_g's space
     (joint or task), mapped to the plane, stays out of ``shape`` (sdf > 0 at ``samples`` points)."""
@@ -72,14 +75,20 @@ def path_clear(plant, shape, points: np.ndarray, goal: np.ndarray, space: str, s
     flat = points.reshape(B * K, 2)
     goal_rows = np.repeat(goal, K, axis=0)
     s = np.linspace(0.0, 1.0, samples)[:, None, None]
-    if space == "task":
-        path = flat[None] + s * (goal_rows - flat)[None]
-    else:
-        q, q_d = plant.configuration_from_task(flat), plant.configuration_from_task(goal_rows)
-        joint = (q[None] + s * (q_d - q)[None]).reshape(-1, 2)
-        path = plant.task_position(np.hstack([joint, np.zeros_like(joint)])).reshape(samples, B * K, 2)
-    clearance = shape.signed_distance(path.reshape(-1, 2)).reshape(samples, B * K).min(axis=0)
-    return (clearance > 0).reshape(B, K)
+    clear = np.empty(B * K, dtype=bool)
+    block = max(1, PATH_BLOCK // samples)  # segments per block: memory bounded whatever the batch size
+    for start in range(0, B * K, block):
+        rows = slice(start, start + block)
+        ends, goals = flat[rows], goal_rows[rows]
+        n = len(ends)
+        if space == "task":
+            path = ends[None] + s * (goals - ends)[None]
+        else:
+            q, q_d = plant.configuration_from_task(ends), plant.configuration_from_task(goals)
+            joint = (q[None] + s * (q_d - q)[None]).reshape(-1, 2)
+            path = plant.task_position(np.hstack([joint, np.zeros_like(joint)])).reshape(samples, n, 2)
+        clear[rows] = shape.signed_distance(path.reshape(-1, 2)).reshape(samples, n).min(axis=0) > 0
+    return clear.reshape(B, K)
 
 
 def partition(loop, force: np.ndarray, potential: np.ndarray, goal: np.ndarray, clear: np.ndarray,
