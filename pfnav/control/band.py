@@ -141,7 +141,12 @@ def band_context(band: BandSpec, world, needs: str = "") -> BandContext:
                                 obstacle_bbox=_bbox_of(shape))
     loop = cached_loop(key, shape, 0.5 * band.width, band.spacing / 2)
     goal = np.asarray(world.goal, dtype=float)
-    parts = None if band.xi_r is None and band.u_g is None else band_partition(band, loop, world.plant, shape, goal)
+    parts = None
+    if band.xi_r is not None or band.u_g is not None:  # the same band, loop and goals: one partition per build
+        shared = ("band_partition", id(loop), band.model_dump_json())
+        if shared not in world.shared:
+            world.shared[shared] = band_partition(band, loop, world.plant, shape, goal)
+        parts = world.shared[shared]
     return BandContext(fields, world.plant, shape, loop, parts, goal, band.u_g)
 
 

@@ -25,6 +25,8 @@ class World:
     seed: int = 0
     point_indices: np.ndarray | None = None  # global sweep index of each batch row (seeding noise)
     sim: Any = None  # the SimSpec (dt, t_final) for terms that pre-draw a time signal, e.g. noise
+    # what several terms of one system derive alike (e.g. a band's partition), computed once per build
+    shared: dict = field(default_factory=dict)
 
 
 class TermSpec(ComponentSpec):
