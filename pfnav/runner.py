@@ -245,9 +245,7 @@ def validate_config(path: str | Path, overrides: list[str] | None = None) -> str
                     _build_single(group.spec, str(path))
                 except SpecError as exc:
                     failures.update({int(i): exc.message for i in group.indices})
-        if len(failures) == n:
-            first = min(failures)
-            raise SpecError(str(path), f"every point of the sweep would fail (point {first}: {failures[first]})")
+        refuse_when_every_point_fails(failures, n, str(path), "would fail")
         if failures:
             first = min(failures)
             return (f"ok ({spec.name}): a sweep of {n} points, of which {len(failures)} would fail "
@@ -256,6 +254,13 @@ def validate_config(path: str | Path, overrides: list[str] | None = None) -> str
     if spec.plant is not None:  # an analysis builds its system itself, from the same components
         _build_single(spec, str(path))
     return f"ok ({spec.name})"
+
+
+def refuse_when_every_point_fails(failures: dict[int, str], n: int, source: str, verb: str) -> None:
+    """A sweep none of whose points can run is bad input (:class:`SpecError`, exit 2), for validate and run."""
+    if n and len(failures) == n:
+        first = min(failures)
+        raise SpecError(source, f"every point of the sweep {verb} (point {first}: {failures[first]})")
 
 
 def _run_single(spec, run_dir: Path, source: str) -> dict:
@@ -291,21 +296,8 @@ def _terminate(signum, frame):
 def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
                final: Path, resume_hint: str, preload=None, session=None):
     """``preload``: work for the parent's idle time while its workers compute (e.g. the figures' imports);
-    ``session``: the backend started by the caller (:func:`~pfnav.sweep.engine.start_backend`), else one of
-    its own, started now (it boots while the sweep is planned)."""
-    from pfnav.sweep.engine import start_backend
-
-    own = start_backend(backend, workers) if session is None else None
-    try:
-        return _plan_and_run_sweep(spec, data, source, run_dir, workers, backend, progress, final, resume_hint,
-                                   session or own, preload)
-    finally:
-        if own is not None:
-            own.close()
-
-
-def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, progress: bool,
-                        final: Path, resume_hint: str, session, preload):
+    ``session``: the backend :func:`run_config` started (:func:`~pfnav.sweep.engine.start_backend`), which
+    boots while the sweep is planned."""
     import shutil
     import signal
     import sys
@@ -321,9 +313,7 @@ def _plan_and_run_sweep(spec, data, source, run_dir: Path, workers: int, backend
 
     n, columns = expand_columns(spec.sweep)
     plan = build_plan(spec, data, source, columns, n)
-    if n and len(plan.failures) == n:  # bad input, as `pfnav validate` says (exit 2, nothing written)
-        first = min(plan.failures)
-        raise SpecError(source, f"every point of the sweep is invalid (point {first}: {plan.failures[first]})")
+    refuse_when_every_point_fails(plan.failures, n, source, "is invalid")  # exit 2, nothing written
     kept = spec.sweep.kept_points(n)
     fingerprint = spec_hash({"spec": spec_to_dict(spec), "pfnav": __version__, "commit": git_commit()})
     journal = Journal(final, fingerprint)
