@@ -290,11 +290,13 @@ class MetricStream:
 
 
 def _norm(x: np.ndarray) -> np.ndarray:
-    return np.abs(x[:, 0]) if x.shape[1] == 1 else np.sqrt(np.sum(x * x, axis=1))
+    """Row norms of ``x (B, d)`` as a new array (:func:`_norm_into` writes them into a given one)."""
+    out = np.empty(x.shape[0])
+    _norm_into(x, out)
+    return out
 
 
 def _norm_into(x: np.ndarray, out: np.ndarray) -> None:
-    """:func:`_norm` written into ``out`` (no new array)."""
     if x.shape[1] == 1:
         np.abs(x[:, 0], out=out)
     else:
