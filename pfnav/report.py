@@ -8,7 +8,7 @@ import re
 from pathlib import Path
 
 from pfnav.analysis.claims import figure_verdict, summarise
-from pfnav.figures.base import paper_figures_dir
+from pfnav.figures.base import paper_figures_dir, paper_of
 from pfnav.output import write_text_atomic
 
 
@@ -89,7 +89,7 @@ def write_report(outcomes, out: Path) -> Path:
     out = Path(out)
     papers: dict[str, list] = {}
     for outcome in outcomes:
-        papers.setdefault(outcome.spec.paper or outcome.name.split("/")[0], []).append(outcome)
+        papers.setdefault(paper_of(outcome.spec), []).append(outcome)
     stamp = {"written": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "pfnav": __version__,
              "commit": git_commit()}
     for paper, runs in papers.items():

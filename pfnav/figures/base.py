@@ -108,9 +108,13 @@ def save(fig, path: Path) -> None:
     os.replace(tmp, path)
 
 
+def paper_of(spec) -> str:
+    """The paper a run belongs to: ``paper:``, else the first segment of its name."""
+    return spec.paper or spec.name.split("/")[0]
+
+
 def paper_figures_dir(out: Path, spec) -> Path:
-    paper = spec.paper or spec.name.split("/")[0]
-    return Path(out) / paper / "figures"
+    return Path(out) / paper_of(spec) / "figures"
 
 
 def draw_figures(spec, run_dir: Path, out: Path, share: bool = True) -> list[Path]:
