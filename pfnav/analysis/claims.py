@@ -109,14 +109,22 @@ def reference_value(claim, out: Path | None, points: list[dict] | None = None) -
             return None, f"{label} of the same point ({problem})"
         return [None if v is None else ref.factor * v for v in (_number(r.get(metric)) for r in rows)], (
             f"{label} of the same point")
-    path = Path(out or ".") / ref.run / "metrics.json"
-    if not path.exists():
-        return None, f"{label} (no results at {path}: run {ref.run} first)"
-    value = lookup(json.loads(path.read_text()), metric)
+    other, problem = _other_metrics(ref.run, out)
+    if other is None:
+        return None, f"{label} ({problem})"
+    value = lookup(other, metric)
     if isinstance(value, bool) or not isinstance(value, int | float):
         return None, f"{label} (not a number: {value!r})"
     scaled = ref.factor * float(value)
     return scaled, f"{label}" + (f" ({float(value):.6g})" if scale else "") + f" = {scaled:.6g}"
+
+
+def _other_metrics(run: str, out: Path | None) -> tuple[dict | None, str]:
+    """Another run's metrics.json under the output root, or None and why not."""
+    path = Path(out or ".") / run / "metrics.json"
+    if not path.exists():
+        return None, f"no results at {path}: run {run} first"
+    return json.loads(path.read_text()), ""
 
 
 def _number(value: Any) -> float | None:
@@ -166,10 +174,10 @@ def distances(claim, metrics: dict, points: list[dict] | None, out: Path | None)
     ref = claim.distance_from
     label = f"|{', '.join(ref.metrics)} - {ref.run}'s|"
     if claim.over is None:
-        path = Path(out or ".") / ref.run / "metrics.json"
-        if not path.exists():
-            return None, f"{label} (no results at {path}: run {ref.run} first)"
-        return _distance(metrics, json.loads(path.read_text()), ref.metrics, lookup), label
+        other, problem = _other_metrics(ref.run, out)
+        if other is None:
+            return None, f"{label} ({problem})"
+        return _distance(metrics, other, ref.metrics, lookup), label
     rows, problem = paired_rows(ref.run, points, out)
     if rows is None:
         return None, f"{label} ({problem})"
