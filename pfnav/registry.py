@@ -18,7 +18,7 @@ from collections.abc import Sequence
 from typing import Annotated, Any, ClassVar, Literal, Union
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 KINDS = ("plant", "term", "constraint", "shape", "motion", "analysis", "figure")
 
@@ -50,6 +50,31 @@ class ComponentSpec(BaseModel):
     kind: ClassVar[str] = ""
     batch_fields: ClassVar[tuple[str, ...]] = ()
     description: ClassVar[str] = ""
+    # The component's ingredients a user may break (issue 18): name -> what the ablation removes or changes,
+    # citing the paper's equation. ``ablate: [name, ...]`` in a spec switches them; ``pfnav list`` shows them.
+    ablations: ClassVar[dict[str, str]] = {}
+
+    ablate: tuple[str, ...] = Field(
+        (), description="ablations to apply (names from this component's `ablations`; `pfnav list` shows them)")
+
+    @field_validator("ablate")
+    @classmethod
+    def _known_ablations(cls, names: tuple[str, ...]) -> tuple[str, ...]:
+        for name in names:
+            if name not in cls.ablations:
+                known = ", ".join(sorted(cls.ablations)) or "(none: this component declares no ablations)"
+                close = difflib.get_close_matches(name, list(cls.ablations), n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise ValueError(f"unknown ablation {name!r}{hint} known: {known}")
+        if len(set(names)) != len(names):
+            raise ValueError(f"an ablation is named twice: {list(names)}")
+        return tuple(names)
+
+    def ablated(self, name: str) -> bool:
+        """Whether ablation ``name`` (one of ``ablations``) is switched on in this spec."""
+        if name not in type(self).ablations:  # a typo in the component's own code, not the user's
+            raise KeyError(f"{type(self).__name__} declares no ablation {name!r}")
+        return name in self.ablate
 
     def build(self, batch: Sequence[ComponentSpec] | None = None) -> Any:  # pragma: no cover - abstract
         raise NotImplementedError(f"{type(self).__name__} does not build a component")

@@ -103,7 +103,11 @@ def known_fields(model: type[BaseModel] | None, loc: Sequence[Any]) -> list[str]
     for part in loc:
         annotation = _step(annotation, part) if annotation is not None else None
     models = [m for m in _members(annotation) if isinstance(m, type) and issubclass(m, BaseModel)]
-    return [name for name in models[0].model_fields if name != "type"] if len(models) == 1 else []
+    if len(models) != 1:
+        return []
+    fields = [name for name in models[0].model_fields if name not in ("type", "ablate")]
+    # `ablate` last, and only where the component declares ablations (every spec has the field)
+    return fields + ["ablate"] if getattr(models[0], "ablations", None) else fields
 
 
 def _unknown_field(path: str, field: Any, fields: list[str]) -> str:
