@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test reproduce check bench lint clean
+.PHONY: install test reproduce check bench soak lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -28,6 +28,9 @@ check: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python -m pfnav.bench
+
+soak: $(STAMP)
+	$(BIN)/python -m pfnav.bench_soak
 
 clean:
 	rm -rf $(VENV) build *.egg-info

@@ -15,6 +15,8 @@ This module never imports jax: a jax array is recognised by its type's module.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
 
@@ -31,3 +33,10 @@ def namespace(*arrays):
 
             return jnp
     return np
+
+
+def jax_started() -> bool:
+    """Whether this process has started a jax backend (its thread pools): a process forked after that can
+    deadlock, so the sweep pool then starts its workers from a fork server instead (pfnav.sweep.pool)."""
+    bridge = sys.modules.get("jax._src.xla_bridge")
+    return bool(getattr(bridge, "_backends", None))

@@ -93,6 +93,12 @@ def fused_rk4(width: np.ndarray) -> tuple[float, np.ndarray, float]:
     return time.perf_counter() - started, x_min, time.process_time() - cpu
 
 
+def fused_in_chunks(width: np.ndarray, chunk: int = 10_000) -> tuple[float, np.ndarray, float]:
+    """The fused kernel over ``width`` in chunks of ``chunk`` points (its best size: larger ones fall out of cache)."""
+    parts = [fused_rk4(width[k:k + chunk]) for k in range(0, len(width), chunk)]
+    return sum(p[0] for p in parts), np.concatenate([p[1] for p in parts]), sum(p[2] for p in parts)
+
+
 def solve_ivp_loop(width: np.ndarray) -> tuple[float, np.ndarray]:
     """One solve_ivp per point; returns (seconds, min x per point)."""
     from scipy.integrate import solve_ivp
@@ -111,12 +117,13 @@ def solve_ivp_loop(width: np.ndarray) -> tuple[float, np.ndarray]:
     return time.perf_counter() - started, np.array(minima)
 
 
-def run_cli(config: Path, out: Path, *args: str, env: dict | None = None) -> dict:
+def run_cli(config: Path, out: Path, *args: str, env: dict | None = None, engine: str | None = None) -> dict:
     """``pfnav run`` as a subprocess: wall time, exit code, the largest peak RSS of the process tree."""
     wrapper = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:]).returncode; "
                "u = resource.getrusage(resource.RUSAGE_CHILDREN); print(u.ru_maxrss, r, u.ru_utime + u.ru_stime)")
-    command = [sys.executable, "-c", wrapper, *pfnav_command(), "run", str(config), "--out", str(out), "--force",
-               *args]
+    engine_option = ["--engine", engine] if engine else []
+    command = [sys.executable, "-c", wrapper, *pfnav_command(), *engine_option, "run", str(config), "--out", str(out),
+               "--force", *args]
     started = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True, env=cli_environment(env))
     wall = time.perf_counter() - started
@@ -164,15 +171,19 @@ def main() -> None:
     load_start = machine()
     rows: list[tuple[str, str]] = []
     configs = {}
-    for n in (10_000, 50_000, 100_000):
+    for n in (10_000, 50_000, 100_000, 200_000):
         configs[n] = root / f"ex1_{n}.yaml"
         configs[n].write_text(EX1.format(n=n))
 
     # one untimed start-up writes pfnav's bytecode cache, so that no timed run pays the compilation
     subprocess.run([*pfnav_command(), "validate", str(configs[10_000])], capture_output=True, env=cli_environment())
+    from pfnav.bench_engine import chunk_throughput_rows, new_user_rows
+
+    rows += new_user_rows(root, run_cli)
+    rows += chunk_throughput_rows(10_000, fused_rk4, widths, EX1)
     results = {}
-    for n in (10_000, 50_000):
-        fused_s, fused_min, fused_cpu = fused_rk4(widths(n))
+    for n in (10_000, 50_000, 200_000):
+        fused_s, fused_min, fused_cpu = fused_in_chunks(widths(n))
         default = run_cli(configs[n], root / f"d{n}")
         agreement = float(np.max(np.abs(sweep_csv_min_x(root / f"d{n}" / "bench/ex1") - fused_min)))
         subset_s, subset_min = solve_ivp_loop(widths(n)[:SOLVE_IVP_SUBSET])
@@ -181,15 +192,17 @@ def main() -> None:
         results[n] = (fused_s, default, ivp_s)
         rows += [
             (f"**Ex1, {n:,} points**", ""),
-            ("hand-fused numpy RK4, all points, 1 process: wall (CPU)", f"{fused_s:.2f} s ({fused_cpu:.2f} s)"),
+            ("hand-fused numpy RK4, chunks of 10,000 points, 1 process: wall (CPU)",
+             f"{fused_s:.2f} s ({fused_cpu:.2f} s)"),
             (f"`pfnav run` (CLI process, default settings: {os.cpu_count()} workers, auto batch): wall (CPU, "
              "all processes)", f"{default['wall']:.2f} s ({default['cpu']:.2f} s; exit {default['code']})"),
-            ("pfnav speed / fused kernel speed, wall (target >= 0.67)", f"**{fused_s / default['wall']:.2f}**"),
+            (f"pfnav speed / fused kernel speed (in chunks of 10,000), wall (target >= "
+             f"{ {10_000: 'none', 50_000: '1', 200_000: '2'}[n]})", f"**{fused_s / default['wall']:.2f}**"),
             ("fused kernel CPU / pfnav CPU (the work ratio, less sensitive to a loaded machine)",
              f"{fused_cpu / default['cpu']:.2f}"),
             (f"per-point solve_ivp loop (RK45, rtol 1e-6; {SOLVE_IVP_SUBSET} points timed, x {n / SOLVE_IVP_SUBSET:g})",
              f"{ivp_s:.1f} s (extrapolated)"),
-            ("pfnav speed / solve_ivp loop speed (target >= 95)", f"**{ivp_s / default['wall']:.0f}x**"),
+            ("pfnav speed / solve_ivp loop speed", f"**{ivp_s / default['wall']:.0f}x**"),
             ("max abs difference of min x: pfnav vs fused; solve_ivp vs fused",
              f"{agreement:.1e}; {ivp_agreement:.1e}"),
         ]

@@ -29,6 +29,19 @@ WORKERS = typer.Option(help="Sweep worker processes (0: one per core).")
 MAX_WORKERS = 256
 
 
+@app.callback()
+def _engine_option(
+    engine: Annotated[str | None, typer.Option(
+        "--engine", help="RK4 engine for every run of this command: compiled (jax), numpy (the reference) or auto "
+                         "(compiled where every component traces; the default, or the spec's sim.engine).")] = None,
+):
+    """Options that apply to every command (given before it: ``pfnav --engine numpy run CONFIG``)."""
+    if engine is not None:
+        if engine not in ("auto", "compiled", "numpy"):
+            _fail(f"--engine: expected auto, compiled or numpy, got {engine!r}")
+        os.environ["PFNAV_ENGINE"] = engine  # read by every run, in this process and its workers
+
+
 def _fail(message: str, code: int = 2):
     typer.echo(f"error: {' '.join(str(message).split())}", err=True)  # one paragraph, whatever the message
     raise typer.Exit(code)

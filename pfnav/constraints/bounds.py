@@ -14,9 +14,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-import numpy as np
 from pydantic import BaseModel, ConfigDict, NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.constraints.base import Constraint, ConstraintSpec
 from pfnav.control.base import Term, World
 from pfnav.registry import register
@@ -111,17 +111,18 @@ class BoundPPC(Term):
         c = self.constraint
         margin = c.margin(state)
         in_band = (margin >= 0.0) & (margin <= self.width)
-        shape = np.where(in_band, 1.0 - margin / self.width, 0.0)
+        xp = namespace(state)
+        shape = xp.where(in_band, 1.0 - margin / self.width, 0.0)
         if not c.velocity and c.spec.ppc.profile == "flat":
-            shape = np.where(in_band, 1.0, 0.0)
+            shape = xp.where(in_band, 1.0, 0.0)
         if c.velocity:
             magnitude = self.gain * shape
         else:
-            speed = np.abs(c.plant.task_velocity(state)[:, c.axis])
+            speed = xp.abs(c.plant.task_velocity(state)[:, c.axis])
             magnitude = self.gain_per_width * speed * shape
         pushed = magnitude if c.normal == 1.0 else -magnitude  # e_n magnitude, e_n = +-1
         if len(c.plant.task_names) == 1:
             return c.plant.to_generalized(state, pushed[:, None])
-        task_force = np.zeros((state.shape[0], len(c.plant.task_names)))
-        task_force[:, c.axis] = pushed
+        zero = xp.zeros_like(pushed)
+        task_force = xp.stack([pushed if k == c.axis else zero for k in range(len(c.plant.task_names))], axis=1)
         return c.plant.to_generalized(state, task_force)

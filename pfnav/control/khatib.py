@@ -12,6 +12,7 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, TermSpec, World
 from pfnav.registry import register
 
@@ -27,11 +28,12 @@ def repulsive_force(position: np.ndarray, obstacles, t: float, eta, d0, min_dist
 
     d is measured from a disc robot's rim (``robot_radius``; 0 = a point robot).
     """
-    force = np.zeros_like(position)
+    xp = namespace(position, eta, d0)
+    force = xp.zeros_like(position)
     for obstacle in obstacles:
-        d = np.maximum(obstacle.signed_distance(position, t) - robot_radius, min_distance)
-        magnitude = np.where(d <= d0, eta * (1 / d - 1 / d0) / d**2, 0.0)
-        force += magnitude[:, None] * obstacle.normal(position, t)
+        d = xp.maximum(obstacle.signed_distance(position, t) - robot_radius, min_distance)
+        magnitude = xp.where(d <= d0, eta * (1 / d - 1 / d0) / d**2, 0.0)
+        force = force + magnitude[:, None] * obstacle.normal(position, t)
     return force
 
 

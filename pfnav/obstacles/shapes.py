@@ -7,6 +7,7 @@ from typing import Literal
 import numpy as np
 from pydantic import PositiveFloat, model_validator
 
+from pfnav.arrays import namespace
 from pfnav.registry import ComponentSpec, register
 
 
@@ -44,11 +45,13 @@ class CircleSpec(ShapeSpec):
     radius: PositiveFloat = 1.0
 
     def signed_distance(self, points):
-        return np.linalg.norm(np.asarray(points) - self.center, axis=-1) - self.radius
+        xp = namespace(points)
+        return xp.linalg.norm(xp.asarray(points) - xp.asarray(self.center), axis=-1) - self.radius
 
     def normal(self, points):
-        offset = np.asarray(points) - self.center
-        return offset / np.maximum(np.linalg.norm(offset, axis=-1, keepdims=True), 1e-300)
+        xp = namespace(points)
+        offset = xp.asarray(points) - xp.asarray(self.center)
+        return offset / xp.maximum(xp.linalg.norm(offset, axis=-1, keepdims=True), 1e-300)
 
 
 @register("shape", "rectangle")

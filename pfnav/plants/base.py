@@ -12,6 +12,7 @@ from typing import ClassVar
 
 import numpy as np
 
+from pfnav.arrays import namespace
 from pfnav.registry import ComponentSpec
 
 
@@ -55,8 +56,8 @@ class Plant:
         raise NotImplementedError
 
     def outputs(self, state: np.ndarray) -> np.ndarray:
-        return np.zeros((state.shape[0], 0))
+        return namespace(state).zeros((state.shape[0], 0))
 
     def to_generalized(self, state: np.ndarray, task_force: np.ndarray) -> np.ndarray:
         """Map a task-space force ``(B, d)`` to generalized forces ``(B, m)``: ``J^T f``."""
-        return np.einsum("bdm,bd->bm", self.jacobian(state), task_force)
+        return namespace(state, task_force).einsum("bdm,bd->bm", self.jacobian(state), task_force)

@@ -7,6 +7,7 @@ from typing import Literal
 import numpy as np
 from pydantic import PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.plants.base import Plant, PlantSpec
 from pfnav.registry import register
 
@@ -34,10 +35,8 @@ class PointMass1D(Plant):
         self.mass = np.asarray(mass, dtype=float)  # (B,)
 
     def derivative(self, t, state, control):
-        rate = np.empty_like(state)
-        rate[:, 0] = state[:, 1]
-        np.divide(control[:, 0], self.mass, out=rate[:, 1])
-        return rate
+        xp = namespace(state, control)
+        return xp.stack([state[:, 1], control[:, 0] / self.mass], axis=1)
 
     def task_position(self, state):
         return state[:, :1]
@@ -46,7 +45,7 @@ class PointMass1D(Plant):
         return state[:, 1:2]
 
     def jacobian(self, state):
-        return np.ones((state.shape[0], 1, 1))
+        return namespace(state).ones((state.shape[0], 1, 1))
 
     def to_generalized(self, state, task_force):
         """J = 1: the task force is the generalized force (J^T f computed exactly, without the einsum)."""

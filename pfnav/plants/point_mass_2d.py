@@ -7,6 +7,7 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.plants.base import Plant, PlantSpec
 from pfnav.registry import register
 
@@ -37,7 +38,7 @@ class PointMass2D(Plant):
 
     def derivative(self, t, state, control):
         velocity = state[:, 2:4]
-        return np.concatenate([velocity, control / self.mass - self.damping * velocity], axis=1)
+        return namespace(state, control).concatenate([velocity, control / self.mass - self.damping * velocity], axis=1)
 
     def task_position(self, state):
         return state[:, 0:2]
@@ -46,7 +47,8 @@ class PointMass2D(Plant):
         return state[:, 2:4]
 
     def jacobian(self, state):
-        return np.broadcast_to(np.eye(2), (state.shape[0], 2, 2)).copy()
+        xp = namespace(state)
+        return xp.broadcast_to(xp.eye(2), (state.shape[0], 2, 2)) + 0.0
 
     def configuration_from_task(self, position):
         return position

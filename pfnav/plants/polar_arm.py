@@ -14,6 +14,7 @@ from typing import Literal
 import numpy as np
 from pydantic import PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.plants.base import Plant, PlantSpec
 from pfnav.registry import register
 
@@ -44,21 +45,24 @@ class PolarArm(Plant):
     def derivative(self, t, state, control):
         theta_dot, r, r_dot = state[:, 2], state[:, 1], state[:, 3]
         m = self.mass
+        xp = namespace(state, control)
         theta_ddot = (control[:, 0] - 2 * m * r * r_dot * theta_dot) / (m * r**2)
         r_ddot = (control[:, 1] + m * r * theta_dot**2) / m
-        return np.stack([theta_dot, r_dot, theta_ddot, r_ddot], axis=1)
+        return xp.stack([theta_dot, r_dot, theta_ddot, r_ddot], axis=1)
 
     def task_position(self, state):
         theta, r = state[:, 0], state[:, 1]
-        return np.stack([r * np.cos(theta), r * np.sin(theta)], axis=1)
+        xp = namespace(state)
+        return xp.stack([r * xp.cos(theta), r * xp.sin(theta)], axis=1)
 
     def jacobian(self, state):
         theta, r = state[:, 0], state[:, 1]
-        c, s = np.cos(theta), np.sin(theta)
-        return np.stack([np.stack([-r * s, c], axis=1), np.stack([r * c, s], axis=1)], axis=1)
+        xp = namespace(state)
+        c, s = xp.cos(theta), xp.sin(theta)
+        return xp.stack([xp.stack([-r * s, c], axis=1), xp.stack([r * c, s], axis=1)], axis=1)
 
     def task_velocity(self, state):
-        return np.einsum("bdm,bm->bd", self.jacobian(state), state[:, 2:4])
+        return namespace(state).einsum("bdm,bm->bd", self.jacobian(state), state[:, 2:4])
 
     def configuration_from_task(self, position):
         return np.stack([np.arctan2(position[:, 1], position[:, 0]), np.hypot(position[:, 0], position[:, 1])], axis=1)

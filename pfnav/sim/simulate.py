@@ -14,6 +14,8 @@ At a sampled RK4 step the control terms are evaluated once, for the first stage 
 
 from __future__ import annotations
 
+import os
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,8 +83,41 @@ class _Samples:
             store[i] = pick(value)
 
 
+def engine_of(sim) -> str:
+    """``compiled`` or ``numpy`` or ``auto``: ``$PFNAV_ENGINE`` (set by ``--engine``) over ``sim.engine``."""
+    chosen = os.environ.get("PFNAV_ENGINE") or getattr(sim, "engine", "auto")
+    if chosen not in ("auto", "compiled", "numpy"):
+        raise ValueError(f"PFNAV_ENGINE={chosen!r}: expected auto, compiled or numpy")
+    return chosen
+
+
+_FELL_BACK: set = set()
+
+
 def run_batch(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
-    """Integrate the batch, streaming its metrics; store the samples of rows ``keep`` (default: all)."""
+    """Integrate the batch, streaming its metrics; store the samples of rows ``keep`` (default: all).
+
+    RK4 runs compiled (:mod:`pfnav.sim.compiled`) unless the engine is ``numpy``; under ``auto`` a system
+    whose components do not trace under jax falls back to numpy with one warning line per structure."""
+    engine = engine_of(sim)
+    if engine != "numpy" and sim.integrator == "rk4":
+        from pfnav.sim.compiled import NotCompilable, run_batch_compiled
+
+        try:
+            return run_batch_compiled(system, sim, keep)
+        except NotCompilable as exc:
+            if engine == "compiled":
+                raise
+            reason = str(exc)
+            if reason not in _FELL_BACK:
+                _FELL_BACK.add(reason)
+                print(f"note: numpy engine for {', '.join(system.term_names) or 'this system'} ({reason})",
+                      file=sys.stderr)
+    return run_numpy(system, sim, keep)
+
+
+def run_numpy(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
+    """The numpy engine (the reference the compiled one is tested against)."""
     from pfnav.analysis.metrics import MetricStream
 
     t_samples, n_steps, every = record_times(sim)

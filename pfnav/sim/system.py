@@ -6,11 +6,12 @@ fields become per-point parameter arrays of shape (B,) or (B, k).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, World
 from pfnav.obstacles.obstacle import Obstacle
 from pfnav.sim.batch import SpecBatch
@@ -26,6 +27,9 @@ class System:
     goal_tolerance: float
     initial: np.ndarray  # (B, n)
     term_names: list[str] = field(default_factory=list)
+    # the same system over ``n >= B`` rows, the last point repeated (the compiled engine pads batches to a
+    # multiple of its vector width, so that a point's bits do not depend on the batch it is in)
+    padded: Callable[[int], System] | None = None
 
     def control_terms(self, t: float, state: np.ndarray) -> list[np.ndarray]:
         return [term(t, state) for term in self.terms]
@@ -37,7 +41,7 @@ class System:
     def total(self, state: np.ndarray, controls: list[np.ndarray]) -> np.ndarray:
         """The sum of the terms' forces, always in the same order (so it is bit-reproducible); a new array."""
         if not controls:
-            return np.zeros((state.shape[0], self.plant.n_controls))
+            return namespace(state).zeros((state.shape[0], self.plant.n_controls))
         if len(controls) == 1:
             return controls[0] + 0.0  # a new array (+0.0 also turns a -0.0 into 0.0, as a sum from zero does)
         total = controls[0] + controls[1]
@@ -114,7 +118,17 @@ def build_system(specs: Sequence | SpecBatch, point_indices: Sequence[int] | Non
     duplicates = sorted({n for n in names if names.count(n) > 1})
     if duplicates:
         raise ValueError(f"control terms need distinct names; repeated: {duplicates} (set `name:` on them)")
+    def padded(n: int) -> System:
+        extra = n - size
+        if isinstance(specs, SpecBatch):
+            values = {k: np.concatenate([v, np.repeat(v[-1:], extra, axis=0)]) for k, v in specs.values.items()}
+            more = SpecBatch(specs.spec, n, values)
+        else:
+            more = [*specs, *[specs[-1]] * extra]
+        return build_system(more, np.concatenate([indices, np.repeat(indices[-1:], extra)]))
+
     return System(
+        padded=padded,
         plant=plant,
         terms=terms,
         constraints=constraints,

@@ -43,6 +43,10 @@ class SimSpec(Strict):
     t_final: PositiveFloat = 10.0
     dt: PositiveFloat = 1e-3
     integrator: Literal["rk4", "solve_ivp"] = "rk4"
+    engine: Literal["auto", "compiled", "numpy"] = Field(
+        "auto", description="rk4's engine: compiled (jax, one program per chunk), numpy (the reference), or auto: "
+                            "compiled when every component traces, else numpy (one warning line); "
+                            "$PFNAV_ENGINE or --engine overrides")
     method: str = Field("RK45", description="solve_ivp method (integrator: solve_ivp only)")
     rtol: PositiveFloat = 1e-9
     atol: PositiveFloat = 1e-12

@@ -45,7 +45,7 @@ def _die_with_parent(parent: int) -> None:
 def _worker(connection, parent: int, run_chunk) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    _die_with_parent(parent)
+    _die_with_parent(parent or os.getppid())
     while True:
         try:
             payload = connection.recv()
@@ -59,7 +59,10 @@ def _worker(connection, parent: int, run_chunk) -> None:
 class _Worker:
     def __init__(self, context, run_chunk):
         self.connection, child = context.Pipe()
-        self.process = context.Process(target=_worker, args=(child, os.getpid(), run_chunk), daemon=True)
+        # a forked worker watches this process; one from a fork server watches the server (its parent, which
+        # exits when this process does)
+        parent = os.getpid() if context.get_start_method() == "fork" else 0
+        self.process = context.Process(target=_worker, args=(child, parent, run_chunk), daemon=True)
         self.process.start()
         child.close()
         self.chunk = None  # position in payloads of the chunk it holds
@@ -79,6 +82,26 @@ def _quietly(work) -> None:
         work()
 
 
+# What a worker started from the fork server needs for ``run_chunk`` (imported once, in the server).
+PRELOAD = ["numpy", "pfnav.sweep.engine", "pfnav.spec.model", "pfnav.sim.batch", "pfnav.sim.simulate",
+           "pfnav.sim.system", "pfnav.analysis.metrics"]
+
+
+def _context():
+    """Workers are forked from this process (a copy: cheapest), unless it runs a jax backend, whose threads
+    make a fork unsafe (a compiled single run before a sweep, in ``pfnav check``): then from a fork server
+    started clean, with pfnav preloaded. Elsewhere than Linux, spawned."""
+    if not FORK:
+        return mp.get_context("spawn")
+    from pfnav.arrays import jax_started
+
+    if not jax_started():
+        return mp.get_context("fork")
+    context = mp.get_context("forkserver")
+    context.set_forkserver_preload(PRELOAD)
+    return context
+
+
 def run_pool(payloads, workers: int, run_chunk, failed_result, idle_work=None):
     """Yield ``run_chunk(payload)`` for every payload (as they finish) on ``workers`` processes.
 
@@ -86,7 +109,7 @@ def run_pool(payloads, workers: int, run_chunk, failed_result, idle_work=None):
     waits while the caller writes (sweep.csv, the journal's fsync). ``idle_work`` (a callable) runs in a
     thread once the first workers are forked; a later fork (a retry) waits for it, so that no worker is
     forked while another thread of this process may hold a lock (an import's)."""
-    context = mp.get_context("fork" if FORK else "spawn")
+    context = _context()
     pending = deque(range(len(payloads)))
     deaths = [0] * len(payloads)
     pool: list[_Worker] = []
