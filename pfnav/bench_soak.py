@@ -18,20 +18,14 @@ import time
 from pathlib import Path
 
 SWEEPS, KILLS, DEADLINE = 8, 24, 600.0
-CONFIG = """
-name: soak/s{k}
-plant: {{type: point_mass_1d}}
-controller:
-  goal: [0.0]
-  terms: [{{type: pd_goal, name: goal, kp: 1.0, kd: 0.6}}]
-constraints:
-  - {{type: position_bound, name: ppc_x, bound: 0.0, side: lower, ppc: {{width: 0.2, gain: 2.0}}}}
-initial: {{x: 1.0, v: 0.0}}
-sim: {{t_final: 20.0, dt: 0.01, batch_size: 250}}
-sweep:
-  random: {{n: 3000, seed: {k}, parameters: {{constraints[0].ppc.width: {{low: 0.1, high: 0.8}}}}}}
-  save_timeseries: none
-"""
+
+
+def config_text(k: int) -> str:
+    """The bench's Ex1 sweep (3,000 points, chunks of 250), its own name and seed per sweep."""
+    from pfnav.bench import EX1
+
+    return (EX1.format(n=3000).replace("name: bench/ex1", f"name: soak/s{k}").replace("seed: 0", f"seed: {k}")
+            .replace("dt: 0.01}", "dt: 0.01, batch_size: 250}"))
 
 
 def command(config: Path, out: Path, workers: int) -> list[str]:
@@ -52,7 +46,7 @@ def main() -> int:
     configs = []
     for k in range(SWEEPS):
         configs.append(root / f"s{k}.yaml")
-        configs[-1].write_text(CONFIG.format(k=k))
+        configs[-1].write_text(config_text(k))
     for config in configs:  # the clean runs, one worker each
         subprocess.run(command(config, root / "clean", 1), check=True, capture_output=True)
     running = {k: subprocess.Popen(command(c, root / "soak", 2), stdout=subprocess.DEVNULL,
