@@ -290,14 +290,14 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
 
     def _update(m, i, times, n_samples, final_time, state, terms, total, outputs, task, margins, distances):
         t_i, t_1, t_2, t_3 = times
-        values = jnp.concatenate([state, outputs], axis=1) if outputs.shape[1] else state
+        # one (B,) array per quantity: 1-D updates fuse into a few loops (stacked (K, B) ones did not)
+        values = [state[:, k] for k in range(state.shape[1])] + [outputs[:, k] for k in range(outputs.shape[1])]
         within = (t_1 < final_time - 1e-12) & (i < n_samples)
-        w2 = within[:, None]
         error = norm(task - m["goal"])
         m = dict(m)
-        m["value_min"] = jnp.where(w2, jnp.minimum(m["value_min"], values), m["value_min"])
-        m["value_max"] = jnp.where(w2, jnp.maximum(m["value_max"], values), m["value_max"])
-        m["final_values"] = jnp.where(w2, values, m["final_values"])
+        m["value_min"] = [jnp.where(within, jnp.minimum(a, v), a) for a, v in zip(m["value_min"], values, strict=True)]
+        m["value_max"] = [jnp.where(within, jnp.maximum(a, v), a) for a, v in zip(m["value_max"], values, strict=True)]
+        m["final_values"] = [jnp.where(within, v, a) for a, v in zip(m["final_values"], values, strict=True)]
         m["final_error"] = jnp.where(within, error, m["final_error"])
         p1 = m["p1"]
         m["path_length"] = m["path_length"] + jnp.where(within, norm(task - p1), 0.0)
@@ -307,14 +307,14 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
         m["final_boundary"] = [jnp.where(within, x, last) for last, x in zip(m["final_boundary"], boundaries,
                                                                               strict=True)]
         m["last_outside"] = jnp.where((error > m["band"]) & within, i, m["last_outside"])
-        norms = jnp.stack([norm(total), *[norm(u) for u in terms]])
-        m["peaks"] = jnp.where(within[None, :], jnp.maximum(m["peaks"], norms), m["peaks"])
+        norms = [norm(total), *[norm(u) for u in terms]]
+        m["peaks"] = [jnp.where(within, jnp.maximum(a, x), a) for a, x in zip(m["peaks"], norms, strict=True)]
         term_norms = norms[1:]
         dt_i = t_i - t_1
         if len(terms):
-            was = m["term_was_active"] if uniform else dt_i * m["term_was_active"]
-            m["term_active"] = m["term_active"] + jnp.where(within[None, :], was, 0.0)
-            m["term_was_active"] = (term_norms > 0).astype(float)
+            was = m["term_was_active"] if uniform else [dt_i * x for x in m["term_was_active"]]
+            m["term_active"] = [a + jnp.where(within, x, 0.0) for a, x in zip(m["term_active"], was, strict=True)]
+            m["term_was_active"] = [(x > 0).astype(float) for x in term_norms]
         signs, bounces = [], []
         for d, d_last, last, count in zip(distances, m["distance_last"], m["bounce_sign"], m["bounces"],
                                           strict=True):
@@ -463,13 +463,14 @@ def _initial_metrics(stream, system, state0, task0, terms0, distances0, planar, 
     m = {
         "goal": np.asarray(system.goal, dtype=float),
         "band": stream.band,
-        "value_min": stream.value_min, "value_max": stream.value_max, "final_values": stream.final_values,
+        "value_min": list(stream.value_min.T), "value_max": list(stream.value_max.T),
+        "final_values": list(stream.final_values.T),
         "final_error": stream.final_error, "path_length": stream.path_length,
         "boundary_min": [*stream.margin_min, *stream.distance_min],
         "final_boundary": list(stream.final_boundary),
-        "last_outside": stream.last_outside.astype(np.int64), "peaks": stream.peaks,
-        "term_active": stream.term_active,
-        "term_was_active": (stream.norms[1:] > 0).astype(float),
+        "last_outside": stream.last_outside.astype(np.int64),
+        "term_active": list(stream.term_active), "peaks": list(stream.peaks),
+        "term_was_active": list((stream.norms[1:] > 0).astype(float)),
         "distance_last": [np.asarray(d, dtype=float) for d in distances0],
         "bounce_sign": list(stream.bounce_sign), "bounces": list(stream.bounces),
         "p1": np.asarray(task0, dtype=float),
@@ -498,13 +499,14 @@ def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_b
     rows = np.searchsorted(t_samples, final_time - 1e-12, side="left")
     stream.last_row = np.where(stopped, np.minimum(rows, n_samples - 1), n_samples - 1)
     n_margins = len(system.constraints)
-    stream.value_min, stream.value_max, stream.final_values = m["value_min"], m["value_max"], m["final_values"]
+    stream.value_min, stream.value_max, stream.final_values = (np.stack(m[k], axis=1) for k in
+                                                               ("value_min", "value_max", "final_values"))
     stream.final_error, stream.path_length = m["final_error"], m["path_length"]
     stream.margin_min, stream.distance_min = list(m["boundary_min"][:n_margins]), list(m["boundary_min"][n_margins:])
     stream.final_boundary = list(m["final_boundary"])
     stream.last_outside = m["last_outside"]
     stream.peak, stream.term_peak = m["peaks"][0], list(m["peaks"][1:])
-    stream.term_active = m["term_active"]
+    stream.term_active = np.array(m["term_active"]).reshape(len(m["term_active"]), -1)
     stream.bounces = list(m["bounces"])
     if "heading_sum" in m:
         stream.heading_sum = m["heading_sum"]
