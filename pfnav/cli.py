@@ -78,7 +78,9 @@ class _errors:
         summary = " ".join(f"{type(exc).__name__}: {exc}".split())[:300]
         writing = (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO, errno.EROFS)
         what = ("could not write the results" if isinstance(exc, OSError) and exc.errno in writing
-                else "file error" if isinstance(exc, OSError) else "internal error")
+                else "file error" if isinstance(exc, OSError)
+                else "the compiled engine cannot run it (--engine auto runs such a system on numpy)"
+                if type(exc).__name__ == "NotCompilable" else "internal error")
         _fail(f"{what} ({summary}); {self._write_log(kind, exc, tb)}", 3)
 
     def _write_log(self, kind, exc, tb) -> str:

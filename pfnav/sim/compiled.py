@@ -432,7 +432,8 @@ def _run(system: System, sim, keep: np.ndarray) -> BatchRun:
             raise
         except Exception as exc:  # noqa: BLE001 - tracing errors of a component not written for jax
             if start == 1 and _is_trace_error(exc):
-                raise NotCompilable(f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}") \
+                first = str(exc).splitlines()[0] if str(exc) else ""
+                raise NotCompilable(f"{_culprit(exc)} is not written for jax ({type(exc).__name__}: {first[:160]})") \
                     from exc
             raise
         if len(keep):
@@ -441,6 +442,18 @@ def _run(system: System, sim, keep: np.ndarray) -> BatchRun:
             break
     integ, m = jax.device_get(carry)
     return _finish(system, sim, stream, integ, m, t_samples, keep, kept_blocks, n_samples, planar)
+
+
+def _culprit(exc: Exception) -> str:
+    """The component module whose code failed to trace: the innermost pfnav frame outside the engine."""
+    import traceback
+
+    modules = [frame.f_code.co_filename for frame, _ in traceback.walk_tb(exc.__traceback__)]
+    mine = [f for f in modules if "/pfnav/" in f and not f.endswith(("/sim/compiled.py", "/sim/system.py",
+                                                                     "/arrays.py"))]
+    if not mine:
+        return "a component"
+    return "pfnav." + mine[-1].split("/pfnav/", 1)[1].removesuffix(".py").replace("/", ".")
 
 
 def _is_trace_error(exc: Exception) -> bool:

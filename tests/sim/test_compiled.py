@@ -227,7 +227,7 @@ def test_auto_falls_back_to_numpy_for_a_component_not_written_for_jax(capsys, mo
     want = run_numpy(build_system(specs), specs[0].sim, [])
     _metrics_agree(want, run, rtol=0)
     monkeypatch.setenv("PFNAV_ENGINE", "compiled")
-    with pytest.raises(compiled.NotCompilable):
+    with pytest.raises(compiled.NotCompilable, match="is not written for jax"):
         run_batch(system, specs[0].sim, [])
 
 
