@@ -98,7 +98,8 @@ class _Leaf:
 
 
 _CONSTANT_TYPES = (int, float, complex, str, bytes, bool, type(None), np.generic, type, types.FunctionType,
-                   types.BuiltinFunctionType, types.MethodType, types.ModuleType, functools.partial, range, slice)
+                   types.BuiltinFunctionType, types.MethodType, types.ModuleType, functools.partial, range, slice,
+                   frozenset)
 
 
 def split(obj, memo: dict, leaves: list):
