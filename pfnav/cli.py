@@ -244,6 +244,46 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
     return outcomes
 
 
+@app.command()
+def power(
+    target: Annotated[str, typer.Argument(help="A paper's short name, `all`, or a config file.")] = "all",
+    quick: Annotated[bool, typer.Option("--quick", help="Per ablation only the cheapest config that uses "
+                                        "its component (fits CI); default: every config.")] = False,
+    strict: Annotated[bool, typer.Option("--strict", help="Exit 1 when an ablation is caught by no claim "
+                                         "(neither a `paper` claim nor a `check`).")] = False,
+    out: Annotated[Path, OUT] = Path("results"),
+    configs: Annotated[Path, CONFIGS] = Path("configs"),
+    workers: Annotated[int, WORKERS] = 0,
+):
+    """Run the paper's configs under each declared ablation of their components; write the kill matrix
+    (ablation x claims that fail, by kind) to OUT/<paper>/power.json and REPORT.md, and list the blind spots
+    (ablations no `paper` claim kills).
+
+    Exit 0 ok (1 with --strict and an uncaught ablation), 2 bad input, 3 an internal error.
+    """
+    from pfnav.power import load_configs, refresh_report, run_power
+
+    _check_workers(workers)
+    with _interrupts(), _errors(out):
+        files = _configs_for(target, configs)
+        results = run_power(files, out, quick, workers or None)
+        report = refresh_report(load_configs(files), out)
+    uncaught = []
+    for result in results:
+        typer.echo(f"{result.paper} ({result.mode}): {len(result.entries)} ablations, "
+                   f"{len(result.entries) - len(result.blind_spots)} killed by a paper claim; wrote "
+                   f"{out / result.paper / 'power.json'}")
+        for entry in result.entries:
+            typer.echo(f"  {entry['ablation']:<40} paper {entry['kills']['paper']:>3}  check "
+                       f"{entry['kills']['check']:>3}  finding {entry['kills']['finding']:>3}  {entry['status']}")
+        uncaught += result.uncaught
+    if report is not None:
+        typer.echo(f"wrote {report}")
+    if uncaught:
+        typer.echo(f"warning: caught by no claim: {', '.join(uncaught)}", err=True)
+    raise typer.Exit(1 if strict and uncaught else 0)
+
+
 @app.command("list")
 def list_components():
     """Every registered component by kind, with a one-line description."""

@@ -51,7 +51,7 @@ def summary_text(counts: dict) -> str:
     return text
 
 
-def _figure_rows(runs, out: Path) -> list[str]:
+def _figure_rows(runs, out: Path, power: dict | None = None) -> list[str]:
     claims_of: dict[str, list] = {}
     for outcome in runs:
         for c in outcome.claims:
@@ -62,7 +62,7 @@ def _figure_rows(runs, out: Path) -> list[str]:
     for figure_id, figure, outcome in figures:
         image = paper_figures_dir(out, outcome.spec) / f"{figure_id}.png"
         claims = claims_of.get(figure_id, [])
-        verdict = figure_verdict(claims)
+        verdict = blind_verdict(figure_verdict(claims), (power or {}).get("figures", {}).get(figure_id, {}))
         counted = [c for c in claims if c.kind in ("paper", "finding")]
         if counted:
             verdict += f" ({sum(c.reproduces for c in counted)}/{len(counted)} statements)"
@@ -118,10 +118,45 @@ def write_report(outcomes, out: Path) -> Path:
     return path
 
 
-def _paper_section(paper: str, runs, out: Path, counts: dict) -> list[str]:
-    lines = [f"## {paper}", "", f"Summary: {summary_text(counts)}.", "", "### Figures", ""]
-    lines += _figure_rows(runs, out)
+def blind_verdict(verdict: str, figure_power: dict) -> str:
+    """A figure's verdict beside the ablations it is blind to (``pfnav power``): an ingredient that no
+    `paper` claim kills keeps "reproduced" from being plain ("reproduced; blind to X")."""
+    blind = figure_power.get("blind_to") or []
+    if not blind or verdict not in ("reproduced", "partly"):
+        return verdict
+    return f"{verdict}; blind to {', '.join(blind)}"
+
+
+def _power_section(power: dict) -> list[str]:
+    """The kill matrix: each declared ablation, the claims it kills by kind, and the blind spots."""
+    mode = "the `--quick` subset (one config per ablation)" if power["mode"] == "quick" else "every config"
+    lines = ["### Ablations (kill matrix, `pfnav power`)", "",
+             f"Each declared ablation switched on in {mode} that uses its component (power.json, "
+             f"{power['written']}). Killed = passes unablated, fails ablated.", "",
+             "| ablation | what it breaks | runs | paper | check | finding | status |", "|---|---|---|---|---|---|---|"]
+    for entry in power["ablations"]:
+        kills = entry["kills"]
+        runs = ", ".join(f"`{r}`" for r in entry["runs"])
+        status = entry["status"] if entry["kills"]["paper"] else f"**{entry['status']}**"
+        if entry["errors"]:
+            status += f" ({len(entry['errors'])} run error{'s' if len(entry['errors']) > 1 else ''})"
+        lines.append(f"| `{entry['ablation']}` | {_cell(entry['description'])} | {runs} | {kills['paper']} | "
+                     f"{kills['check']} | {kills['finding']} | {status} |")
     lines.append("")
+    blind = power.get("blind_spots") or []
+    lines += [f"Blind spots (no `paper` claim kills them): {', '.join(f'`{b}`' for b in blind) or 'none'}.", ""]
+    return lines
+
+
+def _paper_section(paper: str, runs, out: Path, counts: dict) -> list[str]:
+    from pfnav.power import read_power
+
+    power = read_power(out, paper)
+    lines = [f"## {paper}", "", f"Summary: {summary_text(counts)}.", "", "### Figures", ""]
+    lines += _figure_rows(runs, out, power)
+    lines.append("")
+    if power is not None:
+        lines += _power_section(power)
     findings = [(o, c) for o in runs for c in o.claims if c.kind == "finding"]
     if findings:
         lines += ["### Not reproduced (findings)", ""]
