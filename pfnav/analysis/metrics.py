@@ -89,8 +89,10 @@ class MetricStream:
     ``last_row`` when a point stops early.
     """
 
-    def __init__(self, t: np.ndarray, batch: int, goal: np.ndarray, goal_tolerance: float, names: dict):
+    def __init__(self, t: np.ndarray, batch: int, goal: np.ndarray, goal_tolerance: float, names: dict,
+                 energy=None):
         self.t = t
+        self.energy = energy  # the work-energy balance of a mechanical plant (pfnav.analysis.energy), or None
         self.goal = goal
         self.goal_tolerance = goal_tolerance
         self.value_names = (*names["states"], *names["outputs"])
@@ -170,6 +172,8 @@ class MetricStream:
         for low, x in zip([*self.margin_min, *self.distance_min], boundaries, strict=True):
             _running(np.minimum, low, x, within)
         self._events(i, task, term_norms, distances, within)
+        if self.energy is not None:
+            self.energy.update(i, state, total, within)
         if self.planar:
             self._jitter(i, task)
         else:
@@ -276,6 +280,8 @@ class MetricStream:
         }
         columns.update({f"term_peak_control.{n}": v for n, v in zip(self.term_names, self.term_peak, strict=True)})
         columns["settling_time"] = settle
+        if self.energy is not None:
+            columns.update(self.energy.columns())
         for prefix, table in (("state_min", self.value_min), ("state_max", self.value_max),
                               ("final_state", self.final_values)):
             columns.update({f"{prefix}.{n}": table[:, k] for k, n in enumerate(self.value_names)})

@@ -1,0 +1,285 @@
+"""Work-energy balance of every mechanical run (issue 18 item 3).
+
+For a mechanical plant with generalized coordinates q, generalized forces u and a declared non-control
+power P_loss (viscous damping, the disturbances a plant adds), Lagrange's equations give
+
+    E(t) - E(0) = int_0^t (q' . u - P_loss) dt,        E = kinetic + potential energy.
+
+E is computed here from each plant's GEOMETRY (the bodies' velocities and heights), never from the plant's
+mass matrix, Coriolis or gravity code, so a dropped or misprinted term of the equations of motion shows up
+as a residual R(t) = E(t) - E(0) - int (q' . u - P_loss) dt. The integral is the trapezoid rule over the
+recorded samples (``sim.record_dt``), so the balance needs nothing but the samples a run records.
+
+Metrics (:meth:`EnergyBalance.columns`):
+- ``energy_scale`` [J]: the energy the run moves, max(max_t kinetic, max_t V - min_t V, int |q' . u| dt,
+  int |P_loss| dt); ``energy_residual`` = max_t |R(t)| / energy_scale.
+- ``energy_tolerance`` (relative, like the residual): integrator + quadrature + round-off,
+    RK4:        (omega T) (omega dt)^4           global error of a 4th-order method: a local energy error
+                                                 <= 2 (omega dt)^5 / 120 of E per step (RK4's error constant
+                                                 1/120 for e^(omega dt), doubled for E ~ x^2), times T / dt
+                                                 steps, is (omega T) (omega dt)^4 / 60: a 60x margin;
+    solve_ivp:  100 rtol (1 + omega T)           no order bound: rtol per step, as a step count ~ omega T;
+    trapezoid:  max_t |W(t) - W_2(t)|            Richardson's estimate of the rule's error at record_dt, W_2
+                                                 the rule over every other sample (2 record_dt): the error of
+                                                 a rule of order p is |W - W_2| / (2^p - 1), so this is the
+                                                 estimate where P jumps (p = 1) and 3x it where P is smooth
+                                                 (p = 2); it assumes the samples resolve P (see below);
+    round-off:  1e-12 (1 + samples).
+  omega is the fastest rate the run exercises, from the samples: max over the states of
+  sqrt(max |x''| / (range(x) / 2)) (omega of x = A cos omega t), x'' from second differences.
+- ``energy_balance`` = energy_residual / energy_tolerance: the `check` (:func:`energy_check`) is <= 1.
+
+The energies, by plant (q, u as the plant defines them):
+- point_mass_1d: m v^2 / 2, q' . u = v u.
+- point_mass_2d: m |v|^2 / 2, P_loss = m kd |v|^2 (x'' = u/m - kd x', attractor_dynamics eqs 9-10).
+- polar_arm: M |p'|^2 / 2 with the gripper p = r (cos theta, sin theta) differentiated by the chain rule
+  (vector_potential eq 20), q' . u = theta' tau + r' F.
+- unicycle_dynamic: m vC^2 / 2 + J omega^2 / 2, P_loss = N_t vC + N_r omega (harmonic_smc eqs 2-3).
+- tentacle_arm: N uniform cylinders (mass rho h, length h, diameter D) along u(theta, q) = (sin theta cos q,
+  cos theta cos q, sin q) (eqs 24-25): sum m |v_c|^2 / 2 + I |u'|^2 / 2 with I = m (h^2/12 + D^2/16) (a
+  solid cylinder about a diameter through its centre; no spin about its own axis, which the angles do not
+  describe) and V = sum m g h_c (the centres' heights against the gravity direction, eq 12).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+RK4_MARGIN = 1.0  # (omega T)(omega dt)^4: 60x the 1/60 that RK4's error constant gives (see above)
+SOLVE_IVP_MARGIN = 100.0
+ROUNDOFF = 1e-12
+
+
+def _per_point(value, batch: int) -> np.ndarray:
+    return np.broadcast_to(np.ravel(np.asarray(value, dtype=float)), (batch,)) if np.size(value) != 1 \
+        else np.full(batch, float(np.ravel(value)[0]))
+
+
+class EnergyModel:
+    """E = kinetic + potential (B,), the control power q' . u and the declared P_loss, for one plant."""
+
+    def __init__(self, plant):
+        self.plant = plant
+
+    def kinetic(self, state: np.ndarray) -> np.ndarray:
+        raise NotImplementedError
+
+    def potential(self, state: np.ndarray) -> np.ndarray:
+        return np.zeros(state.shape[0])
+
+    def velocity(self, state: np.ndarray) -> np.ndarray:
+        """q', paired with the plant's generalized forces u."""
+        raise NotImplementedError
+
+    def loss_power(self, t: float, state: np.ndarray) -> np.ndarray:
+        return np.zeros(state.shape[0])
+
+    def control_power(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
+        return np.sum(self.velocity(state) * control, axis=1)
+
+
+class PointMass1DEnergy(EnergyModel):
+    def kinetic(self, state):
+        return 0.5 * _per_point(self.plant.mass, len(state)) * state[:, 1] ** 2
+
+    def velocity(self, state):
+        return state[:, 1:2]
+
+
+class PointMass2DEnergy(EnergyModel):
+    def kinetic(self, state):
+        return 0.5 * _per_point(self.plant.mass, len(state)) * np.sum(state[:, 2:4] ** 2, axis=1)
+
+    def velocity(self, state):
+        return state[:, 2:4]
+
+    def loss_power(self, t, state):
+        b = len(state)
+        return _per_point(self.plant.mass, b) * _per_point(self.plant.damping, b) * np.sum(state[:, 2:4] ** 2, axis=1)
+
+
+class PolarArmEnergy(EnergyModel):
+    def kinetic(self, state):
+        theta, r, theta_dot, r_dot = state.T
+        vx = r_dot * np.cos(theta) - r * theta_dot * np.sin(theta)  # d/dt r cos theta
+        vy = r_dot * np.sin(theta) + r * theta_dot * np.cos(theta)  # d/dt r sin theta
+        return 0.5 * _per_point(self.plant.mass, len(state)) * (vx**2 + vy**2)
+
+    def velocity(self, state):
+        return state[:, 2:4]
+
+
+class UnicycleEnergy(EnergyModel):
+    def kinetic(self, state):
+        b = len(state)
+        return 0.5 * (_per_point(self.plant.mass, b) * state[:, 3] ** 2
+                      + _per_point(self.plant.inertia, b) * state[:, 4] ** 2)
+
+    def velocity(self, state):
+        return state[:, 3:5]
+
+    def loss_power(self, t, state):
+        n_t, n_r = self.plant.disturbances(t)
+        b = len(state)
+        return _per_point(n_t, b) * state[:, 3] + _per_point(n_r, b) * state[:, 4]
+
+
+class TentacleEnergy(EnergyModel):
+    """Uniform cylinders along the absolute angles; see the module docstring."""
+
+    def __init__(self, plant):
+        super().__init__(plant)
+        n = self.n = int(plant.segments)
+        self.h = float(plant.length) / n
+        self.m = float(plant.density) * self.h
+        self.inertia = self.m * (self.h**2 / 12 + float(plant.diameter) ** 2 / 16)
+        down = np.asarray(plant.gravity_direction, dtype=float)
+        self.down = down / np.linalg.norm(down)
+        self.g = float(plant.gravity)
+        # centre of rod k = h * sum_{j<k} u_j + h/2 u_k: a lower-triangular lever matrix
+        self.lever = self.h * (np.tril(np.ones((n, n)), -1) + 0.5 * np.eye(n))
+
+    def _directions(self, state):
+        n = self.n
+        theta, q, theta_dot, q_dot = state[:, :n], state[:, n:2 * n], state[:, 2 * n:3 * n], state[:, 3 * n:]
+        st, ct, sq, cq = np.sin(theta), np.cos(theta), np.sin(q), np.cos(q)
+        u = np.stack([st * cq, ct * cq, sq], axis=-1)
+        u_dot = np.stack([ct * cq * theta_dot - st * sq * q_dot,
+                          -st * cq * theta_dot - ct * sq * q_dot,
+                          cq * q_dot], axis=-1)
+        return u, u_dot
+
+    def kinetic(self, state):
+        _, u_dot = self._directions(state)
+        v_centre = np.einsum("kj,bjd->bkd", self.lever, u_dot)
+        return 0.5 * self.m * np.sum(v_centre**2, axis=(1, 2)) + 0.5 * self.inertia * np.sum(u_dot**2, axis=(1, 2))
+
+    def potential(self, state):
+        u, _ = self._directions(state)
+        centres = np.einsum("kj,bjd->bkd", self.lever, u)
+        return -self.m * self.g * np.sum(centres @ self.down, axis=1)
+
+    def velocity(self, state):
+        return state[:, 2 * self.n:]
+
+
+MODELS = {
+    "pfnav.plants.point_mass_1d.PointMass1D": PointMass1DEnergy,
+    "pfnav.plants.point_mass_2d.PointMass2D": PointMass2DEnergy,
+    "pfnav.plants.polar_arm.PolarArm": PolarArmEnergy,
+    "pfnav.plants.unicycle_dynamic.UnicycleDynamic": UnicycleEnergy,
+    "pfnav.plants.tentacle_arm.TentacleArm": TentacleEnergy,
+}
+
+
+def energy_model(plant) -> EnergyModel | None:
+    """The energy model of a mechanical plant (its class or a base class in :data:`MODELS`), else None."""
+    for cls in type(plant).__mro__:
+        model = MODELS.get(f"{cls.__module__}.{cls.__qualname__}")
+        if model is not None:
+            return model(plant)
+    return None
+
+
+def energy_balance(plant, sim, t: np.ndarray, batch: int) -> EnergyBalance | None:
+    """The accumulator for :class:`~pfnav.analysis.metrics.MetricStream`, or None for a plant without mass."""
+    model = energy_model(plant)
+    return None if model is None else EnergyBalance(model, sim, t, batch)
+
+
+class EnergyBalance:
+    """R(t) = E(t) - E(0) - int (q' . u - P_loss) dt, accumulated sample by sample (trapezoid rule) with
+    what its tolerance needs: energy range, |work|, P's second differences, the states' curvature."""
+
+    def __init__(self, model: EnergyModel, sim, t: np.ndarray, batch: int):
+        self.model, self.sim, self.t = model, sim, t
+        zeros = np.zeros(batch)
+        self.energy0 = None
+        self.work, self.residual_max = zeros.copy(), zeros.copy()
+        self.kinetic_max, self.abs_work, self.abs_loss = zeros.copy(), zeros.copy(), zeros.copy()
+        self.potential_min, self.potential_max = np.full(batch, np.inf), np.full(batch, -np.inf)
+        self.work_coarse = zeros.copy()  # the trapezoid rule over every other sample (Richardson)
+        self.quadrature = zeros.copy()  # max_t |W(t) - W_coarse(t)| at the even samples
+        self.state_curvature = None  # max |x_i - 2 x_(i-1) + x_(i-2)| per state
+        self.state_min = self.state_max = None
+        self.power, self.states = [], []  # the last two samples
+        self.last_row = np.full(batch, len(t) - 1)
+
+    def update(self, i: int, state: np.ndarray, control: np.ndarray, within: np.ndarray | None,
+               work: np.ndarray | None = None) -> None:
+        """Sample ``i`` of the batch: ``control`` the total generalized force there; ``within`` the points
+        whose rows include it (None: all). ``work``: int (q' . u - P_loss) dt since t = 0 if the integrator
+        accumulates it through its stages (then no quadrature is needed), else the trapezoid rule here."""
+        model = self.model
+        kinetic, potential = model.kinetic(state), model.potential(state)
+        energy = kinetic + potential
+        loss = model.loss_power(self.t[i], state)
+        control_power = model.control_power(state, control)
+        power = control_power - loss
+        keep = np.ones(len(state), dtype=bool) if within is None else within
+        if i == 0:
+            self.energy0 = energy
+            self.state_min, self.state_max = state.copy(), state.copy()
+            self.state_curvature = np.zeros_like(state)
+        else:
+            step = self.t[i] - self.t[i - 1]
+            trapezoid = self.work + 0.5 * (self.power[-1] + power) * step
+            self.work = np.where(keep, trapezoid if work is None else work, self.work)
+            moved = 0.5 * (np.abs(self.last_control) + np.abs(control_power)) * step
+            self.abs_work = np.where(keep, self.abs_work + moved, self.abs_work)
+            lost = 0.5 * (np.abs(self.last_loss) + np.abs(loss)) * step
+            self.abs_loss = np.where(keep, self.abs_loss + lost, self.abs_loss)
+            self.state_min = np.where(keep[:, None], np.minimum(self.state_min, state), self.state_min)
+            self.state_max = np.where(keep[:, None], np.maximum(self.state_max, state), self.state_max)
+        if i >= 2:
+            bend = np.abs(state - 2 * self.states[-1] + self.states[-2])
+            self.state_curvature = np.where(keep[:, None], np.maximum(self.state_curvature, bend), self.state_curvature)
+            if i % 2 == 0 and work is None:
+                coarse = self.work_coarse + 0.5 * (self.power[-2] + power) * (self.t[i] - self.t[i - 2])
+                self.work_coarse = np.where(keep, coarse, self.work_coarse)
+                error = np.abs(self.work - coarse)  # the error of a first-order rule; 3x a second-order one
+                self.quadrature = np.where(keep, np.maximum(self.quadrature, error), self.quadrature)
+        residual = np.abs(energy - self.energy0 - self.work)
+        self.residual_max = np.where(keep, np.maximum(self.residual_max, residual), self.residual_max)
+        self.kinetic_max = np.where(keep, np.maximum(self.kinetic_max, kinetic), self.kinetic_max)
+        self.potential_min = np.where(keep, np.minimum(self.potential_min, potential), self.potential_min)
+        self.potential_max = np.where(keep, np.maximum(self.potential_max, potential), self.potential_max)
+        self.last_control, self.last_loss = control_power, loss
+        self.power = [*self.power[-1:], power]
+        self.states = [*self.states[-1:], state]
+        self.last_row = np.where(keep, i, self.last_row)
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """``energy_scale``, ``energy_residual``, ``energy_tolerance``, ``energy_omega``, ``energy_balance``."""
+        spacing = float(np.min(np.diff(self.t))) if len(self.t) > 1 else 0.0
+        duration = self.t[np.minimum(self.last_row, len(self.t) - 1)] - self.t[0]
+        scale = np.maximum.reduce([self.kinetic_max, self.potential_max - self.potential_min, self.abs_work,
+                                   self.abs_loss])
+        half_range = 0.5 * (self.state_max - self.state_min)
+        moving = half_range > 1e-12 * (1.0 + np.abs(self.state_max))
+        rate_sq = np.where(moving, self.state_curvature / max(spacing, 1e-300) ** 2 / np.where(moving, half_range, 1.0),
+                           0.0)
+        omega = np.sqrt(np.max(rate_sq, axis=1)) if rate_sq.shape[1] else np.zeros(len(scale))
+        sim = self.sim
+        if sim.integrator == "rk4":
+            integrator = RK4_MARGIN * (omega * duration) * (omega * sim.dt) ** 4
+        else:
+            integrator = SOLVE_IVP_MARGIN * sim.rtol * (1.0 + omega * duration)
+        safe_scale = np.where(scale > 0, scale, 1.0)
+        quadrature = self.quadrature / safe_scale
+        tolerance = integrator + quadrature + ROUNDOFF * (1.0 + len(self.t))
+        residual = np.where(scale > 0, self.residual_max / safe_scale, 0.0)
+        return {"energy_scale": scale, "energy_residual": residual, "energy_tolerance": tolerance,
+                "energy_omega": omega, "energy_balance": residual / tolerance}
+
+
+def energy_check(over: str | None = None) -> dict:
+    """The `check` claim of the work-energy balance, for a config's ``expect:`` (``over: all`` on sweeps)."""
+    claim = {"kind": "check", "metric": "energy_balance", "op": "le", "value": 1.0,
+             "claim": "Work-energy balance: |E(t) - E(0) - int q'.u dt + dissipation| within the RK4/quadrature "
+                      "tolerance (energy_residual <= energy_tolerance)",
+             "note": "physics, not the paper: E from the bodies' velocities and heights, independent of the plant's "
+                     "mass matrix (pfnav/analysis/energy.py); a dropped or wrong term of the dynamics breaks it"}
+    if over is not None:
+        claim["over"] = over
+    return claim
