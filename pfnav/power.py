@@ -14,9 +14,9 @@ to REPORT.md (:mod:`pfnav.report`).
 - Cross-run claims (``value_from``, ``distance_from``) read the other run under the same ablation when it
   uses the ablated component, else its baseline: each ablation runs in its own output root
   ``OUT/power/<paper>/<type>.<ablation>/``, the baselines in ``OUT/power/baseline/``.
-- ``quick``: per ablation only the cheapest config using the component (cost = sweep points x steps
-  ``t_final / dt``, its cross-run references included), so that the matrix fits CI; the full matrix runs
-  every config.
+- ``quick``: per ablation only the cheapest config using the component and the cheapest one with a
+  ``paper`` claim (cost = sweep points x steps ``t_final / dt``, its cross-run references included), so
+  that the matrix fits CI; a blind spot there may be killed in the full matrix, which runs every config.
 """
 
 from __future__ import annotations
@@ -163,14 +163,17 @@ def _closure(chosen: list[Config], by_name: dict[str, Config]) -> list[Config]:
 
 
 def plan(configs: list[Config], quick: bool) -> dict[Ablation, list[Config]]:
-    """The configs each ablation runs (with their references): all that use it, or the cheapest (quick)."""
+    """The configs each ablation runs (with their references): all that use it, or (quick) the cheapest and
+    the cheapest with a `paper` claim (a physics check is often the cheapest config, and kills plant terms)."""
     by_name = {c.name: c for c in configs}
     ablations = sorted({a for c in configs for a in c.ablations()}, key=lambda a: (a.kind, a.key))
     runs = {}
     for ablation in ablations:
         users = [c for c in configs if c.uses(ablation)]
         if quick:
-            users = [min(users, key=lambda c: (sum(x.cost() for x in _closure([c], by_name)), c.name))]
+            ranked = sorted(users, key=lambda c: (sum(x.cost() for x in _closure([c], by_name)), c.name))
+            stated = [c for c in ranked if any(claim.kind == "paper" for claim in c.spec.expect)]
+            users = [ranked[0], *(c for c in stated[:1] if c is not ranked[0])]  # + the cheapest with a paper claim
         runs[ablation] = _closure(users, by_name)
     return runs
 
@@ -258,14 +261,14 @@ def paper_power(paper: str, configs: list[Config], out: Path, quick: bool, worke
         root = out / "power" / paper / ablation.key
         outcomes = _run_set(group, root, lambda c, a=ablation: c.overrides(a) if c.uses(a) else [], base_root,
                             workers)
-        killed, errors = [], []
+        killed, errors, failed = [], [], []
         for config in group:
             outcome = outcomes[config.name]
             if isinstance(outcome, Exception):
                 errors.append({"run": config.name, "error": " ".join(str(outcome).split())})
                 continue
-            if outcome.failure:
-                errors.append({"run": config.name, "error": outcome.failure})
+            if outcome.failure:  # e.g. diverged: its claims fail, so it kills (not an error of power's)
+                failed.append({"run": config.name, "failure": outcome.failure})
             for i, claim in enumerate(outcome.claims):
                 before = passed.get(_claim_key(outcome, i, claim))
                 if before is not None and not claim.passed:
@@ -276,7 +279,7 @@ def paper_power(paper: str, configs: list[Config], out: Path, quick: bool, worke
         result.entries.append({
             "ablation": ablation.key, "kind": ablation.kind, "component": ablation.type, "name": ablation.name,
             "description": ablation.description, "runs": [c.name for c in group if c.uses(ablation)],
-            "kills": kills, "status": status_of(kills), "killed": killed, "errors": errors})
+            "kills": kills, "status": status_of(kills), "killed": killed, "errors": errors, "failed_runs": failed})
     result.figures = figure_ingredients(configs, result.blind_spots)
     return result
 
