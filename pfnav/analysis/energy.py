@@ -204,6 +204,11 @@ class EnergyBalance:
         self.state_min = self.state_max = None
         self.power, self.states = [], []  # the last two samples
         self.last_row = np.full(batch, len(t) - 1)
+        self.final_time = np.full(batch, np.inf)  # a point that stops early: its state is frozen after it
+
+    def stop(self, points: np.ndarray, final_time: np.ndarray) -> None:
+        """Points (mask) that stopped at ``final_time`` (B,): the work ends there, not at their last sample."""
+        self.final_time = np.where(points, final_time, self.final_time)
 
     def update(self, i: int, state: np.ndarray, control: np.ndarray, within: np.ndarray | None,
                work: np.ndarray | None = None) -> None:
@@ -222,7 +227,7 @@ class EnergyBalance:
             self.state_min, self.state_max = state.copy(), state.copy()
             self.state_curvature = np.zeros_like(state)
         else:
-            step = self.t[i] - self.t[i - 1]
+            step = np.clip(np.minimum(self.t[i], self.final_time) - self.t[i - 1], 0.0, None)
             trapezoid = self.work + 0.5 * (self.power[-1] + power) * step
             self.work = np.where(keep, trapezoid if work is None else work, self.work)
             moved = 0.5 * (np.abs(self.last_control) + np.abs(control_power)) * step
@@ -235,7 +240,8 @@ class EnergyBalance:
             bend = np.abs(state - 2 * self.states[-1] + self.states[-2])
             self.state_curvature = np.where(keep[:, None], np.maximum(self.state_curvature, bend), self.state_curvature)
             if i % 2 == 0 and work is None:
-                coarse = self.work_coarse + 0.5 * (self.power[-2] + power) * (self.t[i] - self.t[i - 2])
+                span = np.clip(np.minimum(self.t[i], self.final_time) - self.t[i - 2], 0.0, None)
+                coarse = self.work_coarse + 0.5 * (self.power[-2] + power) * span
                 self.work_coarse = np.where(keep, coarse, self.work_coarse)
                 error = np.abs(self.work - coarse)  # the error of a first-order rule; 3x a second-order one
                 self.quadrature = np.where(keep, np.maximum(self.quadrature, error), self.quadrature)
@@ -252,7 +258,7 @@ class EnergyBalance:
     def columns(self) -> dict[str, np.ndarray]:
         """``energy_scale``, ``energy_residual``, ``energy_tolerance``, ``energy_omega``, ``energy_balance``."""
         spacing = float(np.min(np.diff(self.t))) if len(self.t) > 1 else 0.0
-        duration = self.t[np.minimum(self.last_row, len(self.t) - 1)] - self.t[0]
+        duration = np.minimum(self.t[np.minimum(self.last_row, len(self.t) - 1)], self.final_time) - self.t[0]
         scale = np.maximum.reduce([self.kinetic_max, self.potential_max - self.potential_min, self.abs_work,
                                    self.abs_loss])
         half_range = 0.5 * (self.state_max - self.state_min)

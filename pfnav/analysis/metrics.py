@@ -214,6 +214,8 @@ class MetricStream:
     def stop(self, points: np.ndarray, final_time: np.ndarray) -> None:
         """Points (mask) that stopped at ``final_time``: their last row is the first sample at or after it."""
         rows = np.searchsorted(self.t, final_time[points] - 1e-12, side="left")
+        if self.energy is not None:
+            self.energy.stop(points, final_time)
         self.last_row[points] = np.minimum(rows, len(self.t) - 1)
         self.first_end = int(self.last_row.min())
         ended = np.zeros_like(points)

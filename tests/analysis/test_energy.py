@@ -161,6 +161,41 @@ def test_a_broken_tentacle_breaks_the_balance(ablation):
     assert run["energy_balance"] > 10, run
 
 
+def test_a_tentacle_with_gravity_reversed_or_point_masses_breaks_the_balance(monkeypatch):
+    """Two readings the tentacle's reviewers tried: the gravity torque's sign flipped, and point masses at
+    the rods' centres instead of uniform rods (the h^2/12 of the rods' moment of inertia dropped)."""
+    from pfnav.plants.tentacle_arm import TentacleArm
+
+    plain_gravity = TentacleArm.gravity_torque
+    monkeypatch.setattr(TentacleArm, "gravity_torque", lambda self, state: -plain_gravity(self, state))
+    assert _balance(HANGING_CHAIN)["energy_balance"] > 10
+    monkeypatch.setattr(TentacleArm, "gravity_torque", plain_gravity)
+    plain_init = TentacleArm.__init__
+
+    def point_masses(self, *args, **kwargs):
+        plain_init(self, *args, **kwargs)
+        self.C = self.C - self.mass * self.h**2 / 12 * np.eye(self.segments)
+        self.C2 = np.tile(self.C, (2, 2))
+
+    monkeypatch.setattr(TentacleArm, "__init__", point_masses)
+    assert _balance(HANGING_CHAIN)["energy_balance"] > 10
+
+
+def test_points_that_stop_early_keep_their_own_balance():
+    """A batch whose points stop at the goal at different times: each point's balance counts its own rows."""
+    specs = [validate_spec({"name": "x", "plant": {"type": "point_mass_1d"}, "initial": {"x": x0},
+                            "controller": {"goal": [0.0], "goal_tolerance": 0.05,
+                                           "terms": [{"type": "pd_goal", "kp": 1.0, "kd": 2.0}]},
+                            "sim": {"t_final": 20.0, "dt": 1e-3, "record_dt": 1e-2, "stop_at_goal": True,
+                                    "goal_speed_tolerance": 0.05}}, "x.yaml") for x0 in (0.3, 2.0)]
+    with wired():
+        result = simulate(build_system(specs), specs[0].sim)
+    columns = result._metric_columns
+    assert result.final_time[0] < result.final_time[1] < 20.0
+    assert np.all(columns["energy_balance"] <= 1.0)
+    assert np.all(columns["energy_scale"] > 0)
+
+
 def test_the_check_claim_reads_the_balance():
     claim = energy_check(over="all")
     spec = validate_spec({"name": "x", "plant": {"type": "point_mass_1d"}, "expect": [claim]}, "x.yaml")
