@@ -191,6 +191,9 @@ def _run_set(configs: list[Config], root: Path, overrides_of, baseline_root: Pat
     outcomes = {}
     names = {c.name for c in configs}
     for config in configs:
+        copied = root / config.name
+        if copied.is_dir() and not (copied / "manifest.json").exists():  # a reference copied by an earlier plan
+            shutil.rmtree(copied)
         for ref in config.references() - names:
             _copy_reference(baseline_root, root, ref)
     for config in configs:
@@ -259,10 +262,10 @@ def paper_power(paper: str, configs: list[Config], out: Path, quick: bool, worke
     result = PaperPower(paper, "quick" if quick else "full")
     for ablation, group in runs.items():
         root = out / "power" / paper / ablation.key
-        outcomes = _run_set(group, root, lambda c, a=ablation: c.overrides(a) if c.uses(a) else [], base_root,
-                            workers)
+        users = [c for c in group if c.uses(ablation)]  # references that do not use it: their baselines
+        outcomes = _run_set(users, root, lambda c, a=ablation: c.overrides(a), base_root, workers)
         killed, errors, failed = [], [], []
-        for config in group:
+        for config in users:
             outcome = outcomes[config.name]
             if isinstance(outcome, Exception):
                 errors.append({"run": config.name, "error": " ".join(str(outcome).split())})
@@ -278,7 +281,7 @@ def paper_power(paper: str, configs: list[Config], out: Path, quick: bool, worke
         kills = {kind: sum(k["kind"] == kind for k in killed) for kind in ("paper", "check", "finding")}
         result.entries.append({
             "ablation": ablation.key, "kind": ablation.kind, "component": ablation.type, "name": ablation.name,
-            "description": ablation.description, "runs": [c.name for c in group if c.uses(ablation)],
+            "description": ablation.description, "runs": [c.name for c in users],
             "kills": kills, "status": status_of(kills), "killed": killed, "errors": errors, "failed_runs": failed})
     result.figures = figure_ingredients(configs, result.blind_spots)
     return result

@@ -145,3 +145,26 @@ def test_overrides_reach_every_instance_and_defaulted_components(test_term):
     missing = Config(None, spec, {"name": "x"}, components_of(spec)).overrides(Ablation("term", TYPE, "offset", ""))
     assert missing[1].startswith("controller.terms[2]={") and '"ablate": ["offset"]' in missing[1]
     assert np.isfinite(config.cost())
+
+
+def test_a_cross_run_claim_reads_the_reference_baseline_when_the_reference_does_not_use_the_component(
+        tmp_path, test_term):
+    """compare.yaml's claim reads ref.yaml's metrics (`value_from`); ref.yaml has no test term, so under the
+    ablation it is not re-run: the claim reads its baseline, and the ablated compare.yaml fails it."""
+    from pfnav.power import run_power
+
+    folder = tmp_path / "configs" / "toy"
+    folder.mkdir(parents=True)
+    common = "paper: toy\nplant: {type: point_mass_1d}\ninitial: {x: 1.0}\nsim: {t_final: 15.0, dt: 0.01}\n"
+    (folder / "ref.yaml").write_text(common + "controller: {goal: [0.0], terms: [{type: pd_goal, kp: 1.0, kd: 1.0}]}\n")
+    (folder / "compare.yaml").write_text(common + """controller: {goal: [0.0], terms: [{type: test_power_pd}]}
+expect:
+  - {kind: paper, metric: final_goal_error, op: le, value_from: {run: toy/ref, factor: 2.0},
+     claim: "settles as the PD does", quote: "the same PD"}
+""")
+    [power] = run_power(sorted(folder.glob("*.yaml")), tmp_path / "out")
+    damping = _entries(power)[f"{TYPE}.damping"]
+    assert damping["runs"] == ["toy/compare"]
+    assert [k["claim"] for k in damping["killed"]] == ["settles as the PD does"]
+    copied = tmp_path / "out" / "power" / "toy" / f"{TYPE}.damping" / "toy" / "ref"
+    assert (copied / "metrics.json").exists() and not (copied / "manifest.json").exists()
