@@ -14,10 +14,10 @@ Metrics (:meth:`EnergyBalance.columns`):
 - ``energy_scale`` [J]: the energy the run moves, max(max_t kinetic, max_t V - min_t V, int |q' . u| dt,
   int |P_loss| dt); ``energy_residual`` = max_t |R(t)| / energy_scale.
 - ``energy_tolerance`` (relative, like the residual): integrator + quadrature + round-off,
-    RK4:        (omega T) (omega dt)^4           global error of a 4th-order method: a local energy error
+    RK4:        (omega T) (omega dt)^4 / 6       global error of a 4th-order method: a local energy error
                                                  <= 2 (omega dt)^5 / 120 of E per step (RK4's error constant
                                                  1/120 for e^(omega dt), doubled for E ~ x^2), times T / dt
-                                                 steps, is (omega T) (omega dt)^4 / 60: a 60x margin;
+                                                 steps, is (omega T) (omega dt)^4 / 60: a 10x margin;
     solve_ivp:  100 rtol (1 + omega T)           no order bound: rtol per step, as a step count ~ omega T;
     trapezoid:  max_t |W(t) - W_2(t)|            Richardson's estimate of the rule's error at record_dt, W_2
                                                  the rule over every other sample (2 record_dt): the error of
@@ -45,7 +45,7 @@ from __future__ import annotations
 
 import numpy as np
 
-RK4_MARGIN = 1.0  # (omega T)(omega dt)^4: 60x the 1/60 that RK4's error constant gives (see above)
+RK4_CONSTANT = 1 / 6  # (omega T)(omega dt)^4 / 6: 10x the 1/60 that RK4's error constant gives (see above)
 SOLVE_IVP_MARGIN = 100.0
 ROUNDOFF = 1e-12
 
@@ -268,7 +268,7 @@ class EnergyBalance:
         omega = np.sqrt(np.max(rate_sq, axis=1)) if rate_sq.shape[1] else np.zeros(len(scale))
         sim = self.sim
         if sim.integrator == "rk4":
-            integrator = RK4_MARGIN * (omega * duration) * (omega * sim.dt) ** 4
+            integrator = RK4_CONSTANT * (omega * duration) * (omega * sim.dt) ** 4
         else:
             integrator = SOLVE_IVP_MARGIN * sim.rtol * (1.0 + omega * duration)
         safe_scale = np.where(scale > 0, scale, 1.0)
