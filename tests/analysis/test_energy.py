@@ -206,3 +206,26 @@ def test_plants_without_mass_have_no_energy_model():
     from pfnav.plants.heading_robot import HeadingRobotSpec
 
     assert energy_model(HeadingRobotSpec().build()) is None
+
+
+def test_balance_on_the_closed_form_oscillator_with_sampled_or_exact_work():
+    """x = cos t, v = -sin t under u = -x (m = 1): fed the exact samples, the trapezoid rule's residual is
+    within its Richardson estimate (1/3 of it: the rule is second order), and with the exact work
+    W = (sin t)^2 / 2 passed in (what an integrator accumulating it would give) the residual vanishes."""
+    from types import SimpleNamespace
+
+    from pfnav.analysis.energy import EnergyBalance
+
+    plant = PointMass1D(np.array([1.0]))
+    t = np.linspace(0.0, 10.0, 1001)
+    sim = SimpleNamespace(integrator="rk4", dt=1e-3, rtol=0.0)
+    sampled, exact = (EnergyBalance(energy_model(plant), sim, t, 1) for _ in range(2))
+    for i, time in enumerate(t):
+        state = np.array([[math.cos(time), -math.sin(time)]])
+        sampled.update(i, state, -state[:, :1], None)
+        exact.update(i, state, -state[:, :1], None, work=np.array([0.5 * math.sin(time) ** 2]))
+    trapezoid, closed = sampled.columns(), exact.columns()
+    assert trapezoid["energy_balance"][0] == pytest.approx(1 / 3, rel=0.01)
+    assert 1e-6 < trapezoid["energy_residual"][0] < 1e-4  # ~ T dt^2 / 12 of the power's curvature
+    assert closed["energy_residual"][0] < 1e-15
+    assert closed["energy_omega"][0] == pytest.approx(1.0, rel=1e-3)  # the oscillator's own frequency
