@@ -23,11 +23,18 @@ Metrics (:meth:`EnergyBalance.columns`):
                                                  the rule over every other sample (2 record_dt): the error of
                                                  a rule of order p is |W - W_2| / (2^p - 1), so this is the
                                                  estimate where P jumps (p = 1) and 3x it where P is smooth
-                                                 (p = 2); it assumes the samples resolve P (see below);
+                                                 (p = 2); it assumes the samples resolve P (Limits);
     round-off:  1e-12 (1 + samples).
   omega is the fastest rate the run exercises, from the samples: max over the states of
   sqrt(max |x''| / (range(x) / 2)) (omega of x = A cos omega t), x'' from second differences.
 - ``energy_balance`` = energy_residual / energy_tolerance: the `check` (:func:`energy_check`) is <= 1.
+
+Limits (measured): the samples must resolve the power P = q' . u - P_loss. A control that switches between
+samples (harmonic_smc's sign law: residual 8 % of the scenario's 55 J, balance 2.5; with a 0.1 boundary
+layer 0.7 %, balance 0.2) or a transient faster than ``record_dt`` (the tentacle's first 2 ms at ~8000 /s:
+residual 5.6 %, balance 0.99) makes the quadrature, not the physics, dominate. An integrator that
+accumulates the work through its own stages (``work=`` in :meth:`EnergyBalance.update`) removes the limit.
+Frozen rows (a point stopped early) end the work at the point's final time (:meth:`EnergyBalance.stop`).
 
 The energies, by plant (q, u as the plant defines them):
 - point_mass_1d: m v^2 / 2, q' . u = v u.
@@ -51,8 +58,8 @@ ROUNDOFF = 1e-12
 
 
 def _per_point(value, batch: int) -> np.ndarray:
-    return np.broadcast_to(np.ravel(np.asarray(value, dtype=float)), (batch,)) if np.size(value) != 1 \
-        else np.full(batch, float(np.ravel(value)[0]))
+    """A plant parameter (a number, (B,) or (B, 1)) as (B,)."""
+    return np.broadcast_to(np.ravel(np.asarray(value, dtype=float)), (batch,))
 
 
 class EnergyModel:
@@ -189,7 +196,8 @@ def energy_balance(plant, sim, t: np.ndarray, batch: int) -> EnergyBalance | Non
 
 class EnergyBalance:
     """R(t) = E(t) - E(0) - int (q' . u - P_loss) dt, accumulated sample by sample (trapezoid rule) with
-    what its tolerance needs: energy range, |work|, P's second differences, the states' curvature."""
+    what its tolerance needs: the energy's range, |work|, the rule over every other sample, the states'
+    curvature."""
 
     def __init__(self, model: EnergyModel, sim, t: np.ndarray, batch: int):
         self.model, self.sim, self.t = model, sim, t
