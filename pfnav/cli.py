@@ -29,6 +29,25 @@ WORKERS = typer.Option(help="Sweep worker processes (0: one per core).")
 MAX_WORKERS = 256
 
 
+@app.callback()
+def _main(
+    plugins: Annotated[list[str], typer.Option(
+        "--plugins", help="Enable plugin modules (comma-separated or repeated): a module name on the Python path, "
+        "or the path of a .py file or package directory; also PFNAV_PLUGINS. Installed packages' "
+        "`pfnav.components` entry points are always enabled. A spec's `plugins:` never imports anything.")] = [],  # noqa: B006
+):
+    from pfnav import plugins as plugin_registry
+
+    given = plugin_registry.split_names(plugins)
+    with _errors():
+        plugin_registry.enable(plugin_registry.names_from_env(), plugin_registry.ENV)
+        plugin_registry.enable(given, "--plugins")
+    _PLUGIN_OPTIONS[:] = [f"--plugins {name}" for name in given]
+
+
+_PLUGIN_OPTIONS: list[str] = []  # the --plugins given, for the resume hint
+
+
 def _fail(message: str, code: int = 2):
     typer.echo(f"error: {' '.join(str(message).split())}", err=True)  # one paragraph, whatever the message
     raise typer.Exit(code)
@@ -249,11 +268,20 @@ def list_components():
     """Every registered component by kind, with a one-line description."""
     from pfnav.registry import KINDS, registered
 
-    width = max(len(name) for kind in KINDS for name in registered(kind))
+    with _errors():
+        width = max(len(name) for kind in KINDS for name in registered(kind))
     for kind in KINDS:
         typer.echo(f"{kind}:")
         for name, cls in registered(kind).items():
-            typer.echo(f"  {name:<{width}}  {cls.description}")
+            typer.echo(f"  {name:<{width}}  {_from_plugin(cls)}{cls.description}")
+
+
+def _from_plugin(cls) -> str:
+    """``[package] `` for a plugin's component (pfnav's own say nothing)."""
+    from pfnav.plugins import package_of
+
+    package = package_of(cls.__module__)
+    return "" if package == "pfnav" else f"[{package}] "
 
 
 @app.command()
@@ -283,7 +311,22 @@ def schema():
 
     from pfnav.spec.model import experiment_model
 
-    typer.echo(json.dumps(experiment_model().model_json_schema(), indent=2))
+    with _errors():
+        document = experiment_model().model_json_schema()
+    _mark_packages(document)
+    typer.echo(json.dumps(document, indent=2))
+
+
+def _mark_packages(document: dict) -> None:
+    """Each component's definition in the schema says which package provides it (``x-pfnav-package``)."""
+    from pfnav.plugins import package_of
+    from pfnav.registry import KINDS, registered
+
+    definitions = document.get("$defs", {})
+    for kind in KINDS:
+        for cls in registered(kind).values():
+            if cls.__name__ in definitions:
+                definitions[cls.__name__]["x-pfnav-package"] = package_of(cls.__module__)
 
 
 def _print_claims(outcomes) -> int:

@@ -9,7 +9,6 @@ import hashlib
 import json
 import os
 import shutil
-import subprocess
 import time
 from importlib import metadata
 from pathlib import Path
@@ -184,16 +183,18 @@ def spec_hash(spec_data: dict) -> str:
 
 
 def git_commit() -> str | None:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=5, check=False)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    return out.stdout.strip() or None
+    """The commit of the repository pfnav itself is in (None outside one), whatever the working directory."""
+    from pfnav.plugins import pfnav_state
+
+    return pfnav_state()["commit"]
 
 
 def manifest(spec_data: dict, seed: int, wall_time: float, files: list[str], workers: int | None = None,
              overrides: list[str] | None = None) -> dict:
-    """Provenance of a run: versions, spec hash, the spec files and the ``--set`` overrides applied on them."""
+    """Provenance of a run: versions, spec hash, the spec files and the ``--set`` overrides applied on them;
+    pfnav's and every imported plugin's version, commit and dirty flag, each from its own repository."""
+    from pfnav.plugins import imported_plugins, pfnav_state, plugin_state
+
     versions = {}
     for name in PACKAGES:
         with contextlib.suppress(metadata.PackageNotFoundError):
@@ -203,6 +204,8 @@ def manifest(spec_data: dict, seed: int, wall_time: float, files: list[str], wor
         "spec_hash": spec_hash(spec_data),
         "seed": seed,
         "git_commit": git_commit(),
+        "pfnav": pfnav_state(),
+        "plugins": [plugin_state(p) for p in imported_plugins()],
         "packages": versions,
         "wall_time_s": round(wall_time, 3),
         "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),

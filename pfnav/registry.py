@@ -122,15 +122,32 @@ def register(kind: str, name: str):
 
 
 def load_components() -> None:
-    """Import every component module once, so that the registry is complete."""
+    """Import every component module once, so that the registry is complete: pfnav's own and those of the
+    enabled plugins (:mod:`pfnav.plugins`)."""
     global _LOADED
     if _LOADED:
         return
+    from pfnav import plugins
+
     for package_name in COMPONENT_PACKAGES:
         package = importlib.import_module(package_name)
         for info in pkgutil.iter_modules(package.__path__):
             importlib.import_module(f"{package_name}.{info.name}")
+    for plugin in plugins.enabled():
+        plugins.import_plugin(plugin)
     _LOADED = True
+
+
+def plugins_changed() -> None:
+    """Forget what was derived from the set of enabled plugins (the source index, the full spec model)."""
+    global _LOADED
+    _LOADED = False
+    component_index.cache_clear()
+    import sys
+
+    model = sys.modules.get("pfnav.spec.model")
+    if model is not None:
+        model.experiment_model.cache_clear()
 
 
 _REGISTER_CALL = re.compile(r'^@register\(\s*"(\w+)"\s*,\s*"([^"]+)"\s*\)', re.MULTILINE)
@@ -142,17 +159,22 @@ def component_index() -> dict[tuple[str, str], str]:
     ``@register("kind", "name")`` lines) without importing them: a spec imports only the components it
     uses, which saves most of the start-up (~100 pydantic models). A test checks the index against the
     registry that importing everything fills."""
-    index: dict[tuple[str, str], str] = {}
+    from pfnav import plugins
+
+    modules = []
     for package_name in COMPONENT_PACKAGES:
         package = importlib.import_module(package_name)
-        for info in pkgutil.iter_modules(package.__path__):
-            module = f"{package_name}.{info.name}"
-            spec = importlib.util.find_spec(module)
-            if spec is None or not spec.origin or not spec.origin.endswith(".py"):
-                continue
-            with open(spec.origin, encoding="utf-8") as source:
-                for kind, name in _REGISTER_CALL.findall(source.read()):
-                    index[(kind, name)] = module
+        modules += [f"{package_name}.{info.name}" for info in pkgutil.iter_modules(package.__path__)]
+    for plugin in plugins.enabled():  # a plugin's index never imports it: a spec naming none of its types
+        modules += plugins.plugin_modules(plugin)
+    index: dict[tuple[str, str], str] = {}
+    for module in modules:
+        spec = importlib.util.find_spec(module)
+        if spec is None or not spec.origin or not spec.origin.endswith(".py"):
+            continue
+        with open(spec.origin, encoding="utf-8") as source:
+            for kind, name in _REGISTER_CALL.findall(source.read()):
+                index[(kind, name)] = module
     return index
 
 
@@ -183,7 +205,9 @@ def lookup(kind: str, name: str) -> type[ComponentSpec]:
 
 def unknown_name_message(kind: str, name: str, names: Sequence[str]) -> str:
     close = difflib.get_close_matches(str(name), names, n=1)
-    hint = f" Did you mean {close[0]!r}?" if close else ""
+    hint = f" Did you mean {close[0]!r}?" if close else (
+        " A type from a plugin needs that plugin enabled: `pfnav --plugins MODULE`, PFNAV_PLUGINS or an "
+        "installed package's `pfnav.components` entry point.")
     return f"unknown {kind} type {name!r}; registered: {', '.join(names) or '(none)'}.{hint}"
 
 

@@ -233,6 +233,8 @@ class ExperimentBase(Strict):
     paper: str | None = None
     description: str = ""
     extends: str | None = None
+    plugins: list[str] = Field(default_factory=list, description="plugins this spec needs (names of enabled "
+                               "plugins: `pfnav --plugins` or an installed entry point); a spec never imports one")
     initial: dict[str, float] = Field(default_factory=dict)
     sim: SimSpec = Field(default_factory=SimSpec)
     expect: list[ClaimSpec] = Field(default_factory=list)
@@ -347,11 +349,29 @@ def validate_spec(data: dict, source: str) -> Any:
     problem = non_finite_problem(data)
     if problem:
         raise SpecError(source, "invalid experiment spec: " + problem)
+    check_required_plugins(data, source)
     model = model_for(data)
     try:
         return model.model_validate(data)
     except ValidationError as exc:
         raise SpecError(source, "invalid experiment spec: " + describe_validation_error(exc, data, model)) from None
+
+
+def check_required_plugins(data: Any, source: str) -> None:
+    """A spec's ``plugins:`` must all be enabled already: pfnav never imports a module because a spec says so
+    (a shared spec runs no code of its author's); a missing one is bad input saying how to enable it."""
+    from pfnav import plugins
+
+    required = data.get("plugins") if isinstance(data, dict) else None
+    if required is None:
+        return
+    if not isinstance(required, list) or not all(isinstance(name, str) for name in required):
+        raise SpecError(source, f"field `plugins`: expected a list of plugin names, got {required!r}")
+    absent = plugins.missing(required)
+    if absent:
+        known = ", ".join(p.name for p in plugins.enabled()) or "none"
+        raise SpecError(source, f"field `plugins`: the spec requires plugin {absent[0]!r}, which is not enabled "
+                                f"(enabled plugins: {known}); {plugins.how_to_enable(absent[0])}")
 
 
 def spec_to_dict(spec: BaseModel) -> dict:
