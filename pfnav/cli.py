@@ -204,15 +204,57 @@ def check(
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
+    junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write the claims as JUnit XML "
+                                                   "(a test case per claim, a failed run as an error case).")] = None,
 ):
-    """Run the configs of a paper and evaluate their claims.
+    """Run the configs of a paper and evaluate their claims; writes OUT/summary.json.
 
     Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
     """
     _check_workers(workers)
     outcomes = _run_all(target, out, configs, workers, draw=False)
     failed = _print_claims(outcomes)
+    _write_ci_results(outcomes, "check", target, out, junit_xml, failed)
     _exit_for(outcomes, failed)
+
+
+def _write_ci_results(outcomes, command: str, target: str, out: Path, junit_xml: Path | None, failed: int) -> None:
+    """OUT/summary.json (and the JUnit XML file if asked) for CI, with the exit code the command returns."""
+    from pfnav.ci import summary, write_junit, write_summary
+
+    code = 3 if any(o.failure for o in outcomes) else 1 if failed else 0
+    with _errors(out):
+        path = write_summary(out / "summary.json", summary(outcomes, command, target, code))
+        typer.echo(f"wrote {path}")
+        if junit_xml is not None:
+            typer.echo(f"wrote {write_junit(junit_xml, outcomes)}")
+
+
+@app.command()
+def claims(
+    run_dir: Annotated[Path, typer.Argument(help="A run directory (a run or a sweep) pfnav wrote.")],
+    config: Annotated[Path | None, typer.Option("--config", help="Take the claims from this spec (the rest "
+                                                "of it must equal the run's); default: the run's config.yaml.")] = None,
+    set_: Annotated[list[str], typer.Option("--set", help="Override a field of --config.")] = [],  # noqa: B006
+    junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write JUnit XML.")] = None,
+):
+    """Re-evaluate claims on a run's existing results, without simulating; rewrites its claims.json.
+
+    Exit 0 ok, 1 a claim failed, 2 bad input.
+    """
+    from pfnav.recheck import recheck
+
+    if set_ and config is None:
+        _fail("--set: give --config SPEC too (the overrides apply to a spec's claims)")
+    with _errors(run_dir.parent):
+        outcome = recheck(run_dir, config, set_)
+    failed = _print_claims([outcome])
+    if junit_xml is not None:
+        from pfnav.ci import write_junit
+
+        with _errors(run_dir.parent):
+            typer.echo(f"wrote {write_junit(junit_xml, [outcome])}")
+    raise typer.Exit(1 if failed else 0)
 
 
 @app.command()
@@ -221,8 +263,9 @@ def reproduce(
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
+    junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write the claims as JUnit XML.")] = None,
 ):
-    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md.
+    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md and OUT/summary.json.
 
     Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
     """
@@ -234,6 +277,7 @@ def reproduce(
     with _errors(out):
         report = write_report(outcomes, out)
     typer.echo(f"wrote {report}")
+    _write_ci_results(outcomes, "reproduce", target, out, junit_xml, failed)
     _exit_for(outcomes, failed)
 
 
@@ -330,27 +374,35 @@ def _mark_packages(document: dict) -> None:
 
 
 def _print_claims(outcomes) -> int:
-    """The claims table with each claim's kind; returns the number of failed claims (of any kind: a failed
-    check or a changed finding fails CI too)."""
+    """The claims table with each claim's kind, a failed run as a row of its own; returns the number of failed
+    claims (of any kind: a failed check or a changed finding fails CI too). Run names are never cut."""
     from rich.console import Console
     from rich.table import Table
 
     from pfnav.report import summary_line
 
     table = Table(title="claims", show_lines=False)
-    for column in ("run", "kind", "claim", "metric", "measured", "expected", "result"):
+    widest = max((len(o.name) for o in outcomes), default=3)
+    table.add_column("run", no_wrap=True, min_width=widest)
+    for column in ("kind", "claim", "metric", "measured", "expected", "result"):
         table.add_column(column, overflow="fold")
     failed = 0
     for outcome in outcomes:
+        if outcome.failure:
+            table.add_row(outcome.name, "-", "the run completes", "-", outcome.failure, "status ok", "[red]ERROR[/red]")
         for claim in outcome.claims:
             failed += not claim.passed
             verdict = "[green]pass[/green]" if claim.passed else "[red]FAIL[/red]"
             table.add_row(outcome.name, claim.kind or "-", claim.claim, claim.metric, str(claim.measured),
                           claim.expected, verdict)
     if table.row_count:
-        Console(file=sys.stdout, width=160).print(table)
-        typer.echo(f"{table.row_count - failed} passed, {failed} failed")
-        typer.echo(summary_line([c for o in outcomes for c in o.claims]))
+        Console(file=sys.stdout, width=max(160, widest + 100)).print(table)
+        broken = sum(bool(o.failure) for o in outcomes)
+        typer.echo(f"{table.row_count - failed - broken} passed, {failed} failed"
+                   + (f", {broken} runs failed" if broken else ""))
+        claims = [c for o in outcomes for c in o.claims]
+        if any(c.kind in ("paper", "finding") for c in claims) or any(getattr(o.spec, "paper", None) for o in outcomes):
+            typer.echo(summary_line(claims))
     return failed
 
 

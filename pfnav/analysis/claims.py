@@ -294,3 +294,34 @@ def figure_verdict(claims: list[ClaimResult]) -> str:
     if reproduced == len(statements):
         return "reproduced"
     return "partly" if reproduced else "not reproduced"
+
+
+def _cell_value(text: str) -> Any:
+    """A sweep.csv cell as the value the run held: bool, int, float, None (blank) or the text itself."""
+    if text == "":
+        return None
+    if text in ("True", "False"):
+        return text == "True"
+    for convert in (int, float):
+        try:
+            return convert(text)
+        except ValueError:
+            continue
+    return text
+
+
+def points_from_sweep_csv(path: Path, parameters: list[str]) -> list[dict]:
+    """A finished sweep's points read back from its sweep.csv, as the claims see them during the run:
+    status, error, the swept ``parameters`` and every metric column (nested by its dotted name)."""
+    from pfnav.analysis.metrics import put_nested
+
+    points = []
+    with open(path, newline="") as handle:
+        for row in csv.DictReader(handle):
+            point: dict = {"status": row.pop("status"), "error": row.pop("error"),
+                           "parameters": {p: _cell_value(row.pop(p, "")) for p in parameters}}
+            row.pop("index", None)
+            for name, text in row.items():
+                put_nested(point, name.split("."), _cell_value(text))
+            points.append(point)
+    return points
