@@ -5,6 +5,7 @@ from __future__ import annotations
 import errno
 import os
 import sys
+import time
 from pathlib import Path
 from typing import Annotated
 
@@ -42,10 +43,6 @@ def _main(
     with _errors():
         plugin_registry.enable(plugin_registry.names_from_env(), plugin_registry.ENV)
         plugin_registry.enable(given, "--plugins")
-    _PLUGIN_OPTIONS[:] = [f"--plugins {name}" for name in given]
-
-
-_PLUGIN_OPTIONS: list[str] = []  # the --plugins given, for the resume hint
 
 
 def _fail(message: str, code: int = 2):
@@ -297,14 +294,25 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
     from pfnav.runner import reevaluate_claims, run_config
 
     with _interrupts(), _errors(out):
-        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
-                    for f in _configs_for(target, configs)]
+        files = _configs_for(target, configs)
+        outcomes = []
+        for number, config in enumerate(files, 1):
+            started = time.perf_counter()
+            outcomes.append(run_config(config, out=out, force=True, workers=workers or None, draw=False))
+            _config_done(number, len(files), outcomes[-1], time.perf_counter() - started)
         for outcome in outcomes:
             reevaluate_claims(outcome, out)
         if draw:
             for outcome in outcomes:
                 outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
     return outcomes
+
+
+def _config_done(number: int, total: int, outcome, seconds: float) -> None:
+    """One line on stderr per finished config (CI logs show progress): its state and its failed claims."""
+    failed = len(outcome.failed_claims)
+    state = "run FAILED" if outcome.failure else f"{failed} claims failed" if failed else "ok"
+    typer.echo(f"[{number}/{total}] {outcome.name}: {state} ({seconds:.1f} s)", err=True)
 
 
 @app.command("list")

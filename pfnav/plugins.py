@@ -67,6 +67,11 @@ def enabled() -> list[Plugin]:
     return [*entry_point_plugins(), *_NAMED.values()]
 
 
+def command_line_plugins() -> list[str]:
+    """The plugins given with ``--plugins`` (a resume hint repeats them; PFNAV_PLUGINS stays in the shell)."""
+    return [p.path or p.module for p in _NAMED.values() if p.origin == "--plugins"]
+
+
 def names_from_env() -> list[str]:
     return split_names(os.environ.get(ENV, ""))
 

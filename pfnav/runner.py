@@ -85,16 +85,32 @@ def run_config(
     from pfnav.sweep.engine import start_backend
 
     started = time.perf_counter()
+    workers_given = workers
     workers = workers or default_workers()
     session = start_backend(backend, workers)  # a dask cluster boots while the config is read and planned
     try:
-        return _run_config(path, overrides, out, force, workers, backend, progress, draw, resume, started, session)
+        return _run_config(path, overrides, out, force, workers, backend, progress, draw, resume, started, session,
+                           workers_given)
     finally:
         if session is not None:
             session.close()
 
 
-def _run_config(path, overrides, out, force, workers, backend, progress, draw, resume, started, session):
+def resume_command(path, overrides, out, force: bool, workers: int | None, backend: str) -> str:
+    """The command that resumes an interrupted sweep: every option of this one, and ``--resume``."""
+    import shlex
+
+    from pfnav.plugins import command_line_plugins
+
+    words = ["pfnav", *(w for name in command_line_plugins() for w in ("--plugins", name)), "run", str(path)]
+    words += [w for o in overrides or [] for w in ("--set", o)] + ["--out", str(out)]
+    words += [*(["--workers", str(workers)] if workers else []), *(["--backend", backend] if backend != "process"
+                                                                   else []), *(["--force"] if force else [])]
+    return shlex.join([*words, "--resume"])
+
+
+def _run_config(path, overrides, out, force, workers, backend, progress, draw, resume, started, session,
+                workers_given=None):
     data, files = load_raw(path, overrides)
     spec = validate_spec(data, str(path))
     if session is not None and spec.sweep is None:  # nothing to run on it
@@ -105,8 +121,7 @@ def _run_config(path, overrides, out, force, workers, backend, progress, draw, r
             finished = _finished_run(spec, spec_to_dict(spec), final)
             if finished is not None:
                 return finished
-        hint = " ".join(["pfnav run", str(path), *(f"--set {o!r}" for o in overrides or []), "--out", str(out),
-                         *(["--force"] if force else []), "--resume"])
+        hint = resume_command(path, overrides, out, force, workers_given, backend)
         warm_up = _FigureWarmUp() if draw and spec.figures and spec.sweep is not None else None
         outcome = _write_run(spec, data, files, str(path), Path(out), final, force, workers, backend, progress,
                              started, hint, overrides, preload=warm_up, session=session)
@@ -306,6 +321,7 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
 
     from pfnav import __version__
     from pfnav.output import git_commit, spec_hash
+    from pfnav.progress import SweepProgress
     from pfnav.sweep.engine import ChunkPayload, execute
     from pfnav.sweep.expand import expand_columns
     from pfnav.sweep.plan import build_plan
@@ -341,15 +357,15 @@ def _run_sweep(spec, data, source, run_dir: Path, workers: int, backend: str, pr
                                      tuple(wanted), params))
     previous = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
-        with _progress(progress, n, spec.name) as advance:
+        with SweepProgress(progress, n, len(plan.chunks), spec.name) as advance:
             advance(len(plan.failures))
             for result in cached:
                 writer.add(result, plan.chunks[result.chunk][0])
-                advance(len(result.indices))
+                advance(len(result.indices), 1)
             for result in execute(payloads, workers, backend, session, preload):
                 journal.add(keys[result.chunk], result)
                 writer.add(result, plan.chunks[result.chunk][0])
-                advance(len(result.indices))
+                advance(len(result.indices), 1)
     except (KeyboardInterrupt, RunInterrupted) as exc:
         if _main_thread():
             signal.signal(signal.SIGINT, signal.SIG_DFL)  # a second Ctrl-C ends the process at once
@@ -374,26 +390,3 @@ def _main_thread() -> bool:
     import threading
 
     return threading.current_thread() is threading.main_thread()
-
-
-class _progress:
-    """A rich progress bar over sweep points (silent when disabled)."""
-
-    def __init__(self, enabled: bool, total: int, label: str):
-        self.enabled, self.total, self.label = enabled, total, label
-
-    def __enter__(self):
-        if not self.enabled:
-            return lambda n: None
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
-
-        self.bar = Progress("[bold]{task.description}", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
-                            transient=True)
-        self.bar.start()
-        task = self.bar.add_task(self.label, total=self.total)
-        return lambda n: self.bar.advance(task, n)
-
-    def __exit__(self, *exc):
-        if self.enabled:
-            self.bar.stop()
-        return False
