@@ -216,8 +216,13 @@ def expected_text(claim, value_text: str | None = None) -> str:
         text += f" (rel {claim.rel:g}, abs {claim.abs:g})"
     if claim.over == "rate":
         return f"rate of points with {claim.metric} {text}: {_rate_bounds(claim)}"
-    if claim.over:
+    if claim.over == "quantile":
+        text = f"quantile {claim.q:g} {text}"
+    elif claim.over:
         text = f"{claim.over}: {text}" if claim.over in ("all", "any") else f"{claim.over} {text}"
+    failed = getattr(claim, "failed_points", "fail")
+    if failed != "fail":
+        text += f" (failed points {'count as passing' if failed == 'pass' else 'excluded'})"
     return text
 
 
@@ -240,8 +245,14 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
     else:
         values = paired if claim.distance_from else [lookup(p, claim.metric) for p in (points or [])]
         references = value if isinstance(value, list) else [value] * len(values)  # per point if paired
-        checks = [r is not None and compare(v, claim.op, r, claim.rel, claim.abs)
-                  for v, r in zip(values, references, strict=True)]
+        ran = [p.get("status", "ok") == "ok" for p in points or []] if points else [True] * len(values)
+        failed_as = getattr(claim, "failed_points", "fail")
+        if failed_as == "exclude":
+            kept = [i for i, ok in enumerate(ran) if ok]
+            values, references, ran = [values[i] for i in kept], [references[i] for i in kept], [True] * len(kept)
+        checks = [(not ok and failed_as == "pass") or (r is not None and compare(v, claim.op, r, claim.rel,
+                                                                                           claim.abs))
+                  for v, r, ok in zip(values, references, ran, strict=True)]
         if claim.over == "rate":
             successes, trials = sum(checks), len(checks)
             share = successes / trials if trials else None
@@ -256,7 +267,8 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
             if len(numbers) < len(values) or not numbers:
                 measured = None
             else:
-                measured = {"mean": sum(numbers) / len(numbers), "min": min(numbers), "max": max(numbers)}[claim.over]
+                measured = quantile(numbers, claim.q) if claim.over == "quantile" else {
+                    "mean": sum(numbers) / len(numbers), "min": min(numbers), "max": max(numbers)}[claim.over]
             passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     if isinstance(measured, float):
         measured = float(f"{measured:.6g}")
@@ -265,6 +277,13 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
         expected = f"{pair_text} {expected}"
     return ClaimResult(claim.claim, claim.metric, measured, expected, bool(passed), claim.figure,
                        claim.kind, claim.quote, claim.note)
+
+
+def quantile(numbers: list[float], q: float) -> float:
+    """The ``q`` quantile of ``numbers``, linear between order statistics (numpy's default, "type 7")."""
+    import numpy as np
+
+    return float(np.quantile(np.asarray(numbers, dtype=float), q))
 
 
 def summarise(claims: list[ClaimResult]) -> dict:

@@ -114,7 +114,13 @@ class ClaimSpec(Strict):
         None, description="measure |metrics here - metrics in another run| instead of looking up `metric`")
     rel: float = 0.0
     abs: float = 0.0
-    over: Literal["all", "any", "mean", "min", "max", "rate"] | None = None
+    over: Literal["all", "any", "mean", "min", "max", "quantile", "rate"] | None = None
+    q: float | None = Field(None, ge=0.0, le=1.0, description="over: quantile — which quantile of the points' "
+                            "values (0.9: the 90th percentile; linear interpolation between points)")
+    failed_points: Literal["fail", "pass", "exclude"] = Field(
+        "fail", description="sweeps: what a point whose run failed counts as — `fail` (a non-success of a rate, "
+        "no value for an aggregate: the claim fails), `pass` (a success; rate, all, any) or `exclude` (left out "
+        "of the points counted)")
     min_rate: float | None = Field(None, ge=0.0, le=1.0, description="over: rate — lowest passing fraction")
     max_rate: float | None = Field(None, ge=0.0, le=1.0, description="over: rate — highest passing fraction")
     claim: str = Field(description="what is checked, in words")
@@ -136,6 +142,13 @@ class ClaimSpec(Strict):
             raise ValueError(f"a `{self.kind}` claim needs `quote:`, the paper's own sentence")
         if self.kind == "finding" and not (self.note or "").strip():
             raise ValueError("a `finding` needs `note:`: what was measured instead of the paper's statement, and why")
+        if (self.over == "quantile") != (self.q is not None):
+            raise ValueError("`over: quantile` goes with `q:` (0.9 for the 90th percentile), and `q:` with it")
+        if self.failed_points != "fail" and self.over is None:
+            raise ValueError("`failed_points` says how a sweep's failed points count: it needs `over:`")
+        if self.failed_points == "pass" and self.over not in ("rate", "all", "any"):
+            raise ValueError("`failed_points: pass` counts a failed point as a success: only with `over: rate`, "
+                             "`all` or `any` (an aggregate has no value for it; use `exclude`)")
         has_bounds = self.min_rate is not None or self.max_rate is not None
         if (self.over == "rate") != has_bounds:
             raise ValueError("`over: rate` goes with `min_rate` and/or `max_rate` (fractions of sweep points)")
