@@ -316,16 +316,42 @@ def _config_done(number: int, total: int, outcome, seconds: float) -> None:
 
 
 @app.command("list")
-def list_components():
-    """Every registered component by kind, with a one-line description."""
+def list_components(
+    what: Annotated[str, typer.Argument(help="components (default), metrics, or one kind (plant, term, ...).")]
+    = "components",
+):
+    """Every registered component by kind, with a one-line description (and its package if a plugin's);
+    `pfnav list metrics`: every metric a run writes, with its unit and meaning."""
     from pfnav.registry import KINDS, registered
+
+    if what == "metrics":
+        _list_metrics()
+        return
+    if what not in ("components", *KINDS):
+        _fail(f"pfnav list: expected components, metrics or a kind ({', '.join(KINDS)}), got {what!r}")
+    kinds = KINDS if what == "components" else (what,)
 
     with _errors():
         width = max(len(name) for kind in KINDS for name in registered(kind))
-    for kind in KINDS:
+    for kind in kinds:
         typer.echo(f"{kind}:")
         for name, cls in registered(kind).items():
             typer.echo(f"  {name:<{width}}  {_from_plugin(cls)}{cls.description}")
+
+
+def _list_metrics() -> None:
+    """The metrics reference (pfnav/analysis/metrics.py METRICS): name, then its unit and meaning."""
+    import textwrap
+
+    from pfnav.analysis.metrics import METRICS
+
+    width = max(map(len, METRICS))
+    for name, text in METRICS.items():
+        lines = textwrap.wrap(text, 100 - width)
+        typer.echo(f"{name:<{width}}  {lines[0]}")
+        for line in lines[1:]:
+            typer.echo(f"{'':<{width}}  {line}")
+    typer.echo("Every run also records `status` (ok | failed) and `error`; claims name a metric by its dotted path.")
 
 
 def _from_plugin(cls) -> str:

@@ -16,6 +16,58 @@ def _finite_or_none(value: float) -> float | None:
     return value if math.isfinite(value) else None
 
 
+# The metrics reference (``pfnav list metrics``, the README's table): every column MetricStream.finish
+# writes, by name (``<term>``, ``<state>``, ``<constraint>``, ``<obstacle>``: one column per such name). A test
+# checks this against the columns a run produces. "Sample" = a recorded sample (``sim.record_dt``).
+METRICS: dict[str, str] = {
+    "final_time": "s; when the point's integration ended: sim.t_final, or earlier if it stopped "
+                  "(sim.stop_at_goal) or failed",
+    "final_goal_error": "task units; |task position - controller.goal| at the last sample",
+    "reached": "bool; the point ran (status ok) and final_goal_error <= controller.goal_tolerance",
+    "settling_time": "s; the arrival time: the first time after which the goal error stays within 2 % of the "
+                     "initial goal distance (SETTLING_BAND); null if it never does or the point failed",
+    "min_clearance": "task units; the smallest constraint margin or obstacle signed distance (negative: inside) "
+                     "over the recorded samples: every integration step unless sim.record_dt is set (steps "
+                     "between samples count once the integrator reports them, MetricStream.between); null "
+                     "without constraints and obstacles",
+    "final_clearance": "task units; the same at the last sample",
+    "collided": "bool; some obstacle's signed distance was < 0 (at the same steps as min_clearance; the robot "
+                "as a point unless the obstacle is grown by its radius)",
+    "max_constraint_violation": "units of the bound; max(0, -smallest constraint margin); 0 without constraints",
+    "path_length": "task units; the summed distance between consecutive samples of the task position",
+    "path_jitter": "task units / s^2; RMS over the samples of the path's normal (centripetal) acceleration "
+                   "(0 on a straight line; see path_jitter())",
+    "heading_variation": "rad; total turning of a planar path, moves slower than 1 mm/s ignored; null off the plane",
+    "peak_control": "control units; the largest |u| (the total control) at a sample",
+    "term_peak_control.<term>": "control units; the largest |u_<term>| at a sample",
+    "term_active_time.<term>": "s; time during which u_<term> is non-zero",
+    "state_min.<state>": "the smallest value of a state or output over the samples",
+    "state_max.<state>": "the largest value of a state or output over the samples",
+    "final_state.<state>": "a state or output at the last sample",
+    "constraint_min_margin.<constraint>": "units of the bound; the smallest margin to the bound (negative: "
+                                          "violated)",
+    "obstacle_min_distance.<obstacle>": "task units; the smallest signed distance to the obstacle",
+    "obstacle_bounces.<obstacle>": "count; sign changes of the distance's rate (rates under 1 mm/s ignored): "
+                                   "approach-retreat cycles",
+}
+# Every sweep row also has `status` (ok | failed) and `error` (the reason), and metrics.json of a single run too.
+
+
+def metric_family(column: str) -> str:
+    """The reference entry of a column: ``state_min.x`` -> ``state_min.<state>``."""
+    if column in METRICS:
+        return column
+    head = column.split(".", 1)[0]
+    return next((name for name in METRICS if name.split(".", 1)[0] == head and "." in name), column)
+
+
+def metrics_table() -> str:
+    """The metrics reference as a Markdown table (the README's "Metrics" section is this text)."""
+    lines = ["| metric | unit; meaning |", "|---|---|"]
+    lines += [f"| `{name}` | {text} |" for name, text in METRICS.items()]
+    return "\n".join(lines)
+
+
 def settling_time(t: np.ndarray, error: np.ndarray, band: float) -> float | None:
     """First time after which ``error`` stays within ``band``; None if it never does."""
     outside = np.flatnonzero(error > band)
@@ -174,6 +226,15 @@ class MetricStream:
             self._jitter(i, task)
         else:
             self.p = [task]
+
+    def between(self, margins, distances) -> None:
+        """The boundary values (constraint margins, obstacle distances: lists of (B,)) at an integration step
+        after sample ``i`` and before the next one (``sim.record_dt > sim.dt``): they count in min_clearance,
+        collided, constraint_min_margin and obstacle_min_distance, which are then exact at every step, not
+        only at the samples. A point whose rows have ended (stopped, failed) is left as it is."""
+        within = None if self.first_end > self.i else self.last_row > self.i
+        for low, x in zip([*self.margin_min, *self.distance_min], [*margins, *distances], strict=True):
+            _running(np.minimum, low, x, within)
 
     def _events(self, i, task, term_norms, distances, within) -> None:
         """term_active_time, obstacle_bounces and heading_variation (first-order differences)."""

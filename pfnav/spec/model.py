@@ -268,6 +268,7 @@ class ExperimentBase(Strict):
     @_model_validator(mode="after")
     def _consistent(self):
         self._check_sweep_size()
+        self._check_figure_sweep_paths()
         plant = getattr(self, "plant", None)
         analysis = getattr(self, "analysis", None)
         if plant is None and analysis is None:
@@ -303,6 +304,23 @@ class ExperimentBase(Strict):
         if steps > MAX_SWEEP_STEPS:
             raise ValueError(f"`sweep` of {points:,} points of {self.sim.t_final / self.sim.dt:.3g} steps each "
                              f"would take {steps:.3g} steps; at most {MAX_SWEEP_STEPS:.0e} are allowed")
+
+    def _check_figure_sweep_paths(self) -> None:
+        """A sweep figure's axes (``sweep_metric``'s x and y) are parameters of this spec's sweep."""
+        sweep = getattr(self, "sweep", None)
+        for index, figure in enumerate(getattr(self, "figures", [])):
+            wanted = getattr(figure, "sweep_paths_read", lambda: [])()
+            if wanted and sweep is None:
+                raise ValueError(f"figures[{index}] ({figure.id}) draws against swept parameters, but the spec has "
+                                 "no `sweep:`")
+            unknown = [p for p in wanted if p not in sweep.paths]
+            if unknown:
+                import difflib
+
+                close = difflib.get_close_matches(unknown[0], sweep.paths, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise ValueError(f"figures[{index}] ({figure.id}) draws against {unknown[0]!r}, which the sweep "
+                                 f"does not vary (it varies {', '.join(sweep.paths)}){hint}")
 
     def _check_figure_columns(self, plant) -> None:
         """A figure may only draw columns the run writes: t, the plant's states and outputs, u and u_<term>."""
