@@ -381,11 +381,42 @@ def validate_spec(data: dict, source: str) -> Any:
     if problem:
         raise SpecError(source, "invalid experiment spec: " + problem)
     check_required_plugins(data, source)
+    from pfnav.obstacles.generated import expand_generated, has_generated
+
+    if has_generated(data):
+        data = expand_generated(data, source, lambda rest: _points_to_keep_clear(rest, source))
     model = model_for(data)
     try:
         return model.model_validate(data)
     except ValidationError as exc:
         raise SpecError(source, "invalid experiment spec: " + describe_validation_error(exc, data, model)) from None
+
+
+class _Placed:
+    """A given obstacle where it is at t = 0 (what generated obstacles keep clear of)."""
+
+    def __init__(self, obstacle):
+        self.shape, self.offset = obstacle.shape, obstacle.motion.offset(0.0)
+
+    def signed_distance(self, points):
+        return self.shape.signed_distance(points - self.offset)
+
+
+def _points_to_keep_clear(data: dict, source: str) -> tuple[list, list]:
+    """The start and goal (task space, planar) of the spec without its generated obstacles, and its given
+    obstacles at t = 0: validating it first reports the rest of the spec's errors as usual."""
+    spec = validate_spec(data, source)
+    points = []
+    if spec.plant is not None:
+        plant = spec.plant.build()
+        if len(plant.task_names) != 2:
+            raise SpecError(source, f"field `obstacles`: generated obstacles lie in the plane, and the plant's task "
+                                    f"space is {list(plant.task_names)}")
+        state = np.array([[spec.initial.get(n, 0.0) for n in plant.state_names]])
+        points.append(plant.task_position(state)[0])
+    if len(spec.controller.goal) == 2:
+        points.append(np.asarray(spec.controller.goal, dtype=float))
+    return points, [_Placed(o) for o in spec.obstacles]
 
 
 def check_required_plugins(data: Any, source: str) -> None:
