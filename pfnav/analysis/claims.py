@@ -215,20 +215,53 @@ def expected_text(claim, value_text: str | None = None) -> str:
     if claim.op == "approx":
         text += f" (rel {claim.rel:g}, abs {claim.abs:g})"
     if claim.over == "rate":
-        return f"rate of points with {claim.metric} {text}: {_rate_bounds(claim)}"
-    if claim.over == "quantile":
+        text = f"rate of points with {claim.metric} {text}: {_rate_bounds(claim)}"
+    elif claim.over == "quantile":
         text = f"quantile {claim.q:g} {text}"
     elif claim.over:
         text = f"{claim.over}: {text}" if claim.over in ("all", "any") else f"{claim.over} {text}"
+    if getattr(claim, "where", None):
+        text += " where " + ", ".join(f"{k} = {v}" for k, v in claim.where.items())
     failed = getattr(claim, "failed_points", "fail")
     if failed != "fail":
         text += f" (failed points {'count as passing' if failed == 'pass' else 'excluded'})"
     return text
 
 
+def selected(claim, points: list[dict] | None) -> tuple[list[dict] | None, str | None]:
+    """The sweep points ``claim.where`` selects (all without it), or None and why none can be selected."""
+    where = getattr(claim, "where", None)
+    if not where or points is None:
+        return points, None
+    known = set(points[0].get("parameters", {})) if points else set()
+    unknown = sorted(set(where) - known)
+    if unknown:
+        return None, f"`where` names {unknown[0]!r}, which the sweep does not vary ({', '.join(sorted(known))})"
+    chosen = [p for p in points if all(_same_value(p["parameters"][k], v) for k, v in where.items())]
+    if not chosen:
+        return None, f"no sweep point has {where}"
+    return chosen, None
+
+
+def _same_value(a: Any, b: Any) -> bool:
+    if isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str) or isinstance(b, str):
+        return a == b
+    return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=0.0)
+
+
 def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path | None = None) -> ClaimResult:
-    """One claim against run metrics, or against every sweep point when ``claim.over`` is set. ``out`` is
-    the output root where ``claim.value_from`` finds the other run (default: the working directory)."""
+    """One claim against run metrics, or against every sweep point when ``claim.over`` is set (those that
+    ``claim.where`` selects). ``out`` is the output root where ``claim.value_from`` finds the other run
+    (default: the working directory)."""
+    if getattr(claim, "where", None):
+        if any(getattr(claim, ref) is not None and getattr(getattr(claim, ref), "paired", ref == "distance_from")
+               for ref in ("value_from", "distance_from")):
+            return ClaimResult(claim.claim, claim.metric, "`where` cannot select points of a paired comparison",
+                               expected_text(claim), False, claim.figure, claim.kind, claim.quote, claim.note)
+        points, problem = selected(claim, points)
+        if problem:
+            return ClaimResult(claim.claim, claim.metric, problem, expected_text(claim), False, claim.figure,
+                               claim.kind, claim.quote, claim.note)
     value, value_text = reference_value(claim, out, points)
     paired, pair_text = distances(claim, metrics, points, out) if claim.distance_from else (None, "")
     if claim.distance_from and paired is None:  # nothing to compare: fail, saying why

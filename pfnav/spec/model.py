@@ -117,6 +117,9 @@ class ClaimSpec(Strict):
     over: Literal["all", "any", "mean", "min", "max", "quantile", "rate"] | None = None
     q: float | None = Field(None, ge=0.0, le=1.0, description="over: quantile — which quantile of the points' "
                             "values (0.9: the 90th percentile; linear interpolation between points)")
+    where: dict[str, float | bool | str] | None = Field(
+        None, description="sweeps: only the points whose sweep parameters have these values "
+        "(`{controller.terms[2].k: 3.0}`)")
     failed_points: Literal["fail", "pass", "exclude"] = Field(
         "fail", description="sweeps: what a point whose run failed counts as — `fail` (a non-success of a rate, "
         "no value for an aggregate: the claim fails), `pass` (a success; rate, all, any) or `exclude` (left out "
@@ -144,6 +147,8 @@ class ClaimSpec(Strict):
             raise ValueError("a `finding` needs `note:`: what was measured instead of the paper's statement, and why")
         if (self.over == "quantile") != (self.q is not None):
             raise ValueError("`over: quantile` goes with `q:` (0.9 for the 90th percentile), and `q:` with it")
+        if self.where is not None and self.over is None:
+            raise ValueError("`where` selects sweep points: it needs `over:`")
         if self.failed_points != "fail" and self.over is None:
             raise ValueError("`failed_points` says how a sweep's failed points count: it needs `over:`")
         if self.failed_points == "pass" and self.over not in ("rate", "all", "any"):

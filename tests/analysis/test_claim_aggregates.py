@@ -48,3 +48,17 @@ def test_failed_points_in_a_rate_count_as_failures_successes_or_nothing():
 def test_inconsistent_fields_are_refused(fields):
     with pytest.raises(ValueError):
         claim(op="le", value=1.0, **fields)
+
+
+def test_where_selects_the_points_of_one_parameter_value():
+    data = [{"status": "ok", "error": "", "parameters": {"k": k, "seed": s}, "reached": k > 0}
+            for k in (0.0, 3.0) for s in (0, 1, 2)]
+    with_swirl = ClaimSpec(kind="check", metric="reached", op="eq", value=True, over="rate", min_rate=1.0,
+                           where={"k": 3.0}, claim="the swirl reaches")
+    result = evaluate(with_swirl, {}, data)
+    assert result.passed and result.measured.startswith("3/3") and "where k = 3.0" in result.expected
+    assert not evaluate(ClaimSpec(**{**with_swirl.model_dump(), "where": {"k": 0.0}}), {}, data).passed
+    unknown = evaluate(ClaimSpec(**{**with_swirl.model_dump(), "where": {"kp": 3.0}}), {}, data)
+    assert not unknown.passed and "does not vary" in unknown.measured
+    with pytest.raises(ValueError, match="needs `over:`"):
+        ClaimSpec(kind="check", metric="reached", op="eq", value=True, where={"k": 3.0}, claim="x")
