@@ -1,5 +1,6 @@
 """Progress of a sweep: a rich bar with ETA on a terminal; otherwise (CI logs, files) one line on stderr at
-every ~10 % of the points, so a long sweep is never silent."""
+every ~10 % of the points once the sweep has run for QUIET_SECONDS, so a long sweep is never silent and a
+short one adds nothing to stderr (whose last line is the error, if any)."""
 
 from __future__ import annotations
 
@@ -17,14 +18,17 @@ class SweepProgress:
     """``with SweepProgress(...) as advance: advance(points, chunks)``; silent when not ``enabled``."""
 
     STEPS = 10  # lines in a non-terminal log: one per tenth of the points
+    QUIET_SECONDS = 20.0  # no lines before: a short sweep's log stays as it was
 
-    def __init__(self, enabled: bool, points: int, chunks: int, label: str, stream=None, terminal: bool | None = None):
+    def __init__(self, enabled: bool, points: int, chunks: int, label: str, stream=None, terminal: bool | None = None,
+                 quiet_seconds: float = QUIET_SECONDS):
         self.enabled, self.points, self.chunks, self.label = enabled, points, chunks, label
         self.stream = stream or sys.stderr
         self.terminal = self.stream.isatty() if terminal is None else terminal
         self.done_points = self.done_chunks = 0
         self.next_line = 1  # the next tenth to report
         self.started = time.perf_counter()
+        self.quiet_seconds = quiet_seconds
 
     def __enter__(self):
         if not self.enabled:
@@ -49,7 +53,7 @@ class SweepProgress:
         if not self.points:
             return
         tenth = self.done_points * self.STEPS // self.points
-        if tenth >= self.next_line and self.done_points:
+        if tenth >= self.next_line and self.done_points and time.perf_counter() - self.started >= self.quiet_seconds:
             self.next_line = tenth + 1
             self._line()
 
