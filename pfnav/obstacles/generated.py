@@ -7,6 +7,11 @@ and the goal. The resolved config.yaml records the obstacles drawn, so a run is 
 Every field is sweepable (``obstacles[0].generate.seed``, ``.count``): each value is a scene of its own.
 Placement is rejection sampling; a scene that cannot be placed in ``max_tries`` draws is bad input (in a
 sweep: that point fails, with the reason).
+
+``robot: {radius: r}`` (the robot's footprint, a disc) is expanded the same way: every obstacle's shape is
+grown by r (shape ``grown``), so ``collided``, ``min_clearance`` and every term that reads the obstacles see
+the gap between the robot's disc and the obstacle, not its centre's. The resolved config records the grown
+shapes (and no ``robot:``, which would grow them twice).
 """
 
 from __future__ import annotations
@@ -154,3 +159,29 @@ def expand_generated(data: dict, source: str, start_goal) -> dict:
         fixed_specs = fixed_specs + [_built(o["shape"]) for o in drawn]  # a later generator avoids these too
         expanded += drawn
     return {**data, "obstacles": expanded}
+
+
+def apply_footprint(data: dict, source: str) -> dict:
+    """``data`` with ``robot: {radius: r}`` removed and every obstacle's shape grown by r."""
+    robot = data.get("robot")
+    rest = {k: v for k, v in data.items() if k != "robot"}
+    if robot is None:
+        return rest
+    if not isinstance(robot, dict) or set(robot) != {"radius"}:
+        raise SpecError(source, f"field `robot`: expected {{radius: R}} (the robot's footprint, a disc of radius "
+                                f"R [m]), got {robot!r}")
+    radius = robot["radius"]
+    if isinstance(radius, bool) or not isinstance(radius, int | float) or not radius > 0:
+        raise SpecError(source, f"field `robot.radius`: expected a positive number [m], got {radius!r}")
+    obstacles = rest.get("obstacles") or []
+    grown = []
+    for index, obstacle in enumerate(obstacles):
+        shape = obstacle.get("shape") if isinstance(obstacle, dict) else None
+        if not isinstance(shape, dict):
+            grown.append(obstacle)  # the model reports the malformed entry
+            continue
+        if shape.get("type") == "grown":
+            raise SpecError(source, f"field `obstacles[{index}].shape`: already grown (`grown`), and `robot.radius` "
+                                    "grows every obstacle: use one of the two")
+        grown.append({**obstacle, "shape": {"type": "grown", "shape": shape, "by": float(radius)}})
+    return {**rest, "obstacles": grown} if "obstacles" in rest else rest

@@ -386,10 +386,12 @@ def validate_spec(data: dict, source: str) -> Any:
     if problem:
         raise SpecError(source, "invalid experiment spec: " + problem)
     check_required_plugins(data, source)
-    from pfnav.obstacles.generated import expand_generated, has_generated
+    from pfnav.obstacles.generated import apply_footprint, expand_generated, has_generated
 
     if has_generated(data):
         data = expand_generated(data, source, lambda rest: _points_to_keep_clear(rest, source))
+    if isinstance(data, dict) and "robot" in data:
+        data = apply_footprint(data, source)
     model = model_for(data)
     try:
         return model.model_validate(data)

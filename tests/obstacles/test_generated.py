@@ -89,3 +89,40 @@ def test_a_sweep_over_seeds_draws_a_scene_per_point_and_records_it(tmp_path, wri
     assert single.exit_code == 0, single.output
     recorded = yaml.safe_load((tmp_path / "one" / "lab" / "forest" / "config.yaml").read_text())
     assert len(recorded["obstacles"]) == 9 and "generate" not in recorded["obstacles"][1]
+
+
+FOOTPRINT = """name: lab/disc
+robot: {radius: 0.3}
+plant: {type: point_mass_2d, damping: 1.0}
+controller:
+  goal: [4.0, 0.0]
+  terms:
+    - {type: khatib_attractive, name: goal, xi: 1.0}
+    - {type: khatib_repulsive, name: avoid, eta: 0.05, d0: 0.3}
+obstacles:
+  - {name: rock, shape: {type: circle, center: [2.0, 0.25], radius: 0.4}}
+initial: {x: 0.0, y: 0.0}
+sim: {t_final: 8.0, dt: 0.01}
+"""
+
+
+def test_the_robot_footprint_grows_every_obstacle_for_metrics_and_terms(tmp_path, write_yaml):
+    disc = load_spec(write_yaml("disc.yaml", FOOTPRINT))
+    (rock,) = disc.obstacles
+    assert rock.shape.type == "grown" and rock.shape.by == 0.3 and rock.shape.shape.radius == 0.4
+    explicit = FOOTPRINT.replace("robot: {radius: 0.3}\n", "").replace(
+        "shape: {type: circle, center: [2.0, 0.25], radius: 0.4}",
+        "shape: {type: grown, by: 0.3, shape: {type: circle, center: [2.0, 0.25], radius: 0.4}}")
+    out = tmp_path / "out"
+    for name, text in (("a.yaml", FOOTPRINT), ("b.yaml", explicit.replace("lab/disc", "lab/grown"))):
+        assert CliRunner().invoke(app, ["run", str(write_yaml(name, text)), "--out", str(out)]).exit_code == 0
+    a, b = ((out / "lab" / n / "metrics.json").read_text() for n in ("disc", "grown"))
+    assert a == b  # the same run: metrics and terms see the robot's disc
+    recorded = yaml.safe_load((out / "lab" / "disc" / "config.yaml").read_text())
+    assert "robot" not in recorded and recorded["obstacles"][0]["shape"]["type"] == "grown"
+    point = load_spec(write_yaml("point.yaml", FOOTPRINT.replace("robot: {radius: 0.3}\n", "")))
+    assert point.obstacles[0].shape.type == "circle"
+    with pytest.raises(SpecError, match="inside obstacle 'rock'"):  # the start within the robot's radius
+        load_spec(write_yaml("close.yaml", FOOTPRINT.replace("initial: {x: 0.0", "initial: {x: 1.35")))
+    with pytest.raises(SpecError, match=r"`robot.radius`: expected a positive number"):
+        load_spec(write_yaml("bad.yaml", FOOTPRINT.replace("radius: 0.3}", "radius: -1}")))
