@@ -110,3 +110,16 @@ def test_claims_refuses_a_spec_whose_results_would_differ(tmp_path, write_yaml):
     assert result.exit_code == 2
     assert "differs from the one that ran" in result.stderr and "in sim;" in result.stderr
     assert invoke("claims", tmp_path / "nowhere").exit_code == 2
+
+
+def test_claims_on_a_single_run_reads_its_metrics(tmp_path, write_yaml):
+    config = write_yaml("one.yaml", SPEC)
+    out = tmp_path / "out"
+    assert invoke("run", config, "--out", out).exit_code == 1  # "no overshoot" fails
+    fixed = write_yaml("fixed.yaml", SPEC.replace("op: ge, value: 0.0, claim: \"no overshoot\"",
+                                                  "op: ge, value: -0.5, claim: \"overshoot under 0.5\""))
+    result = invoke("claims", out / "one", "--config", fixed, "--junit-xml", tmp_path / "j.xml")
+    assert result.exit_code == 0, result.output
+    claims = json.loads((out / "one" / "claims.json").read_text())
+    assert [c["claim"] for c in claims] == ["it ran", "overshoot under 0.5"] and all(c["passed"] for c in claims)
+    assert ET.parse(tmp_path / "j.xml").getroot().get("tests") == "2"

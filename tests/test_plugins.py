@@ -152,3 +152,15 @@ def test_a_plugin_given_as_a_file_path_through_the_environment(tmp_path):
     broken = _pfnav(["validate", str(spec)], cwd=tmp_path, env_plugins="no_such_lab_module")
     assert broken.returncode == 2
     assert "cannot import plugin 'no_such_lab_module'" in " ".join(broken.stderr.split())
+
+
+def test_a_broken_installed_plugin_is_bad_input_naming_it(tmp_path):
+    site = tmp_path / "site"
+    package = _lab_package(site, git=False)
+    (package / "terms.py").write_text("raise RuntimeError('half-written module')\n")
+    _install_by_entry_point(site)
+    done = _pfnav(["list"], cwd=tmp_path, pythonpath=[site])
+    assert done.returncode == 2
+    message = " ".join(done.stderr.split())
+    assert "plugin 'mylab' failed to import: RuntimeError: half-written module" in message
+    assert "Traceback" not in done.stderr
