@@ -309,9 +309,10 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
 
 
 def _config_done(number: int, total: int, outcome, seconds: float) -> None:
-    """One line on stderr per finished config (CI logs show progress): its state and its failed claims."""
-    failed = len(outcome.failed_claims)
-    state = "run FAILED" if outcome.failure else f"{failed} claims failed" if failed else "ok"
+    """One line on stderr per finished config (CI logs show progress). Not its claims: those comparing with
+    another run are evaluated once every config has run (the claims table)."""
+    state = "run FAILED" if outcome.failure else "ran, some sweep points failed" if outcome.partial_failure \
+        else "ran"
     typer.echo(f"[{number}/{total}] {outcome.name}: {state} ({seconds:.1f} s)", err=True)
 
 
@@ -392,7 +393,27 @@ def schema():
     with _errors():
         document = experiment_model().model_json_schema()
     _mark_packages(document)
+    _add_scene_entries(document)
     typer.echo(json.dumps(document, indent=2))
+
+
+def _add_scene_entries(document: dict) -> None:
+    """The entries expanded before validation (pfnav/obstacles/generated.py), so editors accept them: an
+    obstacle `generate:` entry and the top-level `robot: {radius}`."""
+    from pfnav.obstacles.generated import GenerateSpec
+
+    generate = GenerateSpec.model_json_schema(ref_template="#/$defs/{model}")
+    document.setdefault("$defs", {}).update(generate.pop("$defs", {}))
+    document["$defs"]["GenerateSpec"] = generate
+    obstacles = document["properties"]["obstacles"]
+    obstacles["items"] = {"anyOf": [obstacles["items"], {
+        "type": "object", "additionalProperties": False, "required": ["generate"],
+        "properties": {"generate": {"$ref": "#/$defs/GenerateSpec"}},
+        "description": "obstacles drawn from a seed, replaced by them before validation"}]}
+    document["properties"]["robot"] = {
+        "type": "object", "additionalProperties": False, "required": ["radius"],
+        "properties": {"radius": {"type": "number", "exclusiveMinimum": 0}},
+        "description": "the robot's footprint, a disc: every obstacle is grown by its radius [m]"}
 
 
 def _mark_packages(document: dict) -> None:

@@ -126,3 +126,17 @@ def test_the_robot_footprint_grows_every_obstacle_for_metrics_and_terms(tmp_path
         load_spec(write_yaml("close.yaml", FOOTPRINT.replace("initial: {x: 0.0", "initial: {x: 1.35")))
     with pytest.raises(SpecError, match=r"`robot.radius`: expected a positive number"):
         load_spec(write_yaml("bad.yaml", FOOTPRINT.replace("radius: 0.3}", "radius: -1}")))
+
+
+def test_the_schema_accepts_generate_entries_and_the_robot():
+    import json
+    import re
+
+    result = CliRunner().invoke(app, ["schema"])
+    assert result.exit_code == 0
+    document = json.loads(result.stdout)
+    assert document["properties"]["robot"]["required"] == ["radius"]
+    (_, generated) = document["properties"]["obstacles"]["items"]["anyOf"]
+    assert generated["properties"]["generate"] == {"$ref": "#/$defs/GenerateSpec"}
+    for name in set(re.findall(r'"#/\$defs/(\w+)"', result.stdout)):  # every reference resolves
+        assert name in document["$defs"], name
