@@ -5,6 +5,7 @@ from __future__ import annotations
 import errno
 import os
 import sys
+import time
 from pathlib import Path
 from typing import Annotated
 
@@ -30,16 +31,26 @@ MAX_WORKERS = 256
 
 
 @app.callback()
-def _engine_option(
+def _main(
     engine: Annotated[str | None, typer.Option(
         "--engine", help="RK4 engine for every run of this command: compiled (jax), numpy (the reference) or auto "
                          "(compiled where every component traces; the default, or the spec's sim.engine).")] = None,
+    plugins: Annotated[list[str], typer.Option(
+        "--plugins", help="Enable plugin modules (comma-separated or repeated): a module name on the Python path, "
+        "or the path of a .py file or package directory; also PFNAV_PLUGINS. Installed packages' "
+        "`pfnav.components` entry points are always enabled. A spec's `plugins:` never imports anything.")] = [],  # noqa: B006
 ):
     """Options that apply to every command (given before it: ``pfnav --engine numpy run CONFIG``)."""
     if engine is not None:
         if engine not in ("auto", "compiled", "numpy"):
             _fail(f"--engine: expected auto, compiled or numpy, got {engine!r}")
         os.environ["PFNAV_ENGINE"] = engine  # read by every run, in this process and its workers
+    from pfnav import plugins as plugin_registry
+
+    given = plugin_registry.split_names(plugins)
+    with _errors():
+        plugin_registry.enable(plugin_registry.names_from_env(), plugin_registry.ENV)
+        plugin_registry.enable(given, "--plugins")
 
 
 def _fail(message: str, code: int = 2):
@@ -200,15 +211,57 @@ def check(
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
+    junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write the claims as JUnit XML "
+                                                   "(a test case per claim, a failed run as an error case).")] = None,
 ):
-    """Run the configs of a paper and evaluate their claims.
+    """Run the configs of a paper and evaluate their claims; writes OUT/summary.json.
 
     Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
     """
     _check_workers(workers)
     outcomes = _run_all(target, out, configs, workers, draw=False)
     failed = _print_claims(outcomes)
+    _write_ci_results(outcomes, "check", target, out, junit_xml, failed)
     _exit_for(outcomes, failed)
+
+
+def _write_ci_results(outcomes, command: str, target: str, out: Path, junit_xml: Path | None, failed: int) -> None:
+    """OUT/summary.json (and the JUnit XML file if asked) for CI, with the exit code the command returns."""
+    from pfnav.ci import summary, write_junit, write_summary
+
+    code = 3 if any(o.failure for o in outcomes) else 1 if failed else 0
+    with _errors(out):
+        path = write_summary(out / "summary.json", summary(outcomes, command, target, code))
+        typer.echo(f"wrote {path}")
+        if junit_xml is not None:
+            typer.echo(f"wrote {write_junit(junit_xml, outcomes)}")
+
+
+@app.command()
+def claims(
+    run_dir: Annotated[Path, typer.Argument(help="A run directory (a run or a sweep) pfnav wrote.")],
+    config: Annotated[Path | None, typer.Option("--config", help="Take the claims from this spec (the rest "
+                                                "of it must equal the run's); default: the run's config.yaml.")] = None,
+    set_: Annotated[list[str], typer.Option("--set", help="Override a field of --config.")] = [],  # noqa: B006
+    junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write JUnit XML.")] = None,
+):
+    """Re-evaluate claims on a run's existing results, without simulating; rewrites its claims.json.
+
+    Exit 0 ok, 1 a claim failed, 2 bad input.
+    """
+    from pfnav.recheck import recheck
+
+    if set_ and config is None:
+        _fail("--set: give --config SPEC too (the overrides apply to a spec's claims)")
+    with _errors(run_dir.parent):
+        outcome = recheck(run_dir, config, set_)
+    failed = _print_claims([outcome])
+    if junit_xml is not None:
+        from pfnav.ci import write_junit
+
+        with _errors(run_dir.parent):
+            typer.echo(f"wrote {write_junit(junit_xml, [outcome])}")
+    raise typer.Exit(1 if failed else 0)
 
 
 @app.command()
@@ -217,8 +270,9 @@ def reproduce(
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
+    junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write the claims as JUnit XML.")] = None,
 ):
-    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md.
+    """Run every config of the paper(s), draw the figures and write OUT/REPORT.md and OUT/summary.json.
 
     Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
     """
@@ -230,6 +284,7 @@ def reproduce(
     with _errors(out):
         report = write_report(outcomes, out)
     typer.echo(f"wrote {report}")
+    _write_ci_results(outcomes, "reproduce", target, out, junit_xml, failed)
     _exit_for(outcomes, failed)
 
 
@@ -249,8 +304,12 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) ->
     from pfnav.runner import reevaluate_claims, run_config
 
     with _interrupts(), _errors(out):
-        outcomes = [run_config(f, out=out, force=True, workers=workers or None, draw=False)
-                    for f in _configs_for(target, configs)]
+        files = _configs_for(target, configs)
+        outcomes = []
+        for number, config in enumerate(files, 1):
+            started = time.perf_counter()
+            outcomes.append(run_config(config, out=out, force=True, workers=workers or None, draw=False))
+            _config_done(number, len(files), outcomes[-1], time.perf_counter() - started)
         for outcome in outcomes:
             reevaluate_claims(outcome, out)
         if draw:
@@ -300,16 +359,59 @@ def power(
     raise typer.Exit(1 if strict and uncaught else 0)
 
 
+def _config_done(number: int, total: int, outcome, seconds: float) -> None:
+    """One line on stderr per finished config (CI logs show progress). Not its claims: those comparing with
+    another run are evaluated once every config has run (the claims table)."""
+    state = "run FAILED" if outcome.failure else "ran, some sweep points failed" if outcome.partial_failure \
+        else "ran"
+    typer.echo(f"[{number}/{total}] {outcome.name}: {state} ({seconds:.1f} s)", err=True)
+
+
 @app.command("list")
-def list_components():
-    """Every registered component by kind, with a one-line description."""
+def list_components(
+    what: Annotated[str, typer.Argument(help="components (default), metrics, or one kind (plant, term, ...).")]
+    = "components",
+):
+    """Every registered component by kind, with a one-line description (and its package if a plugin's);
+    `pfnav list metrics`: every metric a run writes, with its unit and meaning."""
     from pfnav.registry import KINDS, registered
 
-    width = max(len(name) for kind in KINDS for name in registered(kind))
-    for kind in KINDS:
+    if what == "metrics":
+        _list_metrics()
+        return
+    if what not in ("components", *KINDS):
+        _fail(f"pfnav list: expected components, metrics or a kind ({', '.join(KINDS)}), got {what!r}")
+    kinds = KINDS if what == "components" else (what,)
+
+    with _errors():
+        width = max(len(name) for kind in KINDS for name in registered(kind))
+    for kind in kinds:
         typer.echo(f"{kind}:")
         for name, cls in registered(kind).items():
-            typer.echo(f"  {name:<{width}}  {cls.description}")
+            typer.echo(f"  {name:<{width}}  {_from_plugin(cls)}{cls.description}")
+
+
+def _list_metrics() -> None:
+    """The metrics reference (pfnav/analysis/metrics.py METRICS): name, then its unit and meaning."""
+    import textwrap
+
+    from pfnav.analysis.metrics import METRICS
+
+    width = max(map(len, METRICS))
+    for name, text in METRICS.items():
+        lines = textwrap.wrap(text, 100 - width)
+        typer.echo(f"{name:<{width}}  {lines[0]}")
+        for line in lines[1:]:
+            typer.echo(f"{'':<{width}}  {line}")
+    typer.echo("Every run also records `status` (ok | failed) and `error`; claims name a metric by its dotted path.")
+
+
+def _from_plugin(cls) -> str:
+    """``[package] `` for a plugin's component (pfnav's own say nothing)."""
+    from pfnav.plugins import package_of
+
+    package = package_of(cls.__module__)
+    return "" if package == "pfnav" else f"[{package}] "
 
 
 @app.command()
@@ -339,31 +441,74 @@ def schema():
 
     from pfnav.spec.model import experiment_model
 
-    typer.echo(json.dumps(experiment_model().model_json_schema(), indent=2))
+    with _errors():
+        document = experiment_model().model_json_schema()
+    _mark_packages(document)
+    _add_scene_entries(document)
+    typer.echo(json.dumps(document, indent=2))
+
+
+def _add_scene_entries(document: dict) -> None:
+    """The entries expanded before validation (pfnav/obstacles/generated.py), so editors accept them: an
+    obstacle `generate:` entry and the top-level `robot: {radius}`."""
+    from pfnav.obstacles.generated import GenerateSpec
+
+    generate = GenerateSpec.model_json_schema(ref_template="#/$defs/{model}")
+    document.setdefault("$defs", {}).update(generate.pop("$defs", {}))
+    document["$defs"]["GenerateSpec"] = generate
+    obstacles = document["properties"]["obstacles"]
+    obstacles["items"] = {"anyOf": [obstacles["items"], {
+        "type": "object", "additionalProperties": False, "required": ["generate"],
+        "properties": {"generate": {"$ref": "#/$defs/GenerateSpec"}},
+        "description": "obstacles drawn from a seed, replaced by them before validation"}]}
+    document["properties"]["robot"] = {
+        "type": "object", "additionalProperties": False, "required": ["radius"],
+        "properties": {"radius": {"type": "number", "exclusiveMinimum": 0}},
+        "description": "the robot's footprint, a disc: every obstacle is grown by its radius [m]"}
+
+
+def _mark_packages(document: dict) -> None:
+    """Each component's definition in the schema says which package provides it (``x-pfnav-package``)."""
+    from pfnav.plugins import package_of
+    from pfnav.registry import KINDS, registered
+
+    definitions = document.get("$defs", {})
+    for kind in KINDS:
+        for cls in registered(kind).values():
+            if cls.__name__ in definitions:
+                definitions[cls.__name__]["x-pfnav-package"] = package_of(cls.__module__)
 
 
 def _print_claims(outcomes) -> int:
-    """The claims table with each claim's kind; returns the number of failed claims (of any kind: a failed
-    check or a changed finding fails CI too)."""
+    """The claims table with each claim's kind, a failed run as a row of its own; returns the number of failed
+    claims (of any kind: a failed check or a changed finding fails CI too). Run names are never cut."""
     from rich.console import Console
     from rich.table import Table
 
     from pfnav.report import summary_line
 
     table = Table(title="claims", show_lines=False)
-    for column in ("run", "kind", "claim", "metric", "measured", "expected", "result"):
+    widest = max((len(o.name) for o in outcomes), default=3)
+    table.add_column("run", no_wrap=True, min_width=widest)
+    for column in ("kind", "claim", "metric", "measured", "expected", "result"):
         table.add_column(column, overflow="fold")
     failed = 0
     for outcome in outcomes:
+        if outcome.failure:
+            table.add_row(outcome.name, "-", "the run completes", "-", outcome.failure, "status ok", "[red]ERROR[/red]")
         for claim in outcome.claims:
             failed += not claim.passed
             verdict = "[green]pass[/green]" if claim.passed else "[red]FAIL[/red]"
             table.add_row(outcome.name, claim.kind or "-", claim.claim, claim.metric, str(claim.measured),
                           claim.expected, verdict)
     if table.row_count:
-        Console(file=sys.stdout, width=160).print(table)
-        typer.echo(f"{table.row_count - failed} passed, {failed} failed")
-        typer.echo(summary_line([c for o in outcomes for c in o.claims]))
+        Console(file=sys.stdout, width=max(160, widest + 100)).print(table)
+        broken = sum(bool(o.failure) for o in outcomes)
+        typer.echo(f"{table.row_count - failed - broken} passed, {failed} failed"
+                   + (f", {broken} runs failed" if broken else ""))
+        claims = [c for o in outcomes for c in o.claims]
+        if any(c.kind in ("paper", "finding") for c in claims) or any(getattr(o.spec, "paper", None) for o in outcomes):
+            typer.echo(summary_line(claims))
     return failed
 
 

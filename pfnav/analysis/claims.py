@@ -215,15 +215,53 @@ def expected_text(claim, value_text: str | None = None) -> str:
     if claim.op == "approx":
         text += f" (rel {claim.rel:g}, abs {claim.abs:g})"
     if claim.over == "rate":
-        return f"rate of points with {claim.metric} {text}: {_rate_bounds(claim)}"
-    if claim.over:
+        text = f"rate of points with {claim.metric} {text}: {_rate_bounds(claim)}"
+    elif claim.over == "quantile":
+        text = f"quantile {claim.q:g} {text}"
+    elif claim.over:
         text = f"{claim.over}: {text}" if claim.over in ("all", "any") else f"{claim.over} {text}"
+    if getattr(claim, "where", None):
+        text += " where " + ", ".join(f"{k} = {v}" for k, v in claim.where.items())
+    failed = getattr(claim, "failed_points", "fail")
+    if failed != "fail":
+        text += f" (failed points {'count as passing' if failed == 'pass' else 'excluded'})"
     return text
 
 
+def selected(claim, points: list[dict] | None) -> tuple[list[dict] | None, str | None]:
+    """The sweep points ``claim.where`` selects (all without it), or None and why none can be selected."""
+    where = getattr(claim, "where", None)
+    if not where or points is None:
+        return points, None
+    known = set(points[0].get("parameters", {})) if points else set()
+    unknown = sorted(set(where) - known)
+    if unknown:
+        return None, f"`where` names {unknown[0]!r}, which the sweep does not vary ({', '.join(sorted(known))})"
+    chosen = [p for p in points if all(_same_value(p["parameters"][k], v) for k, v in where.items())]
+    if not chosen:
+        return None, f"no sweep point has {where}"
+    return chosen, None
+
+
+def _same_value(a: Any, b: Any) -> bool:
+    if isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str) or isinstance(b, str):
+        return a == b
+    return math.isclose(float(a), float(b), rel_tol=1e-12, abs_tol=0.0)
+
+
 def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path | None = None) -> ClaimResult:
-    """One claim against run metrics, or against every sweep point when ``claim.over`` is set. ``out`` is
-    the output root where ``claim.value_from`` finds the other run (default: the working directory)."""
+    """One claim against run metrics, or against every sweep point when ``claim.over`` is set (those that
+    ``claim.where`` selects). ``out`` is the output root where ``claim.value_from`` finds the other run
+    (default: the working directory)."""
+    if getattr(claim, "where", None):
+        if any(getattr(claim, ref) is not None and getattr(getattr(claim, ref), "paired", ref == "distance_from")
+               for ref in ("value_from", "distance_from")):
+            return ClaimResult(claim.claim, claim.metric, "`where` cannot select points of a paired comparison",
+                               expected_text(claim), False, claim.figure, claim.kind, claim.quote, claim.note)
+        points, problem = selected(claim, points)
+        if problem:
+            return ClaimResult(claim.claim, claim.metric, problem, expected_text(claim), False, claim.figure,
+                               claim.kind, claim.quote, claim.note)
     value, value_text = reference_value(claim, out, points)
     paired, pair_text = distances(claim, metrics, points, out) if claim.distance_from else (None, "")
     if claim.distance_from and paired is None:  # nothing to compare: fail, saying why
@@ -240,8 +278,14 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
     else:
         values = paired if claim.distance_from else [lookup(p, claim.metric) for p in (points or [])]
         references = value if isinstance(value, list) else [value] * len(values)  # per point if paired
-        checks = [r is not None and compare(v, claim.op, r, claim.rel, claim.abs)
-                  for v, r in zip(values, references, strict=True)]
+        ran = [p.get("status", "ok") == "ok" for p in points or []] if points else [True] * len(values)
+        failed_as = getattr(claim, "failed_points", "fail")
+        if failed_as == "exclude":
+            kept = [i for i, ok in enumerate(ran) if ok]
+            values, references, ran = [values[i] for i in kept], [references[i] for i in kept], [True] * len(kept)
+        checks = [(not ok and failed_as == "pass") or (r is not None and compare(v, claim.op, r, claim.rel,
+                                                                                           claim.abs))
+                  for v, r, ok in zip(values, references, ran, strict=True)]
         if claim.over == "rate":
             successes, trials = sum(checks), len(checks)
             share = successes / trials if trials else None
@@ -256,7 +300,8 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
             if len(numbers) < len(values) or not numbers:
                 measured = None
             else:
-                measured = {"mean": sum(numbers) / len(numbers), "min": min(numbers), "max": max(numbers)}[claim.over]
+                measured = quantile(numbers, claim.q) if claim.over == "quantile" else {
+                    "mean": sum(numbers) / len(numbers), "min": min(numbers), "max": max(numbers)}[claim.over]
             passed = value is not None and compare(measured, claim.op, value, claim.rel, claim.abs)
     if isinstance(measured, float):
         measured = float(f"{measured:.6g}")
@@ -265,6 +310,13 @@ def evaluate(claim, metrics: dict, points: list[dict] | None = None, out: Path |
         expected = f"{pair_text} {expected}"
     return ClaimResult(claim.claim, claim.metric, measured, expected, bool(passed), claim.figure,
                        claim.kind, claim.quote, claim.note)
+
+
+def quantile(numbers: list[float], q: float) -> float:
+    """The ``q`` quantile of ``numbers``, linear between order statistics (numpy's default, "type 7")."""
+    import numpy as np
+
+    return float(np.quantile(np.asarray(numbers, dtype=float), q))
 
 
 def summarise(claims: list[ClaimResult]) -> dict:
@@ -294,3 +346,34 @@ def figure_verdict(claims: list[ClaimResult]) -> str:
     if reproduced == len(statements):
         return "reproduced"
     return "partly" if reproduced else "not reproduced"
+
+
+def _cell_value(text: str) -> Any:
+    """A sweep.csv cell as the value the run held: bool, int, float, None (blank) or the text itself."""
+    if text == "":
+        return None
+    if text in ("True", "False"):
+        return text == "True"
+    for convert in (int, float):
+        try:
+            return convert(text)
+        except ValueError:
+            continue
+    return text
+
+
+def points_from_sweep_csv(path: Path, parameters: list[str]) -> list[dict]:
+    """A finished sweep's points read back from its sweep.csv, as the claims see them during the run:
+    status, error, the swept ``parameters`` and every metric column (nested by its dotted name)."""
+    from pfnav.analysis.metrics import put_nested
+
+    points = []
+    with open(path, newline="") as handle:
+        for row in csv.DictReader(handle):
+            point: dict = {"status": row.pop("status"), "error": row.pop("error"),
+                           "parameters": {p: _cell_value(row.pop(p, "")) for p in parameters}}
+            row.pop("index", None)
+            for name, text in row.items():
+                put_nested(point, name.split("."), _cell_value(text))
+            points.append(point)
+    return points

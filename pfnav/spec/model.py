@@ -118,7 +118,16 @@ class ClaimSpec(Strict):
         None, description="measure |metrics here - metrics in another run| instead of looking up `metric`")
     rel: float = 0.0
     abs: float = 0.0
-    over: Literal["all", "any", "mean", "min", "max", "rate"] | None = None
+    over: Literal["all", "any", "mean", "min", "max", "quantile", "rate"] | None = None
+    q: float | None = Field(None, ge=0.0, le=1.0, description="over: quantile — which quantile of the points' "
+                            "values (0.9: the 90th percentile; linear interpolation between points)")
+    where: dict[str, float | bool | str] | None = Field(
+        None, description="sweeps: only the points whose sweep parameters have these values "
+        "(`{controller.terms[2].k: 3.0}`)")
+    failed_points: Literal["fail", "pass", "exclude"] = Field(
+        "fail", description="sweeps: what a point whose run failed counts as — `fail` (a non-success of a rate, "
+        "no value for an aggregate: the claim fails), `pass` (a success; rate, all, any) or `exclude` (left out "
+        "of the points counted)")
     min_rate: float | None = Field(None, ge=0.0, le=1.0, description="over: rate — lowest passing fraction")
     max_rate: float | None = Field(None, ge=0.0, le=1.0, description="over: rate — highest passing fraction")
     claim: str = Field(description="what is checked, in words")
@@ -140,6 +149,15 @@ class ClaimSpec(Strict):
             raise ValueError(f"a `{self.kind}` claim needs `quote:`, the paper's own sentence")
         if self.kind == "finding" and not (self.note or "").strip():
             raise ValueError("a `finding` needs `note:`: what was measured instead of the paper's statement, and why")
+        if (self.over == "quantile") != (self.q is not None):
+            raise ValueError("`over: quantile` goes with `q:` (0.9 for the 90th percentile), and `q:` with it")
+        if self.where is not None and self.over is None:
+            raise ValueError("`where` selects sweep points: it needs `over:`")
+        if self.failed_points != "fail" and self.over is None:
+            raise ValueError("`failed_points` says how a sweep's failed points count: it needs `over:`")
+        if self.failed_points == "pass" and self.over not in ("rate", "all", "any"):
+            raise ValueError("`failed_points: pass` counts a failed point as a success: only with `over: rate`, "
+                             "`all` or `any` (an aggregate has no value for it; use `exclude`)")
         has_bounds = self.min_rate is not None or self.max_rate is not None
         if (self.over == "rate") != has_bounds:
             raise ValueError("`over: rate` goes with `min_rate` and/or `max_rate` (fractions of sweep points)")
@@ -237,6 +255,8 @@ class ExperimentBase(Strict):
     paper: str | None = None
     description: str = ""
     extends: str | None = None
+    plugins: list[str] = Field(default_factory=list, description="plugins this spec needs (names of enabled "
+                               "plugins: `pfnav --plugins` or an installed entry point); a spec never imports one")
     initial: dict[str, float] = Field(default_factory=dict)
     sim: SimSpec = Field(default_factory=SimSpec)
     expect: list[ClaimSpec] = Field(default_factory=list)
@@ -257,6 +277,7 @@ class ExperimentBase(Strict):
     @_model_validator(mode="after")
     def _consistent(self):
         self._check_sweep_size()
+        self._check_figure_sweep_paths()
         plant = getattr(self, "plant", None)
         analysis = getattr(self, "analysis", None)
         if plant is None and analysis is None:
@@ -292,6 +313,23 @@ class ExperimentBase(Strict):
         if steps > MAX_SWEEP_STEPS:
             raise ValueError(f"`sweep` of {points:,} points of {self.sim.t_final / self.sim.dt:.3g} steps each "
                              f"would take {steps:.3g} steps; at most {MAX_SWEEP_STEPS:.0e} are allowed")
+
+    def _check_figure_sweep_paths(self) -> None:
+        """A sweep figure's axes (``sweep_metric``'s x and y) are parameters of this spec's sweep."""
+        sweep = getattr(self, "sweep", None)
+        for index, figure in enumerate(getattr(self, "figures", [])):
+            wanted = getattr(figure, "sweep_paths_read", lambda: [])()
+            if wanted and sweep is None:
+                raise ValueError(f"figures[{index}] ({figure.id}) draws against swept parameters, but the spec has "
+                                 "no `sweep:`")
+            unknown = [p for p in wanted if p not in sweep.paths]
+            if unknown:
+                import difflib
+
+                close = difflib.get_close_matches(unknown[0], sweep.paths, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise ValueError(f"figures[{index}] ({figure.id}) draws against {unknown[0]!r}, which the sweep "
+                                 f"does not vary (it varies {', '.join(sweep.paths)}){hint}")
 
     def _check_figure_columns(self, plant) -> None:
         """A figure may only draw columns the run writes: t, the plant's states and outputs, u and u_<term>."""
@@ -351,11 +389,62 @@ def validate_spec(data: dict, source: str) -> Any:
     problem = non_finite_problem(data)
     if problem:
         raise SpecError(source, "invalid experiment spec: " + problem)
+    check_required_plugins(data, source)
+    from pfnav.obstacles.generated import apply_footprint, expand_generated, has_generated
+
+    if has_generated(data):
+        data = expand_generated(data, source, lambda rest: _points_to_keep_clear(rest, source))
+    if isinstance(data, dict) and "robot" in data:
+        data = apply_footprint(data, source)
     model = model_for(data)
     try:
         return model.model_validate(data)
     except ValidationError as exc:
         raise SpecError(source, "invalid experiment spec: " + describe_validation_error(exc, data, model)) from None
+
+
+class _Placed:
+    """A given obstacle where it is at t = 0 (what generated obstacles keep clear of)."""
+
+    def __init__(self, obstacle):
+        self.shape, self.offset = obstacle.shape, obstacle.motion.offset(0.0)
+
+    def signed_distance(self, points):
+        return self.shape.signed_distance(points - self.offset)
+
+
+def _points_to_keep_clear(data: dict, source: str) -> tuple[list, list]:
+    """The start and goal (task space, planar) of the spec without its generated obstacles, and its given
+    obstacles at t = 0: validating it first reports the rest of the spec's errors as usual."""
+    spec = validate_spec(data, source)
+    points = []
+    if spec.plant is not None:
+        plant = spec.plant.build()
+        if len(plant.task_names) != 2:
+            raise SpecError(source, f"field `obstacles`: generated obstacles lie in the plane, and the plant's task "
+                                    f"space is {list(plant.task_names)}")
+        state = np.array([[spec.initial.get(n, 0.0) for n in plant.state_names]])
+        points.append(plant.task_position(state)[0])
+    if len(spec.controller.goal) == 2:
+        points.append(np.asarray(spec.controller.goal, dtype=float))
+    return points, [_Placed(o) for o in spec.obstacles]
+
+
+def check_required_plugins(data: Any, source: str) -> None:
+    """A spec's ``plugins:`` must all be enabled already: pfnav never imports a module because a spec says so
+    (a shared spec runs no code of its author's); a missing one is bad input saying how to enable it."""
+    from pfnav import plugins
+
+    required = data.get("plugins") if isinstance(data, dict) else None
+    if required is None:
+        return
+    if not isinstance(required, list) or not all(isinstance(name, str) for name in required):
+        raise SpecError(source, f"field `plugins`: expected a list of plugin names, got {required!r}")
+    absent = plugins.missing(required)
+    if absent:
+        known = ", ".join(p.name for p in plugins.enabled()) or "none"
+        raise SpecError(source, f"field `plugins`: the spec requires plugin {absent[0]!r}, which is not enabled "
+                                f"(enabled plugins: {known}); {plugins.how_to_enable(absent[0])}")
 
 
 def spec_to_dict(spec: BaseModel) -> dict:
