@@ -18,7 +18,9 @@ expect:
     rel: 0.01
     claim: "Fig 3.1: the free response overshoots below 0 by exp(-pi xi/sqrt(1-xi^2)) = 0.372 (xi = 0.3)"
     figure: fig3_1
-  - kind: paper
+  - kind: check
+    note: "The free response is the closed form of a damped oscillator (xi = 0.3: |x(20 s)| ~ e^-6 ~ 0.002):
+      it reaches X = 0 by construction (issue 19 item 5)."
     quote: "A PD controller is used to drive the state to equilibrium in the unconstrained state space"
     metric: final_goal_error
     op: le

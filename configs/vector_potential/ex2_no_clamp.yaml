@@ -26,6 +26,7 @@ figures:
   - type: workspace_path
     id: fig10
     caption: "Figure-10 PPC+LAC controls only"
+    clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:
   - kind: paper

@@ -16,6 +16,7 @@ figures:
   - type: workspace_path
     id: fig9
     caption: "Figure-9 PPC+LAC+Clamp Controls"
+    clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:
   - kind: paper

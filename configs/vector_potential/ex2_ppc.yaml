@@ -15,6 +15,7 @@ figures:
   - type: workspace_path
     id: fig7
     caption: "Figure-7 Obstacle added (PPC only)."
+    clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
 expect:
   - kind: paper
     metric: collided

@@ -52,6 +52,9 @@ class PositionBoundSpec(BoundSpec):
     """Keep a task coordinate on one side of a value, with the position PPC of eq 18."""
 
     type: Literal["position_bound"] = "position_bound"
+    ablations = {"reversed": "eq 18's PPC along -e_n (pushes toward the bound instead of away from it)",
+                 "no_speed_factor": "eq 18's alpha_1 = (k/dx)|x'| without |x'| (a constant k/dx, in N)",
+                 "no_profile": "eq 18's V_n = 1 - x/dx replaced by 1 over the band (a step at x = dx)"}
 
     def build(self, batch=None, world: World | None = None) -> BoundConstraint:
         return BoundConstraint(self, batch, world, velocity=False)
@@ -62,6 +65,8 @@ class VelocityBoundSpec(BoundSpec):
     """Keep a task velocity on one side of a value, with the velocity PPC of eqs 10-11 and 19."""
 
     type: Literal["velocity_bound"] = "velocity_bound"
+    ablations = {"reversed": "eq 19's PPC along -e_n (pushes the velocity toward vc instead of away from it)",
+                 "no_profile": "eq 19's V_n = 1 - (x' - vc)/dv replaced by 1 over the band (a step at vc + dv)"}
 
     def conflicts_with_position_ppc(self) -> bool:
         """Eq 14: the velocity PPC must point toward the origin of velocity space on its boundary,
@@ -106,20 +111,23 @@ class BoundPPC(Term):
         self.width = width
         self.gain = gain
         self.gain_per_width = gain / width  # hoisted out of the hot path (same floating-point result)
+        self.sign = -1.0 if constraint.spec.ablated("reversed") else 1.0
 
     def __call__(self, t, state):
         c = self.constraint
         margin = c.margin(state)
         in_band = (margin >= 0.0) & (margin <= self.width)
         shape = np.where(in_band, 1.0 - margin / self.width, 0.0)
-        if not c.velocity and c.spec.ppc.profile == "flat":
+        if (not c.velocity and c.spec.ppc.profile == "flat") or c.spec.ablated("no_profile"):
             shape = np.where(in_band, 1.0, 0.0)
         if c.velocity:
             magnitude = self.gain * shape
         else:
             speed = np.abs(c.plant.task_velocity(state)[:, c.axis])
+            if c.spec.ablated("no_speed_factor"):
+                speed = np.ones_like(speed)
             magnitude = self.gain_per_width * speed * shape
-        pushed = magnitude if c.normal == 1.0 else -magnitude  # e_n magnitude, e_n = +-1
+        pushed = magnitude if c.normal * self.sign == 1.0 else -magnitude  # e_n magnitude, e_n = +-1
         if len(c.plant.task_names) == 1:
             return c.plant.to_generalized(state, pushed[:, None])
         task_force = np.zeros((state.shape[0], len(c.plant.task_names)))

@@ -194,6 +194,16 @@ class BandTermSpec(TermSpec):
 
     band: BandSpec
 
+    # shared by the four terms; each adds its own (issue 18)
+    ablations = {"band_doubled": "this term's band A_delta twice as wide (delta -> 2 delta in eqs 6-9; with "
+                                 "one band term, e.g. Fig 7's PPC, every band of the run)"}
+
+    def effective_band(self) -> BandSpec:
+        """The band the term is built on: ``band``, or twice as wide under the ``band_doubled`` ablation."""
+        if self.ablated("band_doubled"):
+            return self.band.model_copy(update={"width": 2.0 * self.band.width})
+        return self.band
+
     @classmethod
     def example(cls):
         """For the component test's world: a band around a disc of radius 0.3 at the origin."""

@@ -41,10 +41,15 @@ class HarmonicClampSpec(BandTermSpec):
     dominate: NonNegativeFloat = 0.0  # as the PPC's: alpha_1'' = a0 + dominate |Q_n . f_g|
 
     batch_fields = ("a0", "dominate")
+    ablations = {**BandTermSpec.ablations,
+                 "reversed": "the clamp's difference with its sign flipped (eq 7's V2n = -1 on Gamma'_o read as +1: "
+                             "pushes out beyond Gamma' instead of holding the robot inside)",
+                 "everywhere": "the clamp all round the obstacle (Gamma'_o = all of Gamma', the partition ignored)"}
 
     def build(self, batch=None, world: World | None = None) -> HarmonicClamp:
-        context = band_context(self.band, world, needs="strength")
-        return HarmonicClamp(self.label, context, self.stacked(batch, "a0"), self.stacked(batch, "dominate"))
+        context = band_context(self.effective_band(), world, needs="strength")
+        return HarmonicClamp(self.label, context, self.stacked(batch, "a0"), self.stacked(batch, "dominate"),
+                             sign=-1.0 if self.ablated("reversed") else 1.0, everywhere=self.ablated("everywhere"))
 
 
 def clamped_strength(v2n: np.ndarray) -> np.ndarray:
@@ -54,12 +59,14 @@ def clamped_strength(v2n: np.ndarray) -> np.ndarray:
 
 
 class HarmonicClamp(Term):
-    def __init__(self, name, context, a0, dominate):
+    def __init__(self, name, context, a0, dominate, sign=1.0, everywhere=False):
         self.name, self.context, self.a0, self.dominate = name, context, a0, dominate
+        self.sign, self.everywhere = sign, everywhere  # ablations (HarmonicClampSpec.ablations)
 
     def __call__(self, t, state):
         position = self.context.plant.task_position(state)
         v2n, qn, inside = self.context.normal(position)
-        difference = np.where(inside, clamped_strength(v2n) - v2n, 0.0) * self.context.clamp_weight(position)
-        force = (static_gain(self.context, self.a0, self.dominate, state, qn) * difference)[:, None] * qn
+        weight = 1.0 if self.everywhere else self.context.clamp_weight(position)
+        difference = np.where(inside, clamped_strength(v2n) - v2n, 0.0) * weight
+        force = (self.sign * static_gain(self.context, self.a0, self.dominate, state, qn) * difference)[:, None] * qn
         return self.context.to_generalized(state, force)

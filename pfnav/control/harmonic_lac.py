@@ -50,32 +50,42 @@ class HarmonicLACSpec(BandTermSpec):
     ramp: float = Field(0.2, gt=0.0, le=1.0, description="plateau: ramp width as a fraction of [C/2, C]")
 
     batch_fields = ("gain", "dominate")
+    ablations = {**BandTermSpec.ablations,
+                 "reversed": "the LAC along -Q_t (eq 8's tangent field flipped: flows toward xi_n, away from xi_r)",
+                 "no_dominance": "eq 5's alpha_2(q) without u_g's adverse pull (a constant gain, dominate = 0)",
+                 "flat_strength": "eq 9's V2t replaced by 1 over the whole band (acts beyond Gamma' too)"}
 
     def build(self, batch=None, world: World | None = None) -> HarmonicLAC:
-        context = band_context(self.band, world, needs="dominance" if self.dominate > 0 else "tangent")
-        return HarmonicLAC(self.label, context, self.stacked(batch, "gain"), self.stacked(batch, "dominate"),
-                           self.profile, self.ramp)
+        dominate = self.stacked(batch, "dominate")
+        if self.ablated("no_dominance"):
+            dominate = 0.0 * dominate
+        context = band_context(self.effective_band(), world, needs="dominance" if np.any(dominate > 0) else "tangent")
+        return HarmonicLAC(self.label, context, self.stacked(batch, "gain"), dominate,
+                           "flat" if self.ablated("flat_strength") else self.profile, self.ramp,
+                           sign=-1.0 if self.ablated("reversed") else 1.0)
 
 
 def lac_profile(v1n: np.ndarray, C: float, profile: str, ramp: float = 0.2) -> np.ndarray:
     """V2t of eq 9 under the chosen reading (see the module docstring)."""
     if profile == "eq9":
         return lac_strength(v1n, C)
+    if profile == "flat":  # the flat_strength ablation
+        return np.ones_like(np.asarray(v1n, dtype=float))
     if profile == "plateau":
         return np.clip((np.asarray(v1n) / C - 0.5) / (0.5 * ramp), 0.0, 1.0)
     return np.clip(2.0 * np.asarray(v1n) / C - 1.0, 0.0, 1.0)
 
 
 class HarmonicLAC(Term):
-    def __init__(self, name, context, gain, dominate, profile, ramp):
+    def __init__(self, name, context, gain, dominate, profile, ramp, sign=1.0):
         self.name, self.context, self.gain, self.dominate = name, context, gain, dominate
-        self.profile, self.ramp = profile, ramp
+        self.profile, self.ramp, self.sign = profile, ramp, sign
 
     def __call__(self, t, state):
         context = self.context
         position = context.plant.task_position(state)
         v1n, qn, inside = context.fields.normal.evaluate(position)
-        qt = context.tangent(position, qn)
+        qt = self.sign * context.tangent(position, qn)
         strength = np.where(inside, lac_profile(v1n, context.fields.C, self.profile, self.ramp), 0.0)
         alpha_2 = self.gain
         if np.any(self.dominate > 0):

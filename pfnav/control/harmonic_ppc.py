@@ -35,11 +35,18 @@ class HarmonicPPCSpec(BandTermSpec):
     dominate: NonNegativeFloat = 0.0  # times |Q_n . f_g| added to alpha_1'' (needs band.u_g)
 
     batch_fields = ("a0", "a1", "dominate")
+    ablations = {**BandTermSpec.ablations,
+                 "no_static_gain": "eq 4's alpha_1'' = a0 set to 0 (only the speed term a1 |q'_n| is left)",
+                 "no_speed_gain": "eq 4's alpha_1'(q'_n) = a1 |q'_n| set to 0 (only the static a0 is left)",
+                 "flat_strength": "eq 7's V2n factor replaced by 1 over the band (a step at Gamma_delta)",
+                 "reversed": "the PPC along -Q_n (eq 6's normal field flipped: pushes into the obstacle)"}
 
     def build(self, batch=None, world: World | None = None) -> HarmonicPPC:
-        context = band_context(self.band, world, needs="dominance" if self.dominate > 0 else "")
-        return HarmonicPPC(self.label, context, self.stacked(batch, "a0"), self.stacked(batch, "a1"),
-                           self.stacked(batch, "dominate"))
+        context = band_context(self.effective_band(), world, needs="dominance" if self.dominate > 0 else "")
+        a0, a1 = self.stacked(batch, "a0"), self.stacked(batch, "a1")
+        return HarmonicPPC(self.label, context, 0.0 * a0 if self.ablated("no_static_gain") else a0,
+                           0.0 * a1 if self.ablated("no_speed_gain") else a1, self.stacked(batch, "dominate"),
+                           flat=self.ablated("flat_strength"), sign=-1.0 if self.ablated("reversed") else 1.0)
 
 
 def static_gain(context, a0, dominate, state, qn) -> np.ndarray:
@@ -50,13 +57,16 @@ def static_gain(context, a0, dominate, state, qn) -> np.ndarray:
 
 
 class HarmonicPPC(Term):
-    def __init__(self, name, context, a0, a1, dominate):
+    def __init__(self, name, context, a0, a1, dominate, flat=False, sign=1.0):
         self.name, self.context, self.a0, self.a1, self.dominate = name, context, a0, a1, dominate
+        self.flat, self.sign = flat, sign  # ablations (HarmonicPPCSpec.ablations)
 
     def __call__(self, t, state):
         position, velocity = self.context.kinematics(state)
-        v2n, qn, _ = self.context.normal(position)
+        v2n, qn, inside = self.context.normal(position)
+        if self.flat:
+            v2n = np.where(inside, 1.0, 0.0)
         normal_speed = np.sum(velocity * qn, axis=1)
         a0 = static_gain(self.context, self.a0, self.dominate, state, qn)
-        force = (alpha_1(a0, self.a1, normal_speed) * v2n)[:, None] * qn
+        force = (self.sign * alpha_1(a0, self.a1, normal_speed) * v2n)[:, None] * qn
         return self.context.to_generalized(state, force)

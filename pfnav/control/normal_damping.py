@@ -28,18 +28,25 @@ class NormalDampingSpec(BandTermSpec):
     gain: NonNegativeFloat = 1.0  # b [N s/m]
 
     batch_fields = ("gain",)
+    ablations = {**BandTermSpec.ablations,
+                 "reversed": "u_d with its sign flipped, +V (q'^T Q) Q (feeds the normal motion instead of damping it)",
+                 "flat_strength": "section V's V(q) = b over the whole band instead of b V2n (a step at Gamma_delta)"}
 
     def build(self, batch=None, world: World | None = None) -> NormalDamping:
-        return NormalDamping(self.label, band_context(self.band, world), self.stacked(batch, "gain"))
+        gain = self.stacked(batch, "gain")
+        return NormalDamping(self.label, band_context(self.effective_band(), world),
+                             -gain if self.ablated("reversed") else gain, flat=self.ablated("flat_strength"))
 
 
 class NormalDamping(Term):
-    def __init__(self, name, context, gain):
-        self.name, self.context, self.gain = name, context, gain
+    def __init__(self, name, context, gain, flat=False):
+        self.name, self.context, self.gain, self.flat = name, context, gain, flat
 
     def __call__(self, t, state):
         position, velocity = self.context.kinematics(state)
-        v2n, qn, _ = self.context.normal(position)
+        v2n, qn, inside = self.context.normal(position)
+        if self.flat:
+            v2n = np.where(inside, 1.0, 0.0)
         normal_speed = np.sum(velocity * qn, axis=1)
         force = -(self.gain * v2n * normal_speed)[:, None] * qn
         return self.context.to_generalized(state, force)

@@ -113,14 +113,24 @@ class WorkspacePathSpec(FigureSpec):
     torques: bool = Field(False, description="add a panel with the total generalized forces vs time")
     highlight_term: str | None = Field(None, description="overdraw the samples where this term's control is "
                                        "non-zero (from the recorded u_<term>_<control> columns)")
+    clearance: bool = Field(False, description="add a panel with the distance to the obstacle vs time, with the "
+                            "band's Gamma_delta and (for an LAC's band) Gamma' at the path's place")
 
     def draw(self, ctx: FigureContext):
         series = ctx.timeseries()
         config = ctx.config
-        if self.torques:
-            fig, (ax, ax_u) = new_figure(1, 2, figsize=(13, 5.4), gridspec_kw={"width_ratios": [1.5, 1]})
+        panels = 1 + self.torques + self.clearance
+        if panels > 1:
+            fig, axes = new_figure(1, panels, figsize=(8.5 + 4.5 * (panels - 1), 5.4),
+                                   gridspec_kw={"width_ratios": [1.5] + [1] * (panels - 1)})
+            ax, extra = axes[0], list(axes[1:])
         else:
             fig, ax = new_figure(figsize=(8.5, 5.0))
+            extra = []
+        if self.clearance:
+            draw_clearance(extra.pop(0), config, series, self.x, self.y, self.highlight_term,
+                           _plant(config).control_names)
+        ax_u = extra.pop(0) if self.torques else None
         draw_world(ax, config, self.extent)
         ax.plot(series[self.x], series[self.y], color="C0", lw=1.4, zorder=3, label="gripper path")
         if self.highlight_term:
@@ -153,6 +163,60 @@ class WorkspacePathSpec(FigureSpec):
         seconds = float(np.sum(np.diff(np.asarray(series["t"], dtype=float))[active[1:]])) if len(active) > 1 else 0.0
         ax.plot(x, y, color="tab:orange", lw=3.0, alpha=0.85, zorder=3.5,
                 label=f"{self.highlight_term} acting (u_{self.highlight_term} ≠ 0, {seconds:.2g} s)")
+
+
+def _any_bands(config: dict) -> list[dict]:
+    """The distinct ``band`` blocks of the config's terms."""
+    bands: list[dict] = []
+    for term in config.get("controller", {}).get("terms", []):
+        band = term.get("band") if isinstance(term, dict) else None
+        if band and band not in bands:
+            bands.append(band)
+    return bands
+
+
+def _gamma_prime_points(shape, band: dict) -> np.ndarray:
+    """Points of the contour Gamma' = {V1n = C/2} of ``band`` around ``shape``, ``(K, 2)``."""
+    import contourpy
+
+    gx, gy, v1n, level = lac_region_edge(shape, band)
+    lines = contourpy.contour_generator(gx, gy, np.nan_to_num(v1n, nan=0.0)).lines(level)
+    return np.concatenate([np.asarray(line) for line in lines]) if lines else np.empty((0, 2))
+
+
+def draw_clearance(ax, config: dict, series, x: str, y: str, highlight: str | None, control_names) -> None:
+    """Distance from the path to the (single) obstacle vs time, with the band's outer boundary Gamma_delta
+    (its width) and Gamma' (the distance from the obstacle of the Gamma' point nearest the sample: 0.15 m on
+    a face of a 0.3 m band, less at a convex corner), so bounces and "pushed out" can be read off."""
+    from scipy.spatial import cKDTree
+
+    shapes = _shapes(config)
+    if len(shapes) != 1:
+        raise ValueError(f"clearance panel: needs exactly one obstacle, the config has {len(shapes)}")
+    name, shape = shapes[0]
+    t = np.asarray(series["t"], dtype=float)
+    path = np.stack([np.asarray(series[x], dtype=float), np.asarray(series[y], dtype=float)], axis=1)
+    distance = shape.signed_distance(path)
+    ax.plot(t, distance, color="C0", lw=1.3, label="distance to the obstacle")
+    if highlight:
+        active = np.any([np.asarray(series[f"u_{highlight}_{c}"]) != 0.0 for c in control_names], axis=0)
+        ax.plot(t, np.where(active, distance, np.nan), color="tab:orange", lw=3.0, alpha=0.85,
+                label=f"{highlight} acting")
+    for width in _band_widths(config, name, True):
+        ax.axhline(width, color="k", ls="--", lw=0.9, label=f"$\\Gamma_\\delta$ ({width:g} m)")
+    bands = _lac_bands(config, name, True) or _any_bands(config)[:1]  # PPC only (Fig 7): the PPC's band
+    for band in bands:
+        edge = _gamma_prime_points(shape, band)
+        if len(edge):
+            _, nearest = cKDTree(edge).query(path)
+            ax.plot(t, shape.signed_distance(edge[nearest]), color="tab:purple", ls=":", lw=1.3,
+                    label="$\\Gamma'$ ($V_{1n} = C/2$) at the path")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    top = max(0.35, 1.15 * max(_band_widths(config, name, True) or [0.3]))
+    ax.set(xlabel="t [s]", ylabel="distance to the obstacle [m]", ylim=(min(-0.02, float(distance.min())), top),
+           title="clearance")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
 
 
 @register("figure", "workspace_targets")

@@ -20,9 +20,14 @@ class PointMass1DSpec(PlantSpec):
 
     state_names = ("x", "v")
     batch_fields = ("mass",)
+    ablations = {
+        "printed_half": "eq 15 with the printed stray 1/2 on the control: m x'' = u / 2 (x'' + 2 xi w x' + "
+                        "w^2 x = 1/2 u as printed, applied to the whole control)",
+    }
 
     def build(self, batch=None, world=None) -> PointMass1D:
-        return PointMass1D(mass=self.stacked(batch, "mass"))
+        mass = self.stacked(batch, "mass")
+        return PointMass1D(mass=2.0 * mass if self.ablated("printed_half") else mass)
 
 
 class PointMass1D(Plant):

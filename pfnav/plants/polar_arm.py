@@ -27,9 +27,16 @@ class PolarArmSpec(PlantSpec):
 
     state_names = ("theta", "r", "theta_dot", "r_dot")
     batch_fields = ("mass",)
+    ablations = {
+        "coriolis": "eq 20 without the Coriolis term 2 M r r' theta'",
+        "coriolis_printed": "eq 20's Coriolis term as printed, 2 M r theta' (without r')",
+        "coriolis_sign": "eq 20's Coriolis term with its sign flipped, -2 M r r' theta'",
+        "centrifugal": "eq 20 without the centrifugal term -M r theta'^2",
+        "inertia": "eq 20's configuration-dependent inertia M r^2 replaced by M (the r^2 dropped)",
+    }
 
     def build(self, batch=None, world=None) -> PolarArm:
-        return PolarArm(self.stacked(batch, "mass"))
+        return PolarArm(self.stacked(batch, "mass"), tuple(self.ablate))
 
 
 class PolarArm(Plant):
@@ -38,14 +45,20 @@ class PolarArm(Plant):
     task_names = ("x", "y")
     output_names = ("x", "y")
 
-    def __init__(self, mass: np.ndarray):
+    def __init__(self, mass: np.ndarray, ablate: tuple[str, ...] = ()):
         self.mass = np.asarray(mass, dtype=float)
+        # issue 18's ablations (PolarArmSpec.ablations), as constant factors read once here
+        self.coriolis_factor = 0.0 if "coriolis" in ablate else -1.0 if "coriolis_sign" in ablate else 1.0
+        self.coriolis_printed = "coriolis_printed" in ablate
+        self.centrifugal_factor = 0.0 if "centrifugal" in ablate else 1.0
+        self.inertia_r2 = "inertia" not in ablate
 
     def derivative(self, t, state, control):
         theta_dot, r, r_dot = state[:, 2], state[:, 1], state[:, 3]
         m = self.mass
-        theta_ddot = (control[:, 0] - 2 * m * r * r_dot * theta_dot) / (m * r**2)
-        r_ddot = (control[:, 1] + m * r * theta_dot**2) / m
+        coriolis = 2 * m * r * (1.0 if self.coriolis_printed else r_dot) * theta_dot * self.coriolis_factor
+        theta_ddot = (control[:, 0] - coriolis) / (m * r**2 if self.inertia_r2 else m)
+        r_ddot = (control[:, 1] + self.centrifugal_factor * m * r * theta_dot**2) / m
         return np.stack([theta_dot, r_dot, theta_ddot, r_ddot], axis=1)
 
     def task_position(self, state):
