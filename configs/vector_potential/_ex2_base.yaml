@@ -18,6 +18,13 @@ controller:
   # goal PD's kp and space) by pfnav/control/partition.py, so `--set controller.goal=[X, Y]` is the only
   # change needed for another target; ex2_targets_sweep.yaml measures how often each figure's behaviour
   # holds over 60 targets behind the rectangle.
+  # Why this target for the figures (issue 19 item 2): it was picked, before any sweep, as the first point
+  # tried that lies behind the rectangle, below the band, with a free path through the rectangle, left of
+  # the middle so that Fig 8's detour round the left end is short. It is not a typical point of the sweeps,
+  # and a single run's margins are not the controller's: over the 60 targets Fig 8's 2 cm clearance holds at
+  # 34/60 (here 4.4 cm), Fig 9 keeps out at 34/60 (here it does), Fig 10's LAC acts >= 1 s at 1/60 (here
+  # 0.5 s). Where a figure's statement is a property over targets the claims say so with rates
+  # (ex2_targets_*.yaml) and the single-run claim is a finding when the rate does not carry it.
   goal: [1.5, -0.3]
   goal_tolerance: 0.01 # "reached": final |gripper - target| <= 1 cm
   terms:

@@ -27,7 +27,7 @@ expect:
     metric: state_min.x
     op: ge
     value: 0.0
-    claim: "Fig 3.3: x >= 0 at all times"
+    claim: "Fig 3.3: x >= 0 at all times (dx = 0.2; over Fig 4's dx it holds at 3 of 4, see ex1_position_velocity_dx)"
     figure: fig3_3
   - kind: paper
     quote: "Figure-3.3 show the response when both the position and speed are constrained not go below X=0 and X'=-0.2."
@@ -42,4 +42,14 @@ expect:
     op: le
     value: 0.01
     claim: "Fig 3.3: x -> 0"
+    figure: fig3_3
+  # Eq 19's V_n = 1 - (x' - vc)/dv is 1 only ON vc: while x' stays above vc the force is below alpha_2. This sees
+  # the profile (with V_n dropped the force is alpha_2 whenever the band is entered) and holds by eq 19.
+  - kind: check
+    metric: term_peak_control.ppc_v
+    op: lt
+    value: 1.12
+    claim: "Fig 3.3: the velocity PPC's force stays below alpha_2 = 1.12 (eq 19's V_n < 1 above vc)"
+    note: "Measured 0.84 (x' down to -0.187 in the band [-0.2, -0.15]). Kills the velocity_bound ablation
+      no_profile (force 1.12 at every entry of the band)."
     figure: fig3_3

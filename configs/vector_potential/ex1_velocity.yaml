@@ -33,3 +33,13 @@ expect:
     value: 0.01
     claim: "Fig 3.2: the constrained system still reaches X = 0"
     figure: fig3_2
+  # Eq 19's V_n = 1 - (x' - vc)/dv is 1 only ON vc: while x' stays above vc the force is below alpha_2. This sees
+  # the profile (with V_n dropped the force is alpha_2 whenever the band is entered) and holds by eq 19.
+  - kind: check
+    metric: term_peak_control.ppc_v
+    op: lt
+    value: 1.12
+    claim: "Fig 3.2: the velocity PPC's force stays below alpha_2 = 1.12 (eq 19's V_n < 1 above vc)"
+    note: "Measured 0.84 (x' down to -0.187 in the band [-0.2, -0.15]). Kills the velocity_bound ablation
+      no_profile (force 1.12 at every entry of the band)."
+    figure: fig3_2

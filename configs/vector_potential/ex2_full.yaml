@@ -30,6 +30,8 @@
 # sweeps); with the derived partition none was retuned.
 extends: _ex2_base.yaml
 description: PPC + LAC + clamp + normal damping; the gripper goes round the rectangle to the target.
+# motion.* metrics (pfnav/analysis/motion_metrics.py): the path's shakiness over the motion only, for Fig 9.
+analysis: {type: motion_metrics, min_speed: 0.01}
 controller:
   terms:
     - {type: pd_goal, name: goal, kp: 0.5, kd: 3.0, space: joint}
@@ -56,12 +58,16 @@ expect:
     claim: "Fig 8: no penetration of the rectangle"
     quote: "It smoothly deflects the motion away from the obstacles in a manner that prevents collision"
     figure: fig8
-  - kind: paper
+  # The 2 cm margin is not the paper's (it says "prevents collision", claimed above), and over the 60 targets
+  # of ex2_targets_sweep it holds at 34/60 only: the verdict follows the rate (issue 19 item 2), a finding.
+  - kind: finding
     metric: min_clearance
     op: ge
     value: 0.02
-    claim: "Fig 8: goes round with at least 2 cm clearance (the issue's margin for 'prevents collision')"
+    claim: "Fig 8: >= 2 cm clearance at the shipped target (4.4 cm), but at only 34/60 targets (ex2_targets_sweep)"
     quote: "the LAC yanked the arm from the local equilibrium zone and drove it around the obstacle"
+    note: "A margin chosen for 'prevents collision' (the paper gives none). Measured 4.4 cm here; over 60
+      seeded targets 34/60 keep >= 2 cm (smallest 3 mm, none touches): see ex2_targets_sweep.yaml."
     figure: fig8
   - kind: paper
     metric: term_active_time.lac

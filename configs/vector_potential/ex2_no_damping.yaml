@@ -2,6 +2,8 @@
 # Reading and gains as in ex2_full.yaml (reasons there).
 extends: _ex2_base.yaml
 description: PPC + LAC + clamp without normal damping; a shakier path.
+# motion.* metrics (pfnav/analysis/motion_metrics.py): the path's shakiness over the motion only, for Fig 9.
+analysis: {type: motion_metrics, min_speed: 0.01}
 controller:
   terms:
     - {type: pd_goal, name: goal, kp: 0.5, kd: 3.0, space: joint}
@@ -19,29 +21,36 @@ figures:
     clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:
-  - kind: paper
+  # Fig 9's verdict includes the 60-target rates (issue 19 item 4): the paper states only "a shaky path" for
+  # Fig 9; no penetration and reaching hold at the shipped target but at 34/60 and 47/60 of the targets of
+  # ex2_targets_no_damping, so they are findings here (the verdict follows the rate).
+  - kind: finding
     metric: collided
     op: eq
     value: false
-    claim: "Fig 9: no penetration without the damping either"
+    claim: "Fig 9: no penetration at the shipped target, but 26/60 targets go through (ex2_targets_no_damping)"
     quote: "It smoothly deflects the motion away from the obstacles in a manner that prevents collision"
+    note: "Measured: min clearance 1.7 cm here; over 60 seeded targets 34/60 keep out (see ex2_targets_no_damping)."
     figure: fig9
-  - kind: paper
+  - kind: finding
     metric: final_goal_error
     op: le
     value: 0.01
-    claim: "Fig 9: still reaches the target (the damping is removed, not the LAC or the clamp)"
+    claim: "Fig 9: reaches the shipped target, but only 47/60 of the targets (ex2_targets_no_damping)"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
+    note: "Measured: within 1 cm here; 47/60 over 60 seeded targets (10 still bounce at 100 s, 3 went through)."
     figure: fig9
-  # path_jitter: RMS of the path's normal acceleration; heading_variation: total turning of the path [rad]
-  # (pfnav/analysis/metrics.py). Both read ex2_full's results from the same output root (`pfnav check`
-  # re-checks cross-run claims after all runs). "Shaky" relative to Fig 8, "visibly": >= 25 % more jitter.
+  # "Shaky" relative to Fig 8 (ex2_full, read from the same output root; `pfnav check` re-checks cross-run
+  # claims after all runs), "visibly": >= 25 % more. motion.jitter (pfnav/analysis/motion_metrics.py) is the
+  # RMS normal acceleration over the samples where the gripper moves (>= 1 cm/s): unlike path_jitter it does
+  # not change with the horizon once the arm rests (Fig 8: 0.207 m/s^2 at t_final 40 s and 100 s alike).
   - kind: paper
-    metric: path_jitter
+    metric: motion.jitter
     op: gt
     value_from: {run: vector_potential/ex2_full, factor: 1.25}
-    claim: "Fig 9: without the normal damping the path is visibly shakier than Fig 8's (jitter > 1.25x)"
+    claim: "Fig 9: without the normal damping the path is visibly shakier than Fig 8's (motion jitter > 1.25x)"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
+    note: "Measured 0.301 vs 0.207 m/s^2 (1.45x) over 27.9 s and 28.9 s of motion."
     figure: fig9
   - kind: finding
     metric: heading_variation

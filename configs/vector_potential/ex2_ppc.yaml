@@ -56,3 +56,21 @@ expect:
     claim: "Fig 7: ... and has settled (angular speed ~ 0 at the end)"
     quote: "till it finally settled short of reaching its target"
     figure: fig7
+  # Where Fig 7's rest point sits relative to the band (issue 19 item 3: a claim that sees delta). At rest
+  # the PPC's a0 V2n balances u_g's push p into the top face (0.34 N here), so V2n = p / a0 < 1/2: beyond
+  # Gamma' (0.15 m on a face of the 0.3 m band, V1n about linear in the distance there) and inside Gamma_delta
+  # (V2n > 0). A consequence of the chosen a0 and delta, not a statement of the paper: a check.
+  - kind: check
+    metric: final_clearance
+    op: ge
+    value: 0.15
+    claim: "Fig 7: the rest point lies beyond Gamma' (>= delta / 2 = 0.15 m from the face: p < a0 / 2)"
+    note: "Measured 0.198 m (V2n = p / a0 = 0.34, so about (1 - 0.34) delta)."
+    figure: fig7
+  - kind: check
+    metric: final_clearance
+    op: le
+    value: 0.3
+    claim: "Fig 7: the rest point lies inside the band (<= delta = 0.3 m from the face, where the PPC acts)"
+    note: "Measured 0.198 m. With the band twice as wide (the band_doubled ablation) it moves to ~0.4 m."
+    figure: fig7

@@ -4,6 +4,7 @@
 # and target with ex2_targets_sweep).
 extends: ex2_no_damping.yaml
 description: Fig 9 controller, 60 random targets behind the rectangle; rates of reached, penetrated, shakier.
+analysis: null       # a sweep reports the engine's metrics (motion.* is a single-run analysis)
 sweep:
   random:
     n: 60

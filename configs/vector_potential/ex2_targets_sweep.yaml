@@ -5,6 +5,7 @@
 # field solve, so the 60 targets run as one batch per worker.
 extends: ex2_full.yaml
 description: Fig 8 controller, 60 random targets behind the rectangle; rates of reached and penetrated.
+analysis: null       # a sweep reports the engine's metrics (motion.* is a single-run analysis)
 sweep:
   random:
     n: 60
