@@ -36,27 +36,28 @@ expect:
     claim: "Fig 10: no penetration"
     quote: "It smoothly deflects the motion away from the obstacles in a manner that prevents collision"
     figure: fig10
-  - kind: paper
+  # What the paper says of Fig 10 is a mechanism: the LAC acts, u_g pushes the arm out of the LAC's region,
+  # and the arm is trapped in a local minimum of its own. Ending beyond Gamma', short of the target and at
+  # rest is what the PPC-only run (Fig 7, ex2_ppc) does as well, from the same rest point: those three hold
+  # but cannot tell the LAC is there (issue 19 item 1), so they are findings that record where Fig 10 ends.
+  # The claims PPC-only cannot pass, the LAC acting >= 1 s and the end >= 0.1 m from Fig 7's, fail: Fig 10
+  # is not reproduced (the readings tried are listed in the end-point finding below).
+  - kind: finding
     metric: final_clearance
     op: ge
     value: 0.15
-    claim: "Fig 10: the arm ends outside the LAC's region (beyond Gamma', 0.150 m from the top face)"
+    claim: "Fig 10 ends beyond Gamma' (0.150 m from the top face), as Fig 7 (PPC only) does: not the LAC's doing"
     quote: "As a result the field from u_g pushed the arm outside the region of efficacy of the LAC"
+    note: "Measured 0.198 m, Fig 7's rest clearance too (ex2_ppc: 0.198 m). The landing takes the arm inside
+      Gamma' (closest 0.136 m; Fig 7's landing: 0.135 m), the LAC acts 0.54 s, the PPC bounces it out."
     figure: fig10
-  - kind: paper
+  - kind: finding
     metric: final_goal_error
     op: ge
     value: 0.5
-    claim: "Fig 10: trapped in a local minimum short of the target"
+    claim: "Fig 10 settles short of the target, at Fig 7's local minimum (the same rest point)"
     quote: "therefore trapping the robot in a local minima"
-    figure: fig10
-  - kind: paper
-    metric: final_state.theta_dot
-    op: approx
-    value: 0.0
-    abs: 1.0e-3
-    claim: "Fig 10: ... at rest there (angular speed ~ 0 at the end)"
-    quote: "therefore trapping the robot in a local minima"
+    note: "Measured: at rest (|theta'| < 1e-3) at (1.433, 1.398), 1.7 m from the target, 5e-14 m from Fig 7's end."
     figure: fig10
   - kind: finding
     metric: term_active_time.lac
@@ -92,5 +93,8 @@ expect:
       LAC acting to the end (92 s) where its ramp balances u_g's pull back, but Fig 8 then enters the
       rectangle at 24 of 60 targets (e.g. (3.6, 0.0): through the top face at x = 4.1, t = 9.6 s, a 0.3 N
       PPC against a 2 N LAC); with the `plateau` LAC it chatters at the ramp (54 sign changes of the normal
-      velocity, not at rest after 100 s). Neither is shipped."
+      velocity, not at rest after 100 s). Neither is shipped. (c) A barrier-shaped static PPC, alpha_1 V2n /
+      (1.1 - V2n) with a0 = 0.2 (harmonic_ppc `static_profile: barrier`), the clamp's gain kept at 1: here
+      the LAC acts 34 s and the arm ends at (0.94, 1.33), 0.52 m from that reading's Fig 7 end, and Figs 7-9
+      keep over the 60 targets, but Fig 10 holds at 21/60 targets only (configs/vector_potential/README.md)."
     figure: fig10

@@ -34,22 +34,26 @@ expect:
     claim: "(sweep) Fig 10's controller never penetrates the rectangle"
     quote: "It smoothly deflects the motion away from the obstacles in a manner that prevents collision"
     figure: ex2_targets_no_clamp
-  - kind: paper
+  # Trapped short of the target and beyond Gamma': what the PPC-only controller (ex2_targets_ppc) does at the
+  # same targets, from the same rest points (see the end-point finding): findings, not Fig 10 reproduced.
+  - kind: finding
     metric: final_goal_error
     op: ge
     value: 0.5
     over: rate
     min_rate: 0.9
-    claim: "(sweep) without the clamp the arm is trapped short of the target for >= 90 % of the targets"
+    note: "Measured (seed 3): 60/60, as ex2_targets_ppc (Fig 7's controller) at the same targets."
+    claim: "(sweep) without the clamp the arm is trapped short of the target at >= 90 % of the targets, as with the PPC alone"
     quote: "therefore trapping the robot in a local minima"
     figure: ex2_targets_no_clamp
-  - kind: paper
+  - kind: finding
     metric: final_clearance
     op: ge
     value: 0.15
     over: rate
     min_rate: 0.9
-    claim: "(sweep) without the clamp the arm ends outside the LAC's region (beyond Gamma') for >= 90 %"
+    note: "Measured (seed 3): 60/60, at the PPC-only rest points (0/60 end >= 0.1 m from them)."
+    claim: "(sweep) without the clamp the arm ends beyond Gamma' at >= 90 %, where the PPC alone ends too"
     quote: "As a result the field from u_g pushed the arm outside the region of efficacy of the LAC"
     figure: ex2_targets_no_clamp
   # "Trapped somewhere else than Fig 7": each target's end point against the same target's Fig 7 end point
@@ -66,7 +70,8 @@ expect:
     note: "Measured (seed 3): 0 of 60 targets (95 % Wilson 0-6 %); Fig 10's and Fig 7's end points are at
       most 8 mm apart. PD + PPC have one rest point per target, beyond Gamma' (u_g's push into the face at
       rest, 0.03-0.50 N, is below a0 / 2 = 0.5 N), where the LAC is zero: both runs end there. The readings
-      tried to trap the arm elsewhere are listed in ex2_no_clamp.yaml."
+      tried to trap the arm elsewhere are listed in ex2_no_clamp.yaml; the best, a barrier-shaped static
+      PPC (a0 = 0.2), ends >= 0.1 m from its own Fig 7 end at 21/60 (LAC >= 1 s at 27/60, 10/60 reach)."
     figure: ex2_targets_no_clamp
   - kind: finding
     metric: term_active_time.lac

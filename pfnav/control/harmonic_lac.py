@@ -6,12 +6,13 @@ xi_n toward xi_r, each piece of the band its own way round. Q_t is Q_n (eq 6, so
 the sign per boundary sample from the band's partition (:mod:`pfnav.control.band`; why this is eq 8's
 field: :mod:`pfnav.fields.boundary`). Magnitude eq 9, M_t = alpha_2(q) V2t with
 
-    alpha_2(q) = gain + dominate * max(0, -Q_t . f_g(q)),
+    alpha_2(q) = gain + dominate * max(0, -Q_t . f_g(q)) + u_g_scale * |f_g(q)|,
 
 f_g u_g's stiffness force at q (the band's ``u_g`` model): with ``dominate = 1`` the LAC cancels the part
 of u_g that pulls back along the face and drives with ``gain`` on top ("u_1 is dependent on u_g", eq 3;
 eq 5's alpha_2(q) is a function of q, and eq 11 sizes the velocity PPC's gain the same way, from the
-sup of the opposing dynamics); ``dominate = 0`` is the constant gain. Two readings of V2t (eq 9 is
+sup of the opposing dynamics); ``dominate = 0`` is the constant gain; ``u_g_scale`` scales it with
+u_g's whole stiffness force (a reading tried for Fig 10, issue 19). Two readings of V2t (eq 9 is
 garbled; the profile is a config choice):
 
 * ``eq9``: V2t = 1 on Gamma and on Gamma' = {V1n = C/2}, 0 on Gamma_delta, i.e. min(1, 2 V1n / C);
@@ -46,10 +47,11 @@ class HarmonicLACSpec(BandTermSpec):
     type: Literal["harmonic_lac"] = "harmonic_lac"
     gain: NonNegativeFloat = 1.0  # alpha_2's constant part [N]
     dominate: NonNegativeFloat = 0.0  # times u_g's adverse tangential pull added to alpha_2 (needs band.u_g)
+    u_g_scale: NonNegativeFloat = 0.0  # times |f_g(q)| (u_g's stiffness force) added to alpha_2 (needs band.u_g)
     profile: Literal["eq9", "inner", "plateau"] = "eq9"
     ramp: float = Field(0.2, gt=0.0, le=1.0, description="plateau: ramp width as a fraction of [C/2, C]")
 
-    batch_fields = ("gain", "dominate")
+    batch_fields = ("gain", "dominate", "u_g_scale")
     ablations = {**BandTermSpec.ablations,
                  "reversed": "the LAC along -Q_t (eq 8's tangent field flipped: flows toward xi_n, away from xi_r)",
                  "no_dominance": "eq 5's alpha_2(q) without u_g's adverse pull (a constant gain, dominate = 0)",
@@ -59,10 +61,12 @@ class HarmonicLACSpec(BandTermSpec):
         dominate = self.stacked(batch, "dominate")
         if self.ablated("no_dominance"):
             dominate = 0.0 * dominate
-        context = band_context(self.effective_band(), world, needs="dominance" if np.any(dominate > 0) else "tangent")
+        scale = self.stacked(batch, "u_g_scale")
+        needs = "dominance" if np.any(dominate > 0) or np.any(scale > 0) else "tangent"
+        context = band_context(self.effective_band(), world, needs=needs)
         return HarmonicLAC(self.label, context, self.stacked(batch, "gain"), dominate,
                            "flat" if self.ablated("flat_strength") else self.profile, self.ramp,
-                           sign=-1.0 if self.ablated("reversed") else 1.0)
+                           sign=-1.0 if self.ablated("reversed") else 1.0, u_g_scale=scale)
 
 
 def lac_profile(v1n: np.ndarray, C: float, profile: str, ramp: float = 0.2) -> np.ndarray:
@@ -77,9 +81,9 @@ def lac_profile(v1n: np.ndarray, C: float, profile: str, ramp: float = 0.2) -> n
 
 
 class HarmonicLAC(Term):
-    def __init__(self, name, context, gain, dominate, profile, ramp, sign=1.0):
+    def __init__(self, name, context, gain, dominate, profile, ramp, sign=1.0, u_g_scale=0.0):
         self.name, self.context, self.gain, self.dominate = name, context, gain, dominate
-        self.profile, self.ramp, self.sign = profile, ramp, sign
+        self.profile, self.ramp, self.sign, self.u_g_scale = profile, ramp, sign, u_g_scale
 
     def __call__(self, t, state):
         context = self.context
@@ -88,8 +92,9 @@ class HarmonicLAC(Term):
         qt = self.sign * context.tangent(position, qn)
         strength = np.where(inside, lac_profile(v1n, context.fields.C, self.profile, self.ramp), 0.0)
         alpha_2 = self.gain
-        if np.any(self.dominate > 0):
-            adverse = np.maximum(0.0, -np.sum(qt * context.goal_force(state), axis=1))
-            alpha_2 = alpha_2 + self.dominate * adverse
+        if np.any(self.dominate > 0) or np.any(self.u_g_scale > 0):
+            pull = context.goal_force(state)
+            adverse = np.maximum(0.0, -np.sum(qt * pull, axis=1))
+            alpha_2 = alpha_2 + self.dominate * adverse + self.u_g_scale * np.linalg.norm(pull, axis=1)
         force = (alpha_2 * strength)[:, None] * qt
         return context.to_generalized(state, force)

@@ -9,6 +9,8 @@ normal component of the dynamics it must hold, as eq 11 sizes the velocity PPC's
 |e_n^T f| ("u_1 is dependent on u_g", eq 3). With ``dominate = 1`` the rest point of PPC + u_g on a face
 where u_g pushes with p lies at V2n = p / (a0 + p) < 1 (no static penetration whatever the target), inside
 Gamma' where p > a0.
+``static_profile: barrier`` reads eq 7's magnitude as alpha_1 V2n / (1 + b - V2n) (b = ``barrier``): weak
+far from the face, alpha_1 / b at it (a reading tried for Fig 10, issue 19; ex2_no_clamp.yaml).
 Zero outside the band. The clamp (the extra Dirichlet value V2n = -1 on Gamma'_o) is the separate term
 ``harmonic_clamp``.
 """
@@ -18,7 +20,7 @@ from __future__ import annotations
 from typing import Literal
 
 import numpy as np
-from pydantic import NonNegativeFloat
+from pydantic import NonNegativeFloat, PositiveFloat
 
 from pfnav.control.band import BandTermSpec, alpha_1, band_context
 from pfnav.control.base import Term, World
@@ -33,6 +35,10 @@ class HarmonicPPCSpec(BandTermSpec):
     a0: NonNegativeFloat = 1.0  # alpha_1'': static strength at Gamma [N]
     a1: NonNegativeFloat = 0.0  # alpha_1' = a1 |q'_n| [N s/m]
     dominate: NonNegativeFloat = 0.0  # times |Q_n . f_g| added to alpha_1'' (needs band.u_g)
+    # eq 7's magnitude profile (a reading: eq 7 is garbled): "linear" alpha_1 V2n; "barrier" alpha_1 V2n /
+    # (1 + barrier - V2n), weak far out and growing as the face nears (issue 19's barrier-shaped PPC)
+    static_profile: Literal["linear", "barrier"] = "linear"
+    barrier: PositiveFloat = 0.1  # barrier profile: its value at the face is alpha_1 / barrier
 
     batch_fields = ("a0", "a1", "dominate")
     ablations = {**BandTermSpec.ablations,
@@ -46,7 +52,8 @@ class HarmonicPPCSpec(BandTermSpec):
         a0, a1 = self.stacked(batch, "a0"), self.stacked(batch, "a1")
         return HarmonicPPC(self.label, context, 0.0 * a0 if self.ablated("no_static_gain") else a0,
                            0.0 * a1 if self.ablated("no_speed_gain") else a1, self.stacked(batch, "dominate"),
-                           flat=self.ablated("flat_strength"), sign=-1.0 if self.ablated("reversed") else 1.0)
+                           flat=self.ablated("flat_strength"), sign=-1.0 if self.ablated("reversed") else 1.0,
+                           barrier=self.barrier if self.static_profile == "barrier" else None)
 
 
 def static_gain(context, a0, dominate, state, qn) -> np.ndarray:
@@ -57,15 +64,18 @@ def static_gain(context, a0, dominate, state, qn) -> np.ndarray:
 
 
 class HarmonicPPC(Term):
-    def __init__(self, name, context, a0, a1, dominate, flat=False, sign=1.0):
+    def __init__(self, name, context, a0, a1, dominate, flat=False, sign=1.0, barrier=None):
         self.name, self.context, self.a0, self.a1, self.dominate = name, context, a0, a1, dominate
         self.flat, self.sign = flat, sign  # ablations (HarmonicPPCSpec.ablations)
+        self.barrier = barrier  # None: the linear profile
 
     def __call__(self, t, state):
         position, velocity = self.context.kinematics(state)
         v2n, qn, inside = self.context.normal(position)
         if self.flat:
             v2n = np.where(inside, 1.0, 0.0)
+        elif self.barrier is not None:
+            v2n = v2n / (1.0 + self.barrier - v2n)
         normal_speed = np.sum(velocity * qn, axis=1)
         a0 = static_gain(self.context, self.a0, self.dominate, state, qn)
         force = (self.sign * alpha_1(a0, self.a1, normal_speed) * v2n)[:, None] * qn

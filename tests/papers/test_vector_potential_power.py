@@ -29,11 +29,14 @@ def test_dropping_the_clamp_leaves_fig8_trapped(tmp_path):
     assert any("sweeps the gripper to the target" in c for c in failed), failed
 
 
-def test_zero_normal_damping_costs_fig8_its_clearance(tmp_path):
-    """Ingredient: the damping along the normal (section V's u_d, gain to 0). Caught by: "Fig 8: goes round
-    with at least 2 cm clearance" — undamped, the clamp pulls the gripper to within ~1 cm of the face."""
-    failed = _failing(tmp_path, "ex2_full", ["controller.terms[4].gain=0", "sim.t_final=40"])
-    assert any("2 cm clearance" in c for c in failed), failed
+def test_zero_normal_damping_in_fig8_leaves_fig9_no_shakier(tmp_path):
+    """Ingredient: the damping along the normal (section V's u_d, gain to 0) in Fig 8. Caught by: "Fig 9:
+    ... visibly shakier than Fig 8's" (Fig 8's 2 cm clearance, which it also costs, is a finding: it holds at
+    34/60 targets only) — undamped, Fig 8 is Fig 9 and the ratio is 1."""
+    horizon = "sim.t_final=40"  # motion.jitter does not depend on the horizon once the arm rests
+    _failing(tmp_path, "ex2_full", ["controller.terms[4].gain=0", horizon])
+    failed = _failing(tmp_path, "ex2_no_damping", [horizon])
+    assert any("visibly shakier" in c for c in failed), failed
 
 
 def test_fig9_with_the_normal_damping_back_is_not_shakier(tmp_path):
