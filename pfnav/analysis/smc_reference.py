@@ -137,6 +137,56 @@ def safe_zone_metrics(t, zeta, vd, a0: float, v0: float) -> dict:
             "zeta_min_at_cruise": float(zeta[cruise].min()) if cruise.any() else None}
 
 
+def paper_sliding_variables(t, phi, speed, omega, table: dict, a0: float, v0: float, c: float):
+    """``(s_t, s_r, vd)`` of eqs 10-11 with vd of eq 8, from the logged state and the field's reference
+    (phi_d of eq 7 and its rate along the motion, as the term logs them), not from the controller's own
+    sliding variables: an ablated controller (eq 8 or eq 11 changed) is then judged by the paper's
+    manifolds. In the terminal mode (not the paper's) the term's own reference is kept."""
+    from pfnav.control.gradient_reference import desired_speed, wrap_angle
+
+    terminal = table["terminal"] > 0
+    vd = np.where(terminal, table["vd"], desired_speed(t, table["zeta"], a0, v0))
+    s_t = speed - vd  # eq 10
+    s_r = np.where(terminal, table["s_r"], c * wrap_angle(phi - table["phi_d"]) + omega - table["phi_d_rate"])
+    return s_t, s_r, vd  # eq 11
+
+
+def cone_metrics(t, r, branch, min_rate: float = 0.1) -> dict:
+    """The collision-cone branch against the measured approach: eqs 19-20 grow R~ exactly while the robot
+    and the obstacle close in (V_r = dr/dt < 0, eq 14). dr/dt here is the central difference of the logged
+    centre distance, independent of the law's V_r; samples where |dr/dt| < ``min_rate`` m/s (near a sign
+    change of V_r, within a sample of it, or below beta's 0/0 guard) are left out."""
+    rate = np.gradient(r, t)
+    clear = np.abs(rate) >= min_rate
+    agree = (branch > 0) == (rate < 0)
+    return {"samples": int(clear.sum()), "fraction_agree": float(np.mean(agree[clear])) if clear.any() else None,
+            "min_rate": min_rate}
+
+
+def energy_metrics(t, speed, turn_rate, tau_t, tau_r, plant_spec, safety: float = 6.0) -> dict:
+    """Work-energy balance of the unicycle (eqs 2-3), written from the plant spec, not from its code:
+    E = m vC^2/2 + J omega^2/2 and E(t) - E(0) = integral of (tau_t - N_t) vC + (tau_r - N_r) omega dt,
+    N = amplitude sin(frequency t + phase). The power is known at the samples, so the integral is the
+    trapezoid rule; its error on interval k is about h^3 |P''_k| / 12 (P'' from second differences), and
+    ``tolerance`` is ``safety`` times their sum: 6 covers a jump of P inside an interval, whose trapezoid
+    error is up to h |jump| / 2 = 6 h^3 |P''| / 12 with P'' ~ jump / h^2. The check is meaningful when the
+    samples are the integration steps (record_dt = dt) and the torque is continuous (a boundary layer)."""
+    p = plant_spec
+    n_t = p.Nt_amplitude * np.sin(p.Nt_frequency * t + p.Nt_phase)
+    n_r = p.Nr_amplitude * np.sin(p.Nr_frequency * t + p.Nr_phase)
+    energy = 0.5 * p.mass * speed**2 + 0.5 * p.inertia * turn_rate**2
+    power = (tau_t - n_t) * speed + (tau_r - n_r) * turn_rate
+    h = np.diff(t)
+    work = np.concatenate([[0.0], np.cumsum(h * (power[1:] + power[:-1]) / 2)])
+    residual = np.abs(energy - energy[0] - work)
+    curvature = np.abs(np.diff(power, 2)) / h[1:] ** 2 if len(t) > 2 else np.zeros(1)
+    local = np.concatenate([[0.0], h[1:] ** 3 * curvature / 12])
+    tolerance = safety * float(np.sum(local)) + 1e-9
+    return {"residual_max": float(residual.max()), "tolerance": tolerance,
+            "residual_ratio": float(residual.max() / tolerance), "energy_max": float(energy.max()),
+            "work_abs_max": float(np.abs(work).max())}
+
+
 @register("analysis", "smc_reference")
 class SMCReferenceSpec(AnalysisSpec):
     """Simulate, then log the harmonic_smc reference, sliding variables and radii per sample (Figs 5-8)."""
@@ -170,9 +220,15 @@ class SMCReferenceSpec(AnalysisSpec):
         table = {key: np.array([row[key][0] for row in logged]) for key in logged[0]}
         for name, distance in result.obstacle_distances.items():
             table[f"clearance_{name}"] = distance[rows, 0]
+        s = term.spec
+        state_names = system.plant.state_names
+        table["s_t_control"], table["s_r_control"] = table["s_t"], table["s_r"]
+        table["s_t"], table["s_r"], table["vd_eq8"] = paper_sliding_variables(
+            t, states[:, state_names.index("phi")], states[:, state_names.index("vC")],
+            states[:, state_names.index("omega")], table,
+            s.a0, s.v0, s.c)
         columns = ["t", *table]
         write_csv(run_dir / "reference.csv", columns, np.column_stack([t, *table.values()]))
-        s = term.spec
         # The paper's law is judged before the terminal mode (not the paper's) takes over.
         entered = np.flatnonzero(table["terminal"] > 0)
         end = float(t[entered[0]]) if len(entered) else float(t[-1]) + 1.0
@@ -188,14 +244,19 @@ class SMCReferenceSpec(AnalysisSpec):
                                              states[:, system.plant.state_names.index("omega")], table["terminal"],
                                              system.goal_tolerance)
         metrics["safe_zone"] = safe_zone_metrics(t, table["zeta"], table["vd"], s.a0, s.v0)
+        metrics["collision_cone"] = {n: cone_metrics(t, table[f"r_{n}"], table[f"branch_{n}"]) for n in names}
         metrics["security_radius_min"] = {n: float(table[f"radius_{n}"].min()) for n in term.obstacle_names}
         metrics["security_radius_max"] = {n: float(table[f"radius_{n}"].max()) for n in term.obstacle_names}
         metrics["centre_min_distance"] = {n: float(table[f"r_{n}"].min()) for n in term.obstacle_names}
         metrics["centre_max_distance"] = {n: float(table[f"r_{n}"].max()) for n in term.obstacle_names}
         goal = system.goal[0]
         metrics["obstacle_goal_min_distance"] = {
-            n: float(min(np.linalg.norm(term.obstacle_states(tk)[0][j] - goal) for tk in t))
+            n: float(min(np.linalg.norm(term.obstacle_states(tk)[0][0, j] - goal) for tk in t))
             for j, n in enumerate(term.obstacle_names)}
+        metrics["sliding"]["control_s_r_deviation"] = float(np.max(np.abs(table["s_r"] - table["s_r_control"])[law]))
+        metrics["sliding"]["control_vd_deviation"] = float(np.max(np.abs(table["vd_eq8"] - table["vd"])[law]))
+        metrics["energy"] = energy_metrics(t, states[:, state_names.index("vC")], states[:, state_names.index("omega")],
+                                           table["tau_t"], table["tau_r"], spec.plant)
         metrics["final_speed"] = float(abs(states[-1, system.plant.state_names.index("vC")]))
         metrics["final_vd"] = float(table["vd"][-1])
         return metrics

@@ -41,18 +41,14 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
 from pfnav.control.base import Term, TermSpec
 from pfnav.control.gradient_reference import desired_heading, speed_profiles, wrap_angle
-from pfnav.fields.harmonic_dipole import time_varying_field
+from pfnav.fields.harmonic_dipole import DipoleLaw, time_varying_field
 from pfnav.fields.obstacle_blend import blend, nearest_obstacle
 from pfnav.registry import register
 
 
 def shape_centre(shape) -> np.ndarray:
-    """The obstacle centre the dipole is placed at (t = 0)."""
-    if hasattr(shape, "center"):
-        return np.asarray(shape.center, dtype=float)
-    if hasattr(shape, "vertices"):
-        return np.mean(np.asarray(shape.vertices, dtype=float), axis=0)
-    raise ValueError(f"harmonic_smc: no centre for a {type(shape).__name__}")
+    """The obstacle centre the dipole is placed at (t = 0): the shape's reference point."""
+    return np.asarray(shape.build().centre, dtype=float)
 
 
 @register("term", "harmonic_smc")
@@ -60,6 +56,23 @@ class HarmonicSMCSpec(TermSpec):
     """Sliding-mode tracking (eqs 10-13) of a collision-cone harmonic dipole field (eqs 7-8, 14-20, sec VI)."""
 
     type: Literal["harmonic_smc"] = "harmonic_smc"
+    ablations = {
+        "no_radius_gradient": "E2 of eq 26 off: the anti-gradient of eq 18 without the term through R~(r)",
+        "e2_sign": "E2 of eq 26 with the opposite sign",
+        "rho1_fixed": "rho1 = R/(R + D) at the base radius R instead of R~/(R~ + D) (eq 18): the dipole's "
+                      "strength does not follow the collision cone (obstacle 1: the constant 1/7)",
+        "cone_reversed": "the collision-cone test reversed: R~ grows when V_r > 0 (eqs 19-20 swapped)",
+        "no_beta": "R~ = R + h/r: beta = |V_theta|/|V| of eq 19 (the trend to collide) dropped",
+        "obstacle_sign": "the obstacle's part of eq 18 with the opposite sign (the obstacle attracts)",
+        "no_phi_d_rate": "s_r = c phi_e + omega: eq 11's phi_e' without its -phi_d' term",
+        "phi_e_sign": "phi_e = phi_d - phi (eq 11 with the error's sign reversed)",
+        "tau_t_sign": "tau_t = +tau_t~ sign(s_t) (eq 12's sign reversed)",
+        "tau_r_sign": "tau_r = +tau_r~ sign(s_r) (eq 13's sign reversed)",
+        "no_ramp": "vd = min(v0, sqrt(2 a0 zeta)): eq 8 without the start ramp a0 t",
+        "no_approach": "vd = min(a0 t, v0): eq 8 without the goal approach sqrt(2 a0 zeta)",
+        "no_blend": "section VI's blend off: the nearest obstacle's field alone (Delta_d-bar = 0, the hard "
+                    "switching the paper rejects)",
+    }
     a0: PositiveFloat = Field(0.2, description="maximum acceleration of vd [m/s^2] (eq 8)")
     v0: PositiveFloat = Field(1.0, description="cruise speed [m/s] (eq 8)")
     c: PositiveFloat = Field(1.0, description="s_r = c phi_e + phi_e' (eq 11) [1/s]")
@@ -71,6 +84,8 @@ class HarmonicSMCSpec(TermSpec):
     delta_d: NonNegativeFloat = Field(1.0, description="tolerance Delta_d-bar [m] of the blending (sec VI)")
     collision_cone: bool = Field(True, description="False: R~ = R always (the static dipole of section III)")
     radius_gradient: bool = Field(True, description="include E2 (eq 26), the gradient through R~(r)")
+    relative_speed_floor: NonNegativeFloat = Field(
+        0.05, description="beta's 0/0 guard [m/s]: below this relative speed R~ = R (no trend to collide)")
     obstacles: list[str] | None = Field(None, description="obstacles in the field (default: all)")
     boundary_layer: NonNegativeFloat = Field(0.0, description="0: sign(s) (paper); > 0: saturation width")
     fd_step: PositiveFloat = Field(1e-4, description="time step [s] of the central difference for phi_d'")
@@ -98,6 +113,15 @@ class HarmonicSMCSpec(TermSpec):
     def build(self, batch=None, world=None) -> HarmonicSMC:
         return HarmonicSMC(self, world)
 
+    @property
+    def law(self) -> DipoleLaw:
+        """Eqs 18-20 as this term evaluates them (its flags, beta's guard and its ablations)."""
+        return DipoleLaw(R=self.R, R_max=self.R_max, h=self.h, collision_cone=self.collision_cone,
+                         radius_gradient=self.radius_gradient and not self.ablated("no_radius_gradient"),
+                         speed_floor=self.relative_speed_floor, rho1_fixed=self.ablated("rho1_fixed"),
+                         cone_reversed=self.ablated("cone_reversed"), e2_sign=self.ablated("e2_sign"),
+                         no_beta=self.ablated("no_beta"), obstacle_sign=self.ablated("obstacle_sign"))
+
 
 class HarmonicSMC(Term):
     def __init__(self, spec: HarmonicSMCSpec, world):
@@ -115,17 +139,18 @@ class HarmonicSMC(Term):
         if unknown:
             raise ValueError(f"harmonic_smc: unknown obstacles {unknown}; the world has "
                              f"{[o.name for o in world.obstacles]}")
-        self.centres = [shape_centre(o.shape) for o in self.obstacles]
         self.obstacle_names = [o.name for o in self.obstacles]
+        self.law = spec.law
 
     def obstacle_centres(self, t: float) -> np.ndarray:
-        """Centres of the field's obstacles at t, ``(n, 2)``."""
-        return np.array([c + o.motion.offset(t) for c, o in zip(self.centres, self.obstacles, strict=True)])
+        """Centres of the field's obstacles at t, ``(B, n, 2)`` (``B`` = 1 where no obstacle varies by point)."""
+        return np.stack(np.broadcast_arrays(*[np.atleast_2d(o.centre(t)) for o in self.obstacles]), axis=-2)
 
     def obstacle_states(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        """Centres and velocities of the field's obstacles at t: ``(n, 2)`` each."""
-        velocities = np.array([o.motion.velocity(t) for o in self.obstacles])
-        return self.obstacle_centres(t).reshape(-1, 2), velocities.reshape(-1, 2)
+        """Centres and velocities of the field's obstacles at t: ``(B, n, 2)`` each."""
+        velocities = np.stack(np.broadcast_arrays(*[np.atleast_2d(o.velocity(t)) for o in self.obstacles]),
+                              axis=-2)
+        return self.obstacle_centres(t), velocities
 
     def field(self, times, position, robot_velocity, branch=None):
         """Blended E ``(K, B, 2)`` at K times ``times`` for positions ``(K, B, 2)``, its diagnostics
@@ -135,13 +160,12 @@ class HarmonicSMC(Term):
         if not self.obstacles:
             to_goal = position - self.goal
             return -to_goal / np.sum(to_goal**2, axis=-1, keepdims=True), {}, None
-        centres = np.stack([self.obstacle_centres(t) for t in times])[:, None]  # (K, 1, n, 2)
-        velocities = np.array([o.motion.velocity(times[0]) for o in self.obstacles]).reshape(1, 1, -1, 2)
+        centres = np.stack([self.obstacle_centres(t) for t in times])  # (K, B, n, 2)
+        velocities = self.obstacle_states(times[0])[1][None]  # (1, B, n, 2)
         E, info = time_varying_field(position[:, :, None], robot_velocity[:, :, None], self.goal[None, :, None],
-                                     centres, velocities, s.R, s.R_max, s.h, s.radius_gradient, s.collision_cone,
-                                     branch="first" if branch is None else branch[:2])
+                                     centres, velocities, self.law, branch="first" if branch is None else branch[:2])
         nearest = nearest_obstacle(info["d"][:1]) if branch is None else branch[2]
-        chosen, mu = blend(E, info["d"], s.delta_d, nearest)
+        chosen, mu = blend(E, info["d"], 0.0 if s.ablated("no_blend") else s.delta_d, nearest)
         info["mu"] = mu
         return chosen, info, (info["approaching"][:1], info["grown"][:1], nearest)
 
@@ -161,17 +185,18 @@ class HarmonicSMC(Term):
         v = state[:, self.index["vC"]]
         zeta = np.linalg.norm(position - self.goal, axis=1)
         ramp, cruise, approach = speed_profiles(t, zeta, s.a0, s.v0)
-        vd = np.minimum(np.minimum(ramp, cruise), approach)  # eq 8
+        vd = np.minimum(np.minimum(np.inf if s.ablated("no_ramp") else ramp, cruise),
+                        np.inf if s.ablated("no_approach") else approach)  # eq 8
         terminal = np.zeros(zeta.shape, dtype=bool)
         if s.terminal:
             terminal = zeta < s.terminal_radius
             phi_d, phi_d_rate, vd = self._terminal_reference(terminal, zeta, position, velocity, phi, phi_d,
                                                              phi_d_rate, vd)
-        phi_e = wrap_angle(phi - phi_d)
+        phi_e = wrap_angle(phi_d - phi) if s.ablated("phi_e_sign") else wrap_angle(phi - phi_d)
         s_t = v - vd  # eq 10
-        s_r = s.c * phi_e + (omega - phi_d_rate)  # eq 11
-        tau_t = -s.tau_t * self._switch(s_t)  # eq 12
-        tau_r = -s.tau_r * self._switch(s_r)  # eq 13
+        s_r = s.c * phi_e + (omega - (0.0 if s.ablated("no_phi_d_rate") else phi_d_rate))  # eq 11
+        tau_t = (1.0 if s.ablated("tau_t_sign") else -1.0) * s.tau_t * self._switch(s_t)  # eq 12
+        tau_r = (1.0 if s.ablated("tau_r_sign") else -1.0) * s.tau_r * self._switch(s_r)  # eq 13
         out = {"zeta": zeta, "v_ramp": ramp, "v_cruise": cruise, "v_approach": approach, "vd": vd,
                "phi_d": phi_d, "phi_d_rate": phi_d_rate, "phi_e": phi_e, "s_t": s_t, "s_r": s_r,
                "tau_t": tau_t, "tau_r": tau_r, "terminal": terminal.astype(float)}

@@ -14,7 +14,7 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, field_validator
 
-from pfnav.obstacles.shapes import ShapeSpec
+from pfnav.obstacles.shapes import Geometry, ShapeSpec
 from pfnav.registry import lookup, register
 
 
@@ -41,15 +41,48 @@ class GrownSpec(ShapeSpec):
             raise ValueError("a grown shape inside a grown shape: grow the inner shape once by the sum")
         return lookup("shape", value["type"]).model_validate(value)
 
+    batch_fields = ("by",)  # and the inner shape's, as ``shape.<field>``
+
     @property
     def center(self) -> np.ndarray:
         """The inner shape's reference point (where the harmonic_smc dipole sits)."""
-        from pfnav.control.harmonic_smc import shape_centre
+        return self.shape.build().centre
 
-        return shape_centre(self.shape)
+    def build(self, batch=None, world=None) -> Grown:
+        inner = None if batch is None else _Inner(batch)
+        return Grown(self.shape.build(inner), self._param(batch, "by"))
+
+
+class _Inner:
+    """The inner shape's view of a grown shape's batch: its fields are the outer ``shape.<field>``."""
+
+    def __init__(self, batch):
+        self.batch = batch
+
+    def __len__(self) -> int:
+        return len(self.batch)
+
+    def stacked_values(self, name: str) -> np.ndarray:
+        if hasattr(self.batch, "stacked_values"):
+            return self.batch.stacked_values(f"shape.{name}")
+        return np.asarray([_dotted(spec.shape, name) for spec in self.batch], dtype=float)
+
+
+def _dotted(obj, path: str):
+    for part in path.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
+class Grown(Geometry):
+    """The inner geometry's signed distance minus ``by`` (the Minkowski sum with the robot's disc)."""
+
+    def __init__(self, inner: Geometry, by):
+        self.inner, self.by = inner, by
+        self.centre = inner.centre
 
     def signed_distance(self, points):
-        return self.shape.signed_distance(points) - self.by
+        return self.inner.signed_distance(points) - self.by
 
     def normal(self, points):
-        return self.shape.normal(points)
+        return self.inner.normal(points)

@@ -15,6 +15,7 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.plants.base import PlantSpec
 from pfnav.plants.vehicle import PlanarVehicle
 from pfnav.registry import register
@@ -35,11 +36,21 @@ class UnicycleDynamicSpec(PlantSpec):
     Nr_phase: float = 0.0  # [rad]
 
     state_names = ("x", "y", "phi", "vC", "omega")
+    ablations = {
+        "no_Nt": "eq 2 without N_t: vC' = tau_t / m",
+        "no_Nr": "eq 3 without N_r: omega' = tau_r / J",
+        "disturbance_sign": "eqs 2-3 with +N: vC' = (tau_t + N_t)/m, omega' = (tau_r + N_r)/J",
+        "unit_mass": "eq 2 without m: vC' = tau_t - N_t",
+        "unit_inertia": "eq 3 without J: omega' = tau_r - N_r",
+        "kinematics_mirrored": "eq 1 with y' = -vC sin(phi) (the heading measured clockwise)",
+    }
     batch_fields = ("mass", "inertia", "Nt_amplitude", "Nt_frequency", "Nt_phase", "Nr_amplitude",
                     "Nr_frequency", "Nr_phase")
 
     def build(self, batch=None, world=None) -> UnicycleDynamic:
-        return UnicycleDynamic(**{name: self.stacked(batch, name) for name in self.batch_fields})
+        plant = UnicycleDynamic(**{name: self.stacked(batch, name) for name in self.batch_fields})
+        plant.ablate = frozenset(self.ablate)
+        return plant
 
 
 class UnicycleDynamic(PlanarVehicle):
@@ -56,12 +67,22 @@ class UnicycleDynamic(PlanarVehicle):
         (at, wt, pt), (ar, wr, pr) = self.Nt, self.Nr
         return at * np.sin(wt * t + pt), ar * np.sin(wr * t + pr)
 
+    ablate: frozenset = frozenset()
+
     def derivative(self, t, state, control):
+        xp = namespace(state, control)
+        off = self.ablate
         phi, v, omega = state[:, 2], state[:, 3], state[:, 4]
         n_t, n_r = self.disturbances(t)
-        return np.stack([v * np.cos(phi), v * np.sin(phi), omega,
-                         (control[:, 0] - n_t) / self.mass,  # eq 2
-                         (control[:, 1] - n_r) / self.inertia], axis=1)  # eq 3
+        sign = 1.0 if "disturbance_sign" in off else -1.0
+        n_t = 0.0 * n_t if "no_Nt" in off else n_t
+        n_r = 0.0 * n_r if "no_Nr" in off else n_r
+        mass = 1.0 if "unit_mass" in off else self.mass
+        inertia = 1.0 if "unit_inertia" in off else self.inertia
+        y_rate = -v * xp.sin(phi) if "kinematics_mirrored" in off else v * xp.sin(phi)
+        return xp.stack([v * xp.cos(phi), y_rate, omega,
+                         (control[:, 0] + sign * n_t) / mass,  # eq 2
+                         (control[:, 1] + sign * n_r) / inertia], axis=1)  # eq 3
 
     def turn_rate(self, state: np.ndarray) -> np.ndarray:
         return state[:, 4]

@@ -7,6 +7,7 @@ Components receive a :class:`FieldBatch` in place of a list of specs; ``Componen
 
 from __future__ import annotations
 
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -20,14 +21,24 @@ def _dotted(obj: Any, path: str) -> Any:
     return obj
 
 
+_ELEMENT = re.compile(r"^(\w+)\[(-?\d+)\]$")
+
+
 def with_values(spec, values: dict[str, float]):
-    """A copy of a (frozen) component spec with dotted fields replaced (values already checked)."""
+    """A copy of a (frozen) component spec with dotted fields replaced (values already checked); a name may
+    end in an element of a tuple field (``center[0]``)."""
     nested: dict[str, dict[str, float]] = {}
     update = {}
     for name, value in values.items():
         head, _, rest = name.partition(".")
+        element = _ELEMENT.match(head)
         if rest:
             nested.setdefault(head, {})[rest] = value
+        elif element:
+            field_name, k = element.group(1), int(element.group(2))
+            items = list(update.get(field_name, getattr(spec, field_name)))
+            items[k] = value
+            update[field_name] = tuple(items)
         else:
             update[head] = value
     for head, inner in nested.items():
@@ -52,10 +63,15 @@ class FieldBatch(Sequence):
         return with_values(self.spec, {name: float(v[index]) for name, v in self.values.items()})
 
     def stacked_values(self, name: str) -> np.ndarray:
+        """``name`` over the batch, ``(B,)`` or ``(B, k)``; a tuple field takes swept elements (``name[k]``)."""
         if name in self.values:
             return np.asarray(self.values[name], dtype=float)
         value = np.asarray(_dotted(self.spec, name), dtype=float)
-        return np.broadcast_to(value, (self.size, *value.shape)).copy()
+        stacked = np.broadcast_to(value, (self.size, *value.shape)).copy()
+        for key, column in self.values.items():
+            if key.startswith(name + "[") and (element := _ELEMENT.match(key.rpartition(".")[2])):
+                stacked[:, int(element.group(2))] = column
+        return stacked
 
 
 @dataclass

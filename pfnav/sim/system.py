@@ -95,8 +95,11 @@ def build_system(specs: Sequence | SpecBatch, point_indices: Sequence[int] | Non
     else:
         goal = np.array([s.controller.goal or [0.0] * n_task for s in specs], dtype=float)
         initial = np.array([[s.initial.get(n, 0.0) for n in plant.state_names] for s in specs], dtype=float)
-    obstacles = [
-        Obstacle(o.name or f"obstacle{i}", o.shape.build(), o.motion.build()) for i, o in enumerate(first.obstacles)
+    obstacles = [  # shapes and motions take their batch fields per point (obstacles[i].shape.radius ...)
+        Obstacle(o.name or f"obstacle{i}", o.shape, o.motion,
+                 o.shape.build(batch_of(f"obstacles[{i}].shape", lambda s, i=i: s.obstacles[i].shape)),
+                 o.motion.build(batch_of(f"obstacles[{i}].motion", lambda s, i=i: s.obstacles[i].motion)))
+        for i, o in enumerate(first.obstacles)
     ]
     indices = np.arange(size) if point_indices is None else np.asarray(point_indices)
     world = World(plant=plant, goal=goal, obstacles=obstacles, seed=first.sim.seed, point_indices=indices,

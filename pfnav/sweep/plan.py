@@ -1,10 +1,11 @@
 """Plan a sweep: validate its structure once, check the points' batch-field values as arrays, chunk.
 
 A swept path is an *array path* when it names a batch field of a component (``plant.mass``,
-``controller.terms[0].kd``, ``constraints[0].ppc.width``), a start state (``initial.x``) or a goal
-coordinate (``controller.goal[1]``) and all its values are numbers; every other path is *structural*.
-Points with equal structural values form a group: one full spec per group is built and validated (the
-group's first point that validates). A point's array values are then checked against the pydantic type
+``controller.terms[0].kd``, ``constraints[0].ppc.width``, an obstacle's ``obstacles[1].shape.radius`` or
+``obstacles[0].motion.phase``, a tuple's element ``obstacles[1].shape.center[0]``), a start state
+(``initial.x``) or a goal coordinate (``controller.goal[1]``) and all its values are numbers; every other
+path is *structural*. Points with equal structural values form a group: one full spec per group is built
+and validated (the group's first point that validates). A point's array values are then checked against the pydantic type
 and bounds of their fields, all points at once, plus the checks that read them (component model
 validators, the eq 14 velocity-PPC conflict, a start or goal inside an obstacle), once per distinct
 value. A point that fails is recorded failed with the reason; the others run.
@@ -25,7 +26,8 @@ import numpy as np
 from pfnav.sim.batch import with_values
 from pfnav.spec.errors import SpecError
 
-_COMPONENT = re.compile(r"^(plant|controller\.terms\[\d+\]|constraints\[\d+\])\.([A-Za-z_][\w.]*)$")
+_COMPONENT = re.compile(r"^(plant|controller\.terms\[\d+\]|constraints\[\d+\]|obstacles\[\d+\]\.(?:shape|motion))"
+                        r"\.([A-Za-z_][\w.]*(?:\[-?\d+\])?)$")
 _INITIAL = re.compile(r"^initial\.(\w+)$")
 _GOAL = re.compile(r"^controller\.goal\[(-?\d+)\]$")
 
@@ -171,9 +173,20 @@ def _array_candidate(path: str, column: np.ndarray, paths: list[str]) -> bool:
 
 def _batch_field(spec, path: str) -> bool:
     """A component path is an array path only if it names a batch field (others, e.g. a tentacle arm's
-    ``plant.segments``, which sets the state's size, are structural), as the module docstring says."""
+    ``plant.segments``, which sets the state's size, are structural), as the module docstring says. A
+    nested field (a grown shape's ``shape.radius``) is its owner's; a tuple element (``center[0]``) its
+    field's."""
     target = _component(spec, path)
-    return target is None or target[2] in type(target[0]).batch_fields
+    if target is None:
+        return True
+    component, name = target[0], re.sub(r"\[-?\d+\]$", "", target[2])
+    if name in type(component).batch_fields:  # batch_fields may name dotted paths (``ppc.width``)
+        return True
+    *parents, leaf = name.split(".")
+    owner = component
+    for part in parents:
+        owner = getattr(owner, part, None)
+    return leaf in getattr(type(owner), "batch_fields", ())
 
 
 def _python(value: Any) -> Any:
@@ -188,6 +201,9 @@ def _component(spec, path: str):
     prefix, name = match.groups()
     if prefix == "plant":
         return spec.plant, prefix, name
+    if prefix.startswith("obstacles"):
+        obstacle = spec.obstacles[int(prefix[prefix.index("[") + 1 : prefix.index("]")])]
+        return getattr(obstacle, prefix.rpartition(".")[2]), prefix, name
     index = int(prefix[prefix.index("[") + 1 : -1])
     items = spec.controller.terms if prefix.startswith("controller") else spec.constraints
     return items[index], prefix, name
@@ -222,7 +238,7 @@ def check_values(spec, plan: SweepPlan, indices: np.ndarray, source: str = "swee
         if target is None:
             continue
         component, prefix, name = target
-        if name not in type(component).batch_fields:
+        if not _batch_field(spec, path):
             raise SpecError(source, f"field `sweep`: `{path}` is not a batch field of {type(component).__name__}")
         by_component.setdefault(prefix, []).append(path)
         info = _field_info(component, name)
@@ -241,7 +257,8 @@ def check_values(spec, plan: SweepPlan, indices: np.ndarray, source: str = "swee
     for prefix, paths in by_component.items():
         component, _, _ = _component(spec, paths[0])
         _check_combinations(spec, plan, indices, prefix, component, paths, fail)
-    if spec.obstacles and any(_INITIAL.match(p) or _GOAL.match(p) for p in plan.array_paths):
+    if spec.obstacles and any(_INITIAL.match(p) or _GOAL.match(p) or p.startswith("obstacles[")
+                              for p in plan.array_paths):
         _check_placement(spec, plan, indices, fail)
     return failures
 
@@ -251,7 +268,8 @@ def _check_combinations(spec, plan, indices, prefix, component, paths, fail) -> 
     from pydantic import ValidationError
 
     cls = type(component)
-    validators = bool(cls.__pydantic_decorators__.model_validators)
+    # an obstacle's shape or motion: validated whole (a grown shape's inner shape has its own validators)
+    validators = bool(cls.__pydantic_decorators__.model_validators) or prefix.startswith("obstacles")
     conflicts = prefix.startswith("constraints") and hasattr(component, "conflicts_with_position_ppc")
     if not (validators or conflicts):
         return
@@ -288,13 +306,14 @@ def _check_placement(spec, plan, indices, fail) -> None:
     goal = batch.goal(len(plant.task_names)) if spec.controller.goal else None
     for index, obstacle in enumerate(spec.obstacles):
         label = obstacle.name or f"obstacles[{index}]"
-        offset = obstacle.motion.offset(0.0)
+        geometry = obstacle.shape.build(batch.component(f"obstacles[{index}].shape", obstacle.shape))
+        offset = obstacle.motion.build(batch.component(f"obstacles[{index}].motion", obstacle.motion)).offset(0.0)
         if start.shape[1] == 2:
-            inside = obstacle.shape.signed_distance(start - offset) < 0
+            inside = geometry.signed_distance(start - offset) < 0
             for k in np.flatnonzero(inside):
                 fail([indices[k]], f"the start {start[k].tolist()} lies inside obstacle {label!r}")
         if goal is not None and goal.shape[1] == 2:
-            inside = obstacle.shape.signed_distance(goal - offset) < 0
+            inside = geometry.signed_distance(goal - offset) < 0
             for k in np.flatnonzero(inside):
                 fail([indices[k]], f"the goal {goal[k].tolist()} lies inside obstacle {label!r}")
 

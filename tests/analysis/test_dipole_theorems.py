@@ -19,7 +19,7 @@ def test_theorem1_holds_for_the_static_dipole_and_radial_sign_is_exact():
     metrics, rows = spec._theorem1(spec.cases[0])
     assert metrics["fraction_positive"] == 1.0
     # on the axis behind the obstacle (phi = pi), E_r = rho1/r - 1/(r + D) exactly (rho1 = R/(R + D))
-    E, _, _ = case_field(np.array([[-0.5, 0.0]]), spec.cases[0], 1.0, 20.0, 2.0)
+    E, *_ = case_field(np.array([[-0.5, 0.0]]), spec.cases[0], spec.law())
     assert np.isclose(-E[0, 0], 1 / 7 / 0.5 - 1 / 6.5)
 
 

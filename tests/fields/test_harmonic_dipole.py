@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from pfnav.fields.harmonic_dipole import (
+    DipoleLaw,
     collision_cone,
     dipole_field,
     in_collision_cone,
@@ -68,7 +69,8 @@ def test_security_radius_cases():
     r = np.array([5.0, 5.0, 5.0, 0.2, 0.1])
     vr = np.array([0.3, -0.6, -1.0, -0.6, -0.6])  # receding, then approaching
     vt = np.array([0.4, 0.8, 0.0, 0.8, 0.8])
-    radius, beta, approaching, grown = security_radius(r, vr, vt, R, R_max, h)
+    LAW = DipoleLaw(R=R, R_max=R_max, h=h)
+    radius, beta, approaching, grown = security_radius(r, vr, vt, LAW)
     np.testing.assert_array_equal(approaching, vr < 0)
     assert radius[0] == R and not grown[0]  # V_r >= 0: R~ = R (eq 20)
     assert beta[1] == pytest.approx(0.8) and radius[1] == pytest.approx(1.0 + 2.0 / (5.0 * 0.8)) and grown[1]
@@ -77,9 +79,9 @@ def test_security_radius_cases():
     assert radius[4] == R_max and not grown[4]  # 1 + 2/(0.1 * 0.8) = 26 > Rbar: saturated
     assert np.all((radius >= R) & (radius <= R_max))
     # A frozen branch continues each branch's formula: "grown" at a point where V_r > 0 still gives R + h/(r beta).
-    frozen, *_ = security_radius(r, vr, vt, R, R_max, h, branch=(np.ones(5, bool), np.ones(5, bool)))
+    frozen, *_ = security_radius(r, vr, vt, LAW, branch=(np.ones(5, bool), np.ones(5, bool)))
     assert frozen[0] == pytest.approx(1.0 + 2.0 / (5.0 * 0.8)) and frozen[1] == radius[1]
-    receding, *_ = security_radius(r, vr, vt, R, R_max, h, branch=(np.zeros(5, bool), np.zeros(5, bool)))
+    receding, *_ = security_radius(r, vr, vt, LAW, branch=(np.zeros(5, bool), np.zeros(5, bool)))
     np.testing.assert_array_equal(receding, R)
 
 
@@ -89,7 +91,7 @@ def test_time_varying_field_radial_component_positive_inside_circle():
     for rr in (0.3, 0.8, 1.2):
         points = CENTRE + rr * np.column_stack([np.cos(angles), np.sin(angles)])
         robot_velocity = np.tile([1.0, 0.0], (len(points), 1))
-        E, info = time_varying_field(points, robot_velocity, GOAL, CENTRE, np.array([0.3, -0.2]), 1.0, 20.0, 2.0)
+        E, info = time_varying_field(points, robot_velocity, GOAL, CENTRE, np.array([0.3, -0.2]), DipoleLaw())
         inside = info["r"] < info["radius"]
         radial = np.sum(E * (points - CENTRE), axis=1) / info["r"]
         assert np.all(radial[inside] > 0)
