@@ -5,8 +5,8 @@ A swept path is an *array path* when it names a batch field of a component (``pl
 ``obstacles[0].motion.phase``, a tuple's element ``obstacles[1].shape.center[0]``), a start state
 (``initial.x``) or a goal coordinate (``controller.goal[1]``) and all its values are numbers; every other
 path is *structural*. Points with equal structural values form a group: one full spec per group is built
-and validated (the group's first point that validates). A point's array values are then checked against the pydantic type
-and bounds of their fields, all points at once, plus the checks that read them (component model
+and validated (the group's first point that validates). A point's array values are then checked against the
+pydantic type and bounds of their fields, all points at once, plus the checks that read them (component model
 validators, the eq 14 velocity-PPC conflict, a start or goal inside an obstacle), once per distinct
 value. A point that fails is recorded failed with the reason; the others run.
 """
