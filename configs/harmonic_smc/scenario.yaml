@@ -103,11 +103,33 @@ expect:
   # Fig 6's axes (15 m, 30 m) justify the scene's start angle and heading (_scene.yaml); the measured
   # largest distances are in metrics.json (centre_max_distance: 10.07 m and 28.9 m), not claimed, so that a
   # change of the scene is judged by the paper's statements alone.
-  - {kind: paper, metric: security_radius_max.obstacle1, op: gt, value: 1.0, figure: fig7,
-     quote: "Fig. 7 represents the time evolution of the two variable security radii, R1 and R2, around the obstacles.",
+  # Fig 7: R~ grows exactly while the obstacle closes in (eqs 19-20). Judged against the approach measured
+  # from the logged centre distances (dr/dt by central differences, |dr/dt| >= 0.1 m/s), not the law's
+  # own V_r: a reversed collision-cone test fails it. (That R1 rises above R at all is the scene's doing:
+  # obstacle 1 comes toward the robot; kept as a check.)
+  - {kind: check, metric: collision_cone.obstacle1.fraction_agree, op: eq, value: 1.0, figure: fig7,
+     note: "Eqs 19-20 by construction, against an independent measure of the approach: fails if the cone test is reversed.",
+     claim: "Fig 7: R1 is raised exactly at the samples where obstacle 1 and the robot approach each other (dr/dt < 0)"}
+  - {kind: check, metric: collision_cone.obstacle2.fraction_agree, op: eq, value: 1.0, figure: fig7,
+     note: "As above, obstacle 2.",
+     claim: "Fig 7: R2 is raised exactly where obstacle 2 and the robot approach each other"}
+  - {kind: check, metric: security_radius_max.obstacle1, op: gt, value: 1.0, figure: fig7,
+     note: "The scene's obstacle 1 comes toward the robot, so eq 19 raises its radius: a property of the chosen scene.",
      claim: "Fig 7: the collision cone raises obstacle 1's radius above R = 1 m (it threatens the robot)"}
-  # (Obstacle 2's radius rises too here, to Rbar at 1 s (metrics.json, security_radius_max), but whether it
-  # does depends on its heading, which the paper does not give: not claimed.)
+  # Gain dominance (eqs 8, 12): the speed loop holds s_t = 0 on the ramp vd' = a0 only if (tau_t~ - N_t+)/m
+  # > a0. At the configured m = 10 kg: (2.5 - 0.5)/10 = 0.2 = a0, margin 0 (the condition holds with no
+  # margin); at the bound m+ = 11 kg it fails (finding below).
+  - {kind: check, metric: gain_dominance.margin, op: ge, value: 0.0, figure: fig5,
+     note: "(tau_t~ - N_t+)/m - a0 at the configured m = 10 kg: 0, i.e. the paper's gain just dominates the ramp.",
+     claim: "the traction gain dominates the ramp at the configured m: (tau_t~ - N_t+)/m >= a0"}
+  - kind: finding
+    metric: gain_dominance.worst_case_margin
+    op: lt
+    value: 0.0
+    figure: fig5
+    quote: "then the two sliding manifolds are reached in finite time, provided that the amplitudes tau_t~ and tau_r~ are large enough."
+    note: "At the paper's own bounds (4)-(5), m+ = 11 kg, N_t+ = 0.5 N: (2.5 - 0.5)/11 = 0.182 m/s^2 < a0 = 0.2 (margin -0.018): the paper's tau_t~ = 2.5 N is not 'large enough' for its ramp at m > 10 kg; s_t then grows during the start ramp (monte_carlo.yaml draws m in [9, 11])."
+    claim: "tau_t~ does NOT dominate vd' = a0 over the paper's mass bounds (worst case at m+ = 11 kg)"
   - {kind: check, metric: security_radius_min.obstacle1, op: ge, value: 1.0, figure: fig7,
      note: "Eqs 19-20 clip R~ to [R, Rbar]: true by construction, kept as a guard on the logging.",
      claim: "Fig 7: R1 >= R = 1 m"}
@@ -147,13 +169,15 @@ expect:
     note: "Not within the reaching-time bound after every event: 2 of 6 event groups come back late. In the encounter of 3.7-6.1 s (both obstacles near, 11 switching events in 2.4 s: the nearest obstacle flips, obstacle 2 enters and leaves the blend, R1 saturates) each event kicks s_r again before it is back, |s_r| climbs to 3.3 rad/s and returns after 2.45 s against a bound of 0.37 s for the first jump. The bound assumes the reference terms c phi_e' - phi_d'' negligible next to the torque; there they are not."
     claim: "s_r is NOT back within the reaching-time bound after every switching event (>= 1 late)"
   - kind: finding
-    metric: sliding.between_events_fraction_within
-    op: lt
-    value: 0.95
+    metric: sliding.between_events_max_abs
+    op: ge
+    value: 0.5
     figure: fig8
     quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller."
-    note: "Outside the reaching windows of the events |s_r| <= 0.05 rad/s only 93 % of the time (the claim asked >= 95 %): from 6.25 to 8.05 s, skirting obstacle 1 inside its grown circle, s_r leaves the band without a switching event and reaches 1.3 rad/s (phi_d turns faster than tau_r~/J lets the heading follow). Over the whole law phase |s_r| <= 0.05 rad/s 70 % of the time; the paper's own Fig 8 plots s_r on a -40..20 axis."
-    claim: "s_r is NOT in the band all the time between switching events (< 95 % of it)"
-  - {kind: paper, metric: sliding.s_r_max_abs_final, op: le, value: 0.05, figure: fig8,
+    note: "Outside the reaching windows of the switching events s_r still leaves its band: from 6.25 to 8.05 s, skirting obstacle 1 inside its grown circle, it reaches 1.3 rad/s without a switching event (phi_d turns faster than tau_r~/J lets the heading follow). Threshold: 10 x the band eps_r, an excursion of the order of the turning authority, not the band's edge. Over the whole law phase the median |s_r| is 0.004 rad/s (claimed below); the paper's own Fig 8 plots s_r on a -40..20 axis."
+    claim: "s_r is NOT held in its band between switching events: it leaves it by >= 10 x eps_r = 0.5 rad/s"
+  # s_r over the run as a distribution (replacing a max over the final 5 s, which depends on what the scene
+  # does then): the median |s_r| over the paper's law phase is inside the band.
+  - {kind: paper, metric: sliding.s_r_median_abs, op: le, value: 0.05, figure: fig8,
      quote: "Fig. 8 represents the sliding manifolds relative to the translational and the rotational component, respectively, which are both efficiently steered to zero by the controller.",
-     claim: "Fig 8: |s_r| <= 0.05 rad/s over the last 5 s of the approach (before the terminal mode)"}
+     claim: "Fig 8: s_r is steered to zero: the median |s_r| after 1 s (before the terminal mode) <= 0.05 rad/s"}

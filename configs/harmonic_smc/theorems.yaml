@@ -11,6 +11,18 @@
 # Theorem 2: gradient lines dp/ds = E/|E| (solve_ivp RK45, max step 0.25 m) from a 10 x 10 grid of starts
 # in [-15, 15]^2 ([-30, 40] x [-35, 35] for the Rbar case) outside the security circle; a line "ends at the goal" when it comes within 5 cm of it
 # (a terminal event) within 200 m of arc length.
+# The field is the scenario's harmonic_smc term's own (extends _scene.yaml for it: its R, Rbar, h, the E2
+# flag, beta's guard and any `ablate:` of the term), so the Theorem checks follow the controller. Beside the
+# theorems, two direct checks of the term's field:
+# - gradient: E against a central-difference gradient (step 1 um) of eq 18 written from the paper, with
+#   R~(r) = R + h/(r beta) (beta fixed), on a polar grid where R~ is not saturated: E2 (eq 26) is the part
+#   of -grad U through R~(r). Tolerance 1e-5 relative: the difference's round-off (~1e-16 |U| / (1e-6 |grad
+#   U|) < 1e-9) and truncation ((1e-6 / 0.05)^2 ~ 4e-10) are far below it;
+# - far_side_zero: the zero of E_r on the axis behind the obstacle. With rho1 = R~/(R~ + D), eq 22 there is
+#   E_r = rho1/r - 1/(r + D), zero exactly at r = rho1 D/(1 - rho1) = R~: Theorem 1's circle is the
+#   largest invariant one (Case 1; 1e-6: the bisection's precision). With E2 > 0 (Case 2) the zero lies
+#   outside R~(r).
+extends: _scene.yaml
 name: harmonic_smc/theorems
 paper: harmonic_smc
 description: "Theorems 1-2: flow away from the obstacle inside the security circle; gradient lines end at the goal."
@@ -76,3 +88,24 @@ expect:
   - {kind: check, note: "The grid of starts is large enough to test Theorem 2 in the Rbar case.",
      metric: theorem2.rbar_D30.starts, op: ge, value: 50, figure: theorems,
      claim: "(the Rbar case has >= 50 starts outside its 20 m circle)"}
+  - {kind: check, metric: gradient.cone_beta03.max_relative_error, op: le, value: 1.0e-5, figure: theorems,
+     note: "E of the term against -grad U of eq 18 by central differences (E2 of eq 26 is its part through R~(r)).",
+     claim: "the term's E (E1 + E2) is -grad U of eq 18 with R~(r) = R + h/(r beta), beta = 0.3 (max relative error <= 1e-5)"}
+  - {kind: check, metric: gradient.cone_beta06.max_relative_error, op: le, value: 1.0e-5, figure: theorems,
+     note: "As above, beta = 0.6.",
+     claim: "the term's E is -grad U of eq 18 through R~(r), beta = 0.6"}
+  - {kind: check, metric: gradient.cone_beta1.max_relative_error, op: le, value: 1.0e-5, figure: theorems,
+     note: "As above, beta = 1.",
+     claim: "the term's E is -grad U of eq 18 through R~(r), beta = 1"}
+  - {kind: check, metric: far_side_zero.static_D6.ratio, op: approx, value: 1.0, rel: 1.0e-6, figure: theorems,
+     note: "rho1 = R/(R + D) puts the zero of E_r behind the obstacle exactly on the security circle (eq 22).",
+     claim: "rho1 = R/(R + D): E_r = 0 behind the obstacle exactly at r = R (D = 6 m)"}
+  - {kind: check, metric: far_side_zero.static_D2.ratio, op: approx, value: 1.0, rel: 1.0e-6, figure: theorems,
+     note: "As above, D = 2 m.",
+     claim: "rho1 = R/(R + D): E_r = 0 behind the obstacle exactly at r = R (D = 2 m)"}
+  - {kind: check, metric: far_side_zero.rbar_D30.ratio, op: approx, value: 1.0, rel: 1.0e-6, figure: theorems,
+     note: "As above with R~ = Rbar (beta = 0, head-on): rho1 must follow R~ (R~/(R~ + D)).",
+     claim: "rho1 = R~/(R~ + D) at R~ = Rbar = 20 m: E_r = 0 behind the obstacle exactly at r = Rbar"}
+  - {kind: check, metric: far_side_zero.cone_beta03.ratio, op: ge, value: 1.0, figure: theorems,
+     note: "E2 > 0 inside R~(r) (the proof of Theorem 1, Case 2) moves the zero outward.",
+     claim: "Case 2 (beta = 0.3): E_r = 0 behind the obstacle only outside R~(r)"}

@@ -50,7 +50,9 @@ def case_velocity(points: np.ndarray, case: TheoremCase, law: DipoleLaw) -> tupl
     e = -points / np.maximum(r, 1e-300)  # robot -> obstacle (at the origin)
     across = np.stack([-e[..., 1], e[..., 0]], axis=-1)
     if case.beta is not None:
-        relative = -np.sqrt(1 - min(case.beta, 1.0) ** 2) * e + case.beta * across
+        # V_r < 0 even at beta = 1 (a purely tangential V is not approaching): -1e-6 m/s at least
+        closing = max(np.sqrt(max(1 - case.beta**2, 0.0)), 1e-6)
+        relative = -closing * e + np.sqrt(1 - closing**2) * across
     elif case.radius is not None and np.isclose(case.radius, law.R_max):
         relative = -e
     else:

@@ -151,6 +151,21 @@ def paper_sliding_variables(t, phi, speed, omega, table: dict, a0: float, v0: fl
     return s_t, s_r, vd  # eq 11
 
 
+def gain_metrics(a0: float, tau_t: float, tau_r: float, plant_spec, mass_max: float, inertia_max: float,
+                 Nt_max: float, Nr_max: float) -> dict:
+    """The gain-dominance condition of eqs 12-13 on the speed loop: the sign law keeps s_t = 0 on the ramp
+    vd' = a0 (eq 8) only if the worst acceleration it can command, (tau_t~ - N_t+)/m, exceeds a0. ``margin``:
+    at the configured m (and the configured N_t amplitude); ``worst_case_margin``: at the bounds (4)-(5),
+    m = m+ and |N_t| = N_t+. The turning authority (tau_r~ - N_r)/J is reported beside (its demand
+    c phi_e' - phi_d'' has no closed form)."""
+    p = plant_spec
+    authority = (tau_t - p.Nt_amplitude) / p.mass
+    worst = (tau_t - Nt_max) / mass_max
+    return {"a0": a0, "authority": authority, "margin": authority - a0, "worst_case_authority": worst,
+            "worst_case_margin": worst - a0, "turning_authority": (tau_r - p.Nr_amplitude) / p.inertia,
+            "worst_case_turning_authority": (tau_r - Nr_max) / inertia_max}
+
+
 def cone_metrics(t, r, branch, min_rate: float = 0.1) -> dict:
     """The collision-cone branch against the measured approach: eqs 19-20 grow R~ exactly while the robot
     and the obstacle close in (V_r = dr/dt < 0, eq 14). dr/dt here is the central difference of the logged
@@ -200,6 +215,8 @@ class SMCReferenceSpec(AnalysisSpec):
     final_exclude: NonNegativeFloat = Field(0.25, description="... but the last seconds (arrival at the goal)")
     inertia_max: PositiveFloat = Field(11.0, description="J+ of the bounds (4) [kg m^2], for the reaching bound")
     Nr_max: NonNegativeFloat = Field(0.5, description="N_r+ of the bounds (5) [N m], for the reaching bound")
+    mass_max: PositiveFloat = Field(11.0, description="m+ of the bounds (4) [kg], for the gain dominance")
+    Nt_max: NonNegativeFloat = Field(0.5, description="N_t+ of the bounds (5) [N], for the gain dominance")
 
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics
@@ -257,6 +274,8 @@ class SMCReferenceSpec(AnalysisSpec):
         metrics["sliding"]["control_vd_deviation"] = float(np.max(np.abs(table["vd_eq8"] - table["vd"])[law]))
         metrics["energy"] = energy_metrics(t, states[:, state_names.index("vC")], states[:, state_names.index("omega")],
                                            table["tau_t"], table["tau_r"], spec.plant)
+        metrics["gain_dominance"] = gain_metrics(s.a0, s.tau_t, s.tau_r, spec.plant, self.mass_max, self.inertia_max,
+                                                 self.Nt_max, self.Nr_max)
         metrics["final_speed"] = float(abs(states[-1, system.plant.state_names.index("vC")]))
         metrics["final_vd"] = float(table["vd"][-1])
         return metrics

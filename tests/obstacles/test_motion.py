@@ -92,3 +92,24 @@ def test_linear_from_speed_and_heading_and_circular_phase():
     turned = CircularSpec(pivot=(0.0, 0.0), angular_speed=0.1, reference=(6.0, 0.0), phase=np.pi / 2)
     np.testing.assert_allclose(np.array([6.0, 0.0]) + turned.offset(0.0), [0.0, 6.0], atol=1e-12)
     np.testing.assert_allclose(turned.velocity(0.0), [-0.6, 0.0], atol=1e-12)
+
+
+def test_epoch_places_the_obstacle_at_its_spec_at_that_time():
+    line = LinearSpec(speed=0.5, heading=np.pi / 2, epoch=4.0)
+    np.testing.assert_allclose(line.offset(4.0), [0.0, 0.0], atol=1e-15)
+    np.testing.assert_allclose(line.offset(0.0), [0.0, -2.0], atol=1e-15)
+    orbit = CircularSpec(pivot=(0.0, 0.0), angular_speed=0.1, reference=(6.0, 0.0), phase=0.3, epoch=5.0)
+    np.testing.assert_allclose(np.array([6.0, 0.0]) + orbit.offset(5.0), 6 * np.array([np.cos(0.3), np.sin(0.3)]))
+
+
+def test_batched_paths_have_one_row_per_point():
+    from pfnav.sim.batch import FieldBatch
+
+    spec = CircularSpec(pivot=(0.0, 0.0), angular_speed=0.1, reference=(6.0, 0.0))
+    batch = FieldBatch(spec, 3, {"angular_speed": np.array([0.1, -0.1, 0.0]), "phase": np.array([0.0, 0.0, 1.0])})
+    path = spec.build(batch)
+    assert path.offset(2.0).shape == (3, 2) and path.velocity(2.0).shape == (3, 2)
+    for k in range(3):
+        single = batch[k]
+        np.testing.assert_allclose(path.offset(2.0)[k], single.offset(2.0), atol=1e-15)
+        np.testing.assert_allclose(path.velocity(2.0)[k], single.velocity(2.0), atol=1e-15)
