@@ -1,8 +1,8 @@
 """harmonic_smc: every config's claims hold on freshly computed data, figures are drawn, configs agree.
 
-The Monte-Carlo sweep (200 unbatched scenes) is too slow for a unit test: here it runs its first 6 scenes
-(same seed, same draws) so that its claims, its sweep.csv columns and its integration step are exercised;
-`pfnav check harmonic_smc` runs all 200."""
+The Monte-Carlo sweeps (1000 batched scenes, with the avoiding and the blind robot) run their first 6 scenes
+here (same seed, same draws) so that their claims, sweep.csv columns and integration step are exercised;
+`pfnav check harmonic_smc` runs all 1000."""
 
 import csv
 import functools
@@ -38,7 +38,8 @@ class Outcome:
 
 
 def _run(path, out):
-    overrides = [f"sweep.random.n={MONTE_CARLO_POINTS}"] if Path(path).stem == "monte_carlo" else []
+    monte_carlo = Path(path).stem in ("monte_carlo", "monte_carlo_blind")
+    overrides = [f"sweep.random.n={MONTE_CARLO_POINTS}"] if monte_carlo else []
     outcome = run_config(path, overrides, out=out, workers=1, progress=False, draw=False)
     return Outcome(Path(path), outcome.name, outcome.run_dir, outcome.claims, outcome.metrics)
 
@@ -55,7 +56,7 @@ def outcomes(tmp_path_factory):
     # The configs are independent: two at a time (this machine has 2 cores), sweeps on one worker each.
     with ProcessPoolExecutor(2) as pool:
         runs = list(pool.map(functools.partial(_run, out=out), files))
-    for run in runs:  # after all runs: static_radius compares with the scenario (value_from)
+    for run in runs:  # after all runs: static_radius, hard_scene_fine compare with other runs
         spec = load_spec(run.path)
         metrics = json.loads((run.run_dir / "metrics.json").read_text())
         run.claims = recheck_cross_run_claims(spec, metrics, None, run.run_dir, out) or run.claims
@@ -72,7 +73,8 @@ def test_every_claim_passes_and_has_a_kind(outcomes):
 
 def test_every_figure_is_drawn(outcomes):
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {f"fig{k}.png" for k in range(4, 9)} | {"theorems.png", "threat_no_field.png"} <= drawn
+    assert {f"fig{k}.png" for k in range(4, 9)} | {"theorems.png", "threat_no_field.png", "hard_scene.png",
+                                                   "hard_scene_radii.png"} <= drawn
 
 
 def test_reference_csv_is_what_the_law_computed(outcomes):
@@ -119,7 +121,8 @@ def test_monte_carlo_sweep_csv_has_reached_and_collided(outcomes):
     with open(outcomes["monte_carlo"].run_dir / "sweep.csv") as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == MONTE_CARLO_POINTS
-    assert {"reached", "collided", "settling_time", "obstacles[1].motion.heading", "plant.mass"} <= set(rows[0])
+    assert {"reached", "collided", "min_clearance", "obstacles[1].motion.heading", "obstacles[1].shape.shape.center[0]",
+            "plant.mass"} <= set(rows[0])
     headings = [float(r["obstacles[1].motion.heading"]) for r in rows]
     assert len(set(headings)) == MONTE_CARLO_POINTS  # the scenes differ
 
@@ -141,7 +144,8 @@ def test_configs_share_the_scenario_term(configs):
     """The comparison configs repeat the scene's term; only the ablated field may differ."""
     base = yaml.safe_load((configs / "harmonic_smc" / "_scene.yaml").read_text())["controller"]
     for name, allowed in (("threat_no_field", {"obstacles"}), ("static_radius", {"collision_cone"}),
-                          ("printed_law_at_goal", {"terminal"})):
+                          ("printed_law_at_goal", {"terminal"}), ("monte_carlo_blind", {"obstacles"}),
+                          ("energy_balance", {"boundary_layer"})):
         other = yaml.safe_load((configs / "harmonic_smc" / f"{name}.yaml").read_text())["controller"]
         assert other["goal"] == base["goal"] and other["goal_tolerance"] == base["goal_tolerance"]
         a, b = base["terms"][0], other["terms"][0]

@@ -66,3 +66,32 @@ def test_held_out_variations_are_stopped_at_the_goal_by_the_controller(tmp_path,
     clips obstacle 2 by 0.12 m -- at 20 ms and 10 ms; 0.06 m clear at 5 ms.)"""
     failing = _failing(tmp_path, "sim.t_final=50.0", *variation)  # the scene's full horizon: detours take longer
     assert not failing & {"reached", "arrival.arrival_time", "arrival.final_speed", "arrival.final_turn_rate"}
+
+
+FIELD_ABLATIONS = ["no_radius_gradient", "e2_sign", "rho1_fixed", "cone_reversed", "no_beta", "obstacle_sign"]
+
+
+@pytest.mark.parametrize("ablation", FIELD_ABLATIONS)
+def test_field_ablations_fail_a_theorems_check(ablation):
+    """The field's ingredients (eqs 18-20, 26), each broken through the term's `ablate`: the theorems config
+    (which evaluates the term's own field) fails its E-vs-gradient check (1e-5) or its rho1 check (1e-6).
+    Runs the analysis' direct checks only (the gradient lines of Theorem 2 are slow)."""
+    from pfnav.spec.load import load_spec
+
+    spec = load_spec(CONFIGS / "harmonic_smc" / "theorems.yaml", [f"{TERM}.ablate=[{ablation}]"])
+    analysis = spec.analysis
+    law = analysis.law(spec)
+    gradient = [analysis._gradient(c, law)["max_relative_error"] for c in analysis.cases if c.beta is not None]
+    ratios = {c.name: analysis._far_side_zero(c, law)["ratio"] for c in analysis.cases}
+    rho1_ok = all(r is not None and abs(r - 1) <= 1e-6 for n, r in ratios.items() if n.startswith(("static", "rbar")))
+    assert max(gradient) > 1e-5 or not rho1_ok, (gradient, ratios)
+
+
+def test_unablated_field_passes_the_theorems_direct_checks():
+    from pfnav.spec.load import load_spec
+
+    spec = load_spec(CONFIGS / "harmonic_smc" / "theorems.yaml")
+    analysis, law = spec.analysis, spec.analysis.law(spec)
+    assert law.radius_gradient and law.speed_floor == 0.05
+    assert max(analysis._gradient(c, law)["max_relative_error"] for c in analysis.cases if c.beta) <= 1e-5
+    assert all(abs(analysis._far_side_zero(c, law)["ratio"] - 1) <= 1e-6 for c in analysis.cases if c.beta is None)
