@@ -52,3 +52,11 @@ expect:
   - {kind: check, metric: collision_cone.obstacle2.fraction_agree, op: eq, value: 1.0, figure: hard_scene_radii,
      note: "R~2 grows exactly where obstacle 2 and the robot close in (measured dr/dt), also around the 0/0.",
      claim: "hard scene: R2 is raised exactly where obstacle 2 and the robot approach each other"}
+  # Section VI's blend exists to stop "a chattering-like behavior" of the trajectory when the nearest
+  # obstacle switches often. Measured as the path's total turning (heading_variation, the sum of |heading
+  # change| between samples): a path that skirts both obstacles and returns to its course turns less than
+  # one full turn in all; hard switching (Delta_d-bar = 0) makes it zig-zag (10.7 rad in the scene).
+  - {kind: paper, metric: heading_variation, op: le, value: 6.283185307179586, figure: hard_scene,
+     quote: "if in a time interval the values of d for different obstacles are very close to each other, the switchings could be too frequent, and this could make the trajectory of the robot present a chattering-like behavior.",
+     note: "The blend of section VI is the paper's remedy; the claim is that the blended field's path has no chattering: its total turning is below one full turn (2 pi rad).",
+     claim: "no chattering-like path: the robot's total turning over the run <= 2 pi rad"}

@@ -97,6 +97,14 @@ expect:
      quote: "In spite of this, the mobile robot reaches the goal point in finite time and then it stops.",
      note: "0.05 rad/s: ten times the sign law's chattering tau_r~/J dt = 5e-3 rad/s.",
      claim: "... and does not turn on the spot: |omega| <= 0.05 rad/s at 50 s"}
+  # Section VI's blend exists to stop "a chattering-like behavior" of the trajectory when the nearest
+  # obstacle switches often. Measured as the path's total turning (heading_variation, the sum of |heading
+  # change| between samples): a path that skirts both obstacles and returns to its course turns less than
+  # one full turn in all; hard switching (Delta_d-bar = 0) makes it zig-zag (10.7 rad in the scene).
+  - {kind: paper, metric: heading_variation, op: le, value: 6.283185307179586, figure: fig4,
+     quote: "if in a time interval the values of d for different obstacles are very close to each other, the switchings could be too frequent, and this could make the trajectory of the robot present a chattering-like behavior.",
+     note: "The blend of section VI is the paper's remedy; the claim is that the blended field's path has no chattering: its total turning is below one full turn (2 pi rad).",
+     claim: "no chattering-like path: the robot's total turning over the run <= 2 pi rad"}
   - {kind: paper, metric: collided, op: eq, value: false, figure: fig6,
      quote: "As it is apparent, the robot correctly avoids the obstacles and reaches the goal point.",
      claim: "Figs 4, 6: the robot's disc (radius 0.5 m) never touches either obstacle"}

@@ -34,9 +34,9 @@ def _outline(shape, offset) -> np.ndarray:
         a = np.linspace(0, 2 * np.pi, 60)
         return np.column_stack([shape.center[0] + shape.radius * np.cos(a),
                                 shape.center[1] + shape.radius * np.sin(a)]) + offset
-    if shape.type == "rectangle":
-        return np.array([[shape.xmin, shape.ymin], [shape.xmax, shape.ymin], [shape.xmax, shape.ymax],
-                         [shape.xmin, shape.ymax], [shape.xmin, shape.ymin]]) + offset
+    if shape.type == "rectangle":  # by edges, or centre, sides and angle
+        corners = shape.corners()
+        return np.vstack([corners, corners[:1]]) + offset
     return np.vstack([shape.vertices, shape.vertices[:1]]) + offset
 
 

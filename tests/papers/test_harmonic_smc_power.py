@@ -18,14 +18,38 @@ def _failing(tmp_path, *overrides):
     return {c.metric for c in failing_paper_claims(SCENARIO, [*SHORT, *overrides], tmp_path)}
 
 
+def _failing_any_kind(tmp_path, *overrides):
+    """The failing claims of every kind (paper claims and physics checks)."""
+    from pfnav.runner import run_config
+
+    outcome = run_config(SCENARIO, [*SHORT, *overrides], out=tmp_path, force=True, workers=1, progress=False,
+                         draw=False)
+    return {c.metric for c in outcome.claims if c.kind in ("paper", "check") and not c.passed}
+
+
 def test_baseline_short_scenario_passes_every_paper_claim(tmp_path):
     assert _failing(tmp_path) == set()
 
 
 def test_no_collision_cone_growth_is_caught(tmp_path):
     """Ingredient: the collision-cone growth of the security radius (eqs 19-20), off (R~ = R).
-    Caught by: Fig 7's radius of obstacle 1 rising above R."""
-    assert "security_radius_max.obstacle1" in _failing(tmp_path, f"{TERM}.collision_cone=false")
+    Caught by: Fig 7's radius of obstacle 1 rising above R, and R~ growing where the robot and an obstacle
+    approach (checks: the scene's obstacle 1 does threaten)."""
+    failing = _failing_any_kind(tmp_path, f"{TERM}.collision_cone=false")
+    assert {"security_radius_max.obstacle1", "collision_cone.obstacle1.fraction_agree"} <= failing
+
+
+def test_reversed_collision_cone_is_caught(tmp_path):
+    """Ingredient: the direction of eq 19's test (V_r < 0), reversed. Caught by: the cone-branch check against
+    the approach measured from the logged distances (Fig 7)."""
+    assert "collision_cone.obstacle1.fraction_agree" in _failing_any_kind(tmp_path, f"{TERM}.ablate=[cone_reversed]")
+
+
+def test_s_r_without_its_phi_d_rate_is_caught(tmp_path):
+    """Ingredient: the -phi_d' of eq 11's phi_e', dropped in the controller. The analysis judges eq 11 itself:
+    Fig 8's s_r steered to zero fails."""
+    assert _failing(tmp_path, f"{TERM}.ablate=[no_phi_d_rate]") & {"sliding.s_r_median_abs",
+                                                                     "sliding.reaching_unreturned"}
 
 
 def test_field_without_the_obstacle_term_is_caught(tmp_path):
