@@ -161,8 +161,8 @@ class Polyline:
         self.points, self.arc, self.speed, self.loop = points, arc, speed, loop
 
     def _distance(self, t):
-        xp = namespace(self.speed)
-        travelled = self.speed * max(float(t), 0.0)
+        xp = namespace(self.speed, t)
+        travelled = self.speed * xp.maximum(t, 0.0)
         return xp, xp.mod(travelled, self.arc[-1]) if self.loop else xp.minimum(travelled, self.arc[-1])
 
     def offset(self, t):
