@@ -18,14 +18,38 @@ def _failing(tmp_path, *overrides):
     return {c.metric for c in failing_paper_claims(SCENARIO, [*SHORT, *overrides], tmp_path)}
 
 
+def _failing_any_kind(tmp_path, *overrides):
+    """The failing claims of every kind (paper claims and physics checks)."""
+    from pfnav.runner import run_config
+
+    outcome = run_config(SCENARIO, [*SHORT, *overrides], out=tmp_path, force=True, workers=1, progress=False,
+                         draw=False)
+    return {c.metric for c in outcome.claims if c.kind in ("paper", "check") and not c.passed}
+
+
 def test_baseline_short_scenario_passes_every_paper_claim(tmp_path):
     assert _failing(tmp_path) == set()
 
 
 def test_no_collision_cone_growth_is_caught(tmp_path):
     """Ingredient: the collision-cone growth of the security radius (eqs 19-20), off (R~ = R).
-    Caught by: Fig 7's radius of obstacle 1 rising above R."""
-    assert "security_radius_max.obstacle1" in _failing(tmp_path, f"{TERM}.collision_cone=false")
+    Caught by: Fig 7's radius of obstacle 1 rising above R, and R~ growing where the robot and an obstacle
+    approach (checks: the scene's obstacle 1 does threaten)."""
+    failing = _failing_any_kind(tmp_path, f"{TERM}.collision_cone=false")
+    assert {"security_radius_max.obstacle1", "collision_cone.obstacle1.fraction_agree"} <= failing
+
+
+def test_reversed_collision_cone_is_caught(tmp_path):
+    """Ingredient: the direction of eq 19's test (V_r < 0), reversed. Caught by: the cone-branch check against
+    the approach measured from the logged distances (Fig 7)."""
+    assert "collision_cone.obstacle1.fraction_agree" in _failing_any_kind(tmp_path, f"{TERM}.ablate=[cone_reversed]")
+
+
+def test_s_r_without_its_phi_d_rate_is_caught(tmp_path):
+    """Ingredient: the -phi_d' of eq 11's phi_e', dropped in the controller. The analysis judges eq 11 itself:
+    Fig 8's s_r steered to zero fails."""
+    assert _failing(tmp_path, f"{TERM}.ablate=[no_phi_d_rate]") & {"sliding.s_r_median_abs",
+                                                                     "sliding.reaching_unreturned"}
 
 
 def test_field_without_the_obstacle_term_is_caught(tmp_path):
@@ -66,3 +90,32 @@ def test_held_out_variations_are_stopped_at_the_goal_by_the_controller(tmp_path,
     clips obstacle 2 by 0.12 m -- at 20 ms and 10 ms; 0.06 m clear at 5 ms.)"""
     failing = _failing(tmp_path, "sim.t_final=50.0", *variation)  # the scene's full horizon: detours take longer
     assert not failing & {"reached", "arrival.arrival_time", "arrival.final_speed", "arrival.final_turn_rate"}
+
+
+FIELD_ABLATIONS = ["no_radius_gradient", "e2_sign", "rho1_fixed", "cone_reversed", "no_beta", "obstacle_sign"]
+
+
+@pytest.mark.parametrize("ablation", FIELD_ABLATIONS)
+def test_field_ablations_fail_a_theorems_check(ablation):
+    """The field's ingredients (eqs 18-20, 26), each broken through the term's `ablate`: the theorems config
+    (which evaluates the term's own field) fails its E-vs-gradient check (1e-5) or its rho1 check (1e-6).
+    Runs the analysis' direct checks only (the gradient lines of Theorem 2 are slow)."""
+    from pfnav.spec.load import load_spec
+
+    spec = load_spec(CONFIGS / "harmonic_smc" / "theorems.yaml", [f"{TERM}.ablate=[{ablation}]"])
+    analysis = spec.analysis
+    law = analysis.law(spec)
+    gradient = [analysis._gradient(c, law)["max_relative_error"] for c in analysis.cases if c.beta is not None]
+    ratios = {c.name: analysis._far_side_zero(c, law)["ratio"] for c in analysis.cases}
+    rho1_ok = all(r is not None and abs(r - 1) <= 1e-6 for n, r in ratios.items() if n.startswith(("static", "rbar")))
+    assert max(gradient) > 1e-5 or not rho1_ok, (gradient, ratios)
+
+
+def test_unablated_field_passes_the_theorems_direct_checks():
+    from pfnav.spec.load import load_spec
+
+    spec = load_spec(CONFIGS / "harmonic_smc" / "theorems.yaml")
+    analysis, law = spec.analysis, spec.analysis.law(spec)
+    assert law.radius_gradient and law.speed_floor == 0.05
+    assert max(analysis._gradient(c, law)["max_relative_error"] for c in analysis.cases if c.beta) <= 1e-5
+    assert all(abs(analysis._far_side_zero(c, law)["ratio"] - 1) <= 1e-6 for c in analysis.cases if c.beta is None)
