@@ -20,25 +20,61 @@ from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt
 from pfnav.analysis.base import AnalysisSpec
 from pfnav.analysis.critical_points import damped_eigenvalues, damped_eigenvalues_closed_form, find_critical_points
 from pfnav.obstacles.obstacle import Obstacle
+from pfnav.obstacles.shapes import CircleSpec
 from pfnav.registry import register
 
 CSV_COLUMNS = ["x", "y", "kind", "potential_kind", "value", "A", "B", "C",
                *[f"mu{i}_{part}" for i in range(1, 5) for part in ("re", "im")], "closed_form_deviation"]
 
 
-def khatib_potential(obstacles, goal, xi: float, eta: float, d0: float):
-    """U(x, y), batched over arrays of any shape; +inf inside obstacles."""
+def khatib_potential(obstacles, goal, xi: float, eta: float, d0: float, robot_radius: float = 0.0):
+    """U(x, y), batched over arrays of any shape; +inf inside obstacles.
+
+    d is measured from a disc robot's rim (``robot_radius``, the obstacles grown by it; 0: a point robot),
+    as the heading-robot PFM terms do."""
     def U(x, y):
         points = np.stack(np.broadcast_arrays(np.asarray(x, float), np.asarray(y, float)), axis=-1)
         flat = points.reshape(-1, 2)
         u = 0.5 * xi * np.sum((flat - goal) ** 2, axis=1)
         for obstacle in obstacles:
-            d = obstacle.signed_distance(flat)
+            d = obstacle.signed_distance(flat) - robot_radius
             with np.errstate(divide="ignore", invalid="ignore"):
                 rep = np.where(d < d0, 0.5 * eta * (1.0 / d - 1.0 / d0) ** 2, 0.0)
             u = u + np.where(d > 0, rep, np.inf)
         return u.reshape(points.shape[:-1])
     return U
+
+
+def disc_hessian(point, discs, goal, xi: float, eta: float, d0: float, robot_radius: float = 0.0) -> np.ndarray:
+    """Closed-form Hessian of U (eqs 4-5) at ``point`` for disc obstacles ``discs = [(centre, radius), ...]``.
+
+    Each disc's U_r depends on x through d = |x - c| - r - R only: with n = (x - c)/|x - c|,
+    grad d = n and Hess d = (I - n n^T)/|x - c|, so Hess U_r = U_r''(d) n n^T + U_r'(d) (I - n n^T)/|x - c|,
+    U_r' = -eta (1/d - 1/d0)/d^2, U_r'' = eta (1/d^4 + 2 (1/d - 1/d0)/d^3) (d < d0; 0 beyond). An
+    independent check of the finite-difference Hessian the classification uses.
+    """
+    hessian = xi * np.eye(2)
+    for centre, radius in discs:
+        offset = np.asarray(point, float) - np.asarray(centre, float)
+        rho = float(np.hypot(*offset))
+        d = rho - radius - robot_radius
+        if d >= d0:
+            continue
+        n = offset / rho
+        g = 1.0 / d - 1.0 / d0
+        first, second = -eta * g / d**2, eta * (1.0 / d**4 + 2.0 * g / d**3)
+        hessian = hessian + second * np.outer(n, n) + first * (np.eye(2) - np.outer(n, n)) / rho
+    return hessian
+
+
+SAME_POINT = 1e-3  # m, a sink this close to the goal is the goal's
+
+
+def spurious_minimum(point) -> dict:
+    """Position, Hessian eigenvalues (eq 11's A, B, C) and the flow's slowest rate at a sink that is not the goal."""
+    h = np.linalg.eigvalsh(point.hessian)
+    return {"x": point.x, "y": point.y, "hessian_min_eigenvalue": float(h[0]), "hessian_max_eigenvalue": float(h[1]),
+            "max_real_mu": float(np.max(point.eigenvalues.real)), "value": point.value}
 
 
 def closed_form_deviation(hessian: np.ndarray, kd: float, numeric: np.ndarray) -> float:
@@ -60,11 +96,12 @@ class KhatibCriticalPointsSpec(AnalysisSpec):
     goal: tuple[float, float] = (0.6, 0.0)
     box: tuple[tuple[float, float], tuple[float, float]] = ((-1.5, 1.5), (-1.5, 1.5))
     n_grid: PositiveInt = Field(121, description="seed grid per axis")
+    robot_radius: NonNegativeFloat = Field(0.0, description="m, d of eq 4 from the robot's rim (0: a point)")
 
     def execute(self, spec, run_dir: Path) -> dict:
         obstacles = [Obstacle(o.name or f"obstacle{i}", o.shape.build(), o.motion.build())
                      for i, o in enumerate(spec.obstacles)]
-        U = khatib_potential(obstacles, np.asarray(self.goal), self.xi, self.eta, self.d0)
+        U = khatib_potential(obstacles, np.asarray(self.goal), self.xi, self.eta, self.d0, self.robot_radius)
         points = find_critical_points(U, self.box, self.kd, n_grid=self.n_grid)
         rows, deviations = [], []
         for p in points:
@@ -77,6 +114,13 @@ class KhatibCriticalPointsSpec(AnalysisSpec):
             writer = csv.writer(handle)
             writer.writerow(CSV_COLUMNS)
             writer.writerows([[v if isinstance(v, str) else repr(float(v)) for v in row] for row in rows])
+        discs = [(np.asarray(o.shape.center) + np.asarray(o.motion.build().offset(0.0)), o.shape.radius)
+                 for o in spec.obstacles if isinstance(o.shape, CircleSpec)]
+        analytic = None
+        if len(discs) == len(spec.obstacles):  # every obstacle a disc: Hessians in closed form
+            analytic = max((float(np.max(np.abs(p.hessian - disc_hessian((p.x, p.y), discs, self.goal, self.xi,
+                                                                          self.eta, self.d0, self.robot_radius))))
+                            / max(1.0, float(np.max(np.abs(p.hessian)))) for p in points), default=None)
         kinds = [p.kind for p in points]
         sinks = [p for p in points if p.kind == "sink"]
         well = np.array([[self.xi, 0.0], [0.0, self.xi]])
@@ -84,13 +128,17 @@ class KhatibCriticalPointsSpec(AnalysisSpec):
         expected = np.array([(-self.kd + root) / 2] * 2 + [(-self.kd - root) / 2] * 2)
         numeric = damped_eigenvalues(well, self.kd)
         well_error = float(max(np.min(np.abs(numeric - mu)) for mu in expected))
+        spurious = [p for p in sinks if np.hypot(p.x - self.goal[0], p.y - self.goal[1]) > SAME_POINT]
         return {
             "n_points": len(points),
+            "n_spurious_sinks": len(spurious),
+            "spurious_minimum": spurious_minimum(spurious[0]) if spurious else None,
             "n_sinks": kinds.count("sink"),
             "n_saddles": kinds.count("saddle"),
             "n_other": len(points) - kinds.count("sink") - kinds.count("saddle"),
             "sinks_are_minima": all(p.potential_kind == "minimum" for p in sinks),
             "saddles_are_not_minima": all(p.potential_kind != "minimum" for p in points if p.kind == "saddle"),
+            "max_hessian_deviation_from_closed_form": analytic,
             "max_closed_form_deviation": max(deviations) if deviations else None,
             "goal_sink_error": min((float(np.hypot(p.x - self.goal[0], p.y - self.goal[1])) for p in sinks),
                                    default=None),
