@@ -34,6 +34,7 @@ figures:
     caption: "Trap scene (two discs, the target behind the gap; Khatib's U has a minimum in front of it): the damped point mass of eqs 9-10, PFM eq 14 on the heading robot and NLAD, 20 perturbed starts each."
     runs: {"PFM point mass (eqs 9-10)": attractor_dynamics/trap_point_mass, "PFM eq 14 + eq 27": attractor_dynamics/trap_pfm_linear,
            "NLAD (eqs 18-24)": attractor_dynamics/trap_nlad}
+    rim_clearance_runs: [attractor_dynamics/trap_point_mass]
 expect:
   - {kind: paper, figure: trap_comparison, metric: final_state.x, op: approx, abs: 1.0e-3, over: rate, min_rate: 0.05,
      value_from: {run: attractor_dynamics/trap_critical_points, metric: spurious_minimum.x},

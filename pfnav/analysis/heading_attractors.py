@@ -143,7 +143,9 @@ class HeadingAttractorsSpec(AnalysisSpec):
         psi_i = np.concatenate([r[0] for r in readings])
         d_i = np.concatenate([r[1] for r in readings])
         psi_t = target_direction(system.plant, states, system.goal[b : b + 1])
-        params = heading.sensors.nlad_params(heading.beta1, heading.beta2, heading.lambda_t, heading.periodic)
+        if heading.ablated("target_direction_relative"):  # the field the robot obeyed
+            psi_t = psi_t - system.plant.heading(states)
+        params = heading.law_params(heading.beta1, heading.beta2, heading.lambda_t)
 
         def field(phi, index):
             i = np.asarray(index, dtype=int)[:, 0]

@@ -7,7 +7,7 @@ with d the signed distance to each obstacle and n its outward normal; every obst
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
@@ -22,15 +22,17 @@ def attractive_force(position: np.ndarray, goal: np.ndarray, xi) -> np.ndarray:
 
 
 def repulsive_force(position: np.ndarray, obstacles, t: float, eta, d0, min_distance: float = 1e-6,
-                    robot_radius: float = 0.0) -> np.ndarray:
+                    robot_radius: float = 0.0, inverse_square: bool = True, d0_offset: bool = True) -> np.ndarray:
     """Eq 6 summed over obstacles: eta (1/d - 1/d0)/d^2 n for d <= d0; eta, d0 (B,) or scalars.
 
-    d is measured from a disc robot's rim (``robot_radius``; 0 = a point robot).
+    d is measured from a disc robot's rim (``robot_radius``; 0 = a point robot). ``inverse_square`` /
+    ``d0_offset`` False drop eq 6's 1/d^2 or its -1/d0 (ablations).
     """
     force = np.zeros_like(position)
     for obstacle in obstacles:
         d = np.maximum(obstacle.signed_distance(position, t) - robot_radius, min_distance)
-        magnitude = np.where(d <= d0, eta * (1 / d - 1 / d0) / d**2, 0.0)
+        factor = (1 / d - 1 / d0) if d0_offset else 1 / d
+        magnitude = np.where(d <= d0, eta * factor / (d**2 if inverse_square else 1.0), 0.0)
         force += magnitude[:, None] * obstacle.normal(position, t)
     return force
 
@@ -43,6 +45,10 @@ class KhatibAttractiveSpec(TermSpec):
     xi: NonNegativeFloat = 1.0
 
     batch_fields = ("xi",)
+    ablations: ClassVar[dict[str, str]] = {
+        "sign": "eq 7 with its sign flipped: F_a = +xi (x - x_t) pushes away from the target",
+        "conic": "eq 7 with the unit vector: F_a = -xi (x - x_t)/|x - x_t| (a conic well, not eq 5's quadratic)",
+    }
 
     @classmethod
     def example_plant(cls):
@@ -51,15 +57,20 @@ class KhatibAttractiveSpec(TermSpec):
         return PointMass2DSpec()
 
     def build(self, batch=None, world: World | None = None) -> KhatibAttractive:
-        return KhatibAttractive(self.label, self.stacked(batch, "xi"), world)
+        return KhatibAttractive(self, self.stacked(batch, "xi"), world)
 
 
 class KhatibAttractive(Term):
-    def __init__(self, name, xi, world: World):
-        self.name, self.xi, self.plant, self.goal = name, xi[:, None], world.plant, world.goal
+    def __init__(self, spec: KhatibAttractiveSpec, xi, world: World):
+        self.name, self.xi, self.plant, self.goal = spec.label, xi[:, None], world.plant, world.goal
+        self.sign = -1.0 if spec.ablated("sign") else 1.0
+        self.conic = spec.ablated("conic")
 
     def __call__(self, t, state):
-        force = attractive_force(self.plant.task_position(state), self.goal, self.xi)
+        position = self.plant.task_position(state)
+        force = self.sign * attractive_force(position, self.goal, self.xi)
+        if self.conic:
+            force = force / np.maximum(np.linalg.norm(position - self.goal, axis=1, keepdims=True), 1e-12)
         return self.plant.to_generalized(state, force)
 
 
@@ -73,6 +84,11 @@ class KhatibRepulsiveSpec(TermSpec):
     min_distance: PositiveFloat = 1e-6  # guards 1/d at contact; a collision shows in the metrics
 
     batch_fields = ("eta", "d0")
+    ablations: ClassVar[dict[str, str]] = {
+        "sign": "eq 6 with its sign flipped: the obstacles attract",
+        "no_inverse_square": "eq 6 without its 1/d^2: eta (1/d - 1/d0) n",
+        "no_d0_offset": "eq 6 without its -1/d0: eta / d^3 n, which jumps at d0",
+    }
 
     @classmethod
     def example_plant(cls):
@@ -88,8 +104,11 @@ class KhatibRepulsive(Term):
     def __init__(self, spec, eta, d0, world: World):
         self.name, self.eta, self.d0, self.min_distance = spec.label, eta, d0, spec.min_distance
         self.plant, self.obstacles = world.plant, world.obstacles
+        self.sign = -1.0 if spec.ablated("sign") else 1.0
+        self.inverse_square, self.d0_offset = not spec.ablated("no_inverse_square"), not spec.ablated("no_d0_offset")
 
     def __call__(self, t, state):
         position = self.plant.task_position(state)
-        force = repulsive_force(position, self.obstacles, t, self.eta, self.d0, self.min_distance)
+        force = self.sign * repulsive_force(position, self.obstacles, t, self.eta, self.d0, self.min_distance,
+                                            inverse_square=self.inverse_square, d0_offset=self.d0_offset)
         return self.plant.to_generalized(state, force)

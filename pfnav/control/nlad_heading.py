@@ -15,7 +15,8 @@ close to obstacles and the target term in free space. Eq 25 is checked on (lambd
 
 from __future__ import annotations
 
-from typing import Literal
+from dataclasses import replace
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat
@@ -53,10 +54,26 @@ class NLADHeadingSpec(TermSpec):
     sensors: SensorRingSpec = SensorRingSpec()
 
     batch_fields = ("lambda_t", "beta1", "beta2")
+    ablations: ClassVar[dict[str, str]] = {
+        "sigma_without_robot_term": "eq 20 without R/(R + d_i): sigma_i = dtheta/2 (no widening near obstacles)",
+        "no_distance_decay": "eq 19 without exp(-d_i/beta2): lambda_i = beta1 for every obstacle a sensor sees",
+        "obstacle_sign": "eq 18 with its sign flipped: the virtual obstacles attract the heading",
+        "target_sign": "eq 22 with its sign flipped: +lambda_t sin(phi - psi_t), the target repels",
+        "target_direction_relative": "angle convention: psi_t of eq 22 in the robot frame (psi_t - phi) instead of "
+                                     "the external referential the paper states",
+    }
 
     @classmethod
     def example_plant(cls):
         return _heading_robot()
+
+    def law_params(self, beta1, beta2, lambda_t):
+        """NLADParams of eqs 18-22 with this spec's sensors and ablations (term and Fig-7 analysis alike)."""
+        params = self.sensors.nlad_params(beta1, beta2, -lambda_t if self.ablated("target_sign") else lambda_t,
+                                          self.periodic)
+        return replace(params, sigma_robot_term=not self.ablated("sigma_without_robot_term"),
+                       distance_decay=not self.ablated("no_distance_decay"),
+                       obstacle_sign=-1.0 if self.ablated("obstacle_sign") else 1.0)
 
     def build(self, batch=None, world: World | None = None) -> NLADHeading:
         lam, b1, b2 = (self.stacked(batch, f) for f in ("lambda_t", "beta1", "beta2"))
@@ -68,7 +85,8 @@ class NLADHeading(Term):
         self.name, self.sensors = spec.label, spec.sensors
         self.plant, self.goal, self.obstacles = world.plant, world.goal, world.obstacles
         # (B,) target gain pairs with phi (B,); (B, 1) obstacle gains pair with the sensor axis (B, n)
-        self.params = spec.sensors.nlad_params(beta1[:, None], beta2[:, None], lambda_t, spec.periodic)
+        self.params = spec.law_params(beta1[:, None], beta2[:, None], lambda_t)
+        self.relative_target = spec.ablated("target_direction_relative")
 
     def readings(self, t: float, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Virtual obstacles (psi_i, d_i), each (B, n)."""
@@ -78,6 +96,8 @@ class NLADHeading(Term):
     def __call__(self, t, state):
         psi_i, d_i = self.readings(t, state)
         psi_t = target_direction(self.plant, state, self.goal)
+        if self.relative_target:
+            psi_t = psi_t - self.plant.heading(state)
         rate = nlad_terms(self.plant.heading(state), psi_t, psi_i, d_i, self.params).total
         return np.stack([rate, np.zeros_like(rate)], axis=1)
 
@@ -95,6 +115,11 @@ class NLADVelocitySpec(TermSpec):
     sensors: SensorRingSpec = SensorRingSpec()
 
     batch_fields = ("c1", "c2", "psi_dot_max", "v_max", "beta2")
+    ablations: ClassVar[dict[str, str]] = {
+        "no_obstacle_term": "eq 24 without its obstacle term -c2 (v - V_obs): the speed ignores the obstacles",
+        "obstacle_term_sign": "eq 24's obstacle term with its sign flipped: +c2 (v - V_obs) repels v from V_obs",
+        "no_target_term": "eq 24 without its target term -c1 (v - V_tar)",
+    }
 
     @classmethod
     def example_plant(cls):
@@ -111,6 +136,9 @@ class NLADVelocity(Term):
         self.plant, self.goal, self.obstacles = world.plant, world.goal, world.obstacles
         self.c1, self.c2, self.psi_dot_max = values["c1"], values["c2"], values["psi_dot_max"]
         self.v_max, self.beta2 = values["v_max"], values["beta2"]
+        self.obstacle_sign = 0.0 if spec.ablated("no_obstacle_term") else -1.0 if spec.ablated("obstacle_term_sign") \
+            else 1.0
+        self.target_sign = 0.0 if spec.ablated("no_target_term") else 1.0
 
     def desired(self, t: float, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(V_tar, V_obs, w), each (B,)."""
@@ -125,5 +153,6 @@ class NLADVelocity(Term):
     def __call__(self, t, state):
         v = self.plant.speed(state)
         v_tar, v_obs, w = self.desired(t, state)
-        rate = -self.c1 * (1 - w) * (v - v_tar) - self.c2 * w * (v - v_obs)
+        rate = (-self.target_sign * self.c1 * (1 - w) * (v - v_tar)
+                - self.obstacle_sign * self.c2 * w * (v - v_obs))
         return np.stack([np.zeros_like(rate), rate], axis=1)

@@ -12,7 +12,7 @@ gradient"). With ``robot_radius`` R, d is measured from the robot's rim (the obs
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat
@@ -63,6 +63,12 @@ class PFMHeadingSpec(KhatibForceSpec):
     k: NonNegativeFloat = Field(1.0, description="1/s (eq 14) or s/m (eq 15)")
 
     batch_fields = ("xi", "eta", "d0", "k")
+    ablations: ClassVar[dict[str, str]] = {
+        "force_direction_arctan": "angle convention: psi_F = arctan(f2/f1) read literally (principal branch, "
+                                  "loses the half-plane) instead of the force's direction atan2(f2, f1)",
+        "no_force_magnitude": "eq 15 (and eq 26) without the factor |F|: -k sin(phi - psi_F)",
+        "unwrapped_difference": "eq 14 with phi - psi_F not wrapped to (-pi, pi]",
+    }
 
     def build(self, batch=None, world: World | None = None) -> PFMHeading:
         return PFMHeading(self, batch, world)
@@ -72,12 +78,18 @@ class PFMHeading(_KhatibForce):
     def __init__(self, spec: PFMHeadingSpec, batch, world: World):
         super().__init__(spec, batch, world)
         self.law, self.k = spec.law, spec.stacked(batch, "k")
+        self.arctan, self.unit_magnitude = spec.ablated("force_direction_arctan"), spec.ablated("no_force_magnitude")
+        self.unwrapped = spec.ablated("unwrapped_difference")
 
     def __call__(self, t, state):
         magnitude, psi_f = self.force(t, state)
+        if self.arctan:
+            psi_f = np.arctan(np.tan(psi_f))  # = arctan(f2/f1)
+        if self.unit_magnitude:
+            magnitude = np.ones_like(magnitude)
         delta = self.plant.heading(state) - psi_f
         if self.law == "linear":
-            rate = -self.k * wrap_angle(delta)
+            rate = -self.k * (delta if self.unwrapped else wrap_angle(delta))
         elif self.law == "sine":
             rate = -self.k * magnitude * np.sin(delta)
         else:  # eq 26: k = 1/v
@@ -98,6 +110,10 @@ class PFMSpeedSpec(KhatibForceSpec):
                                       "(RK4 keeps v >= min_speed for dt < 2.78 brake_time)")
 
     batch_fields = ("xi", "eta", "d0", "kd")
+    ablations: ClassVar[dict[str, str]] = {
+        "no_damping": "eq 27 without -kd v",
+        "no_projection": "eq 27 without cos(phi - psi_F): v' = |F| - kd v, the full force along any heading",
+    }
 
     def build(self, batch=None, world: World | None = None) -> PFMSpeed:
         return PFMSpeed(self, batch, world)
@@ -107,11 +123,14 @@ class PFMSpeed(_KhatibForce):
     def __init__(self, spec: PFMSpeedSpec, batch, world: World):
         super().__init__(spec, batch, world)
         self.kd, self.min_speed, self.brake_time = spec.stacked(batch, "kd"), spec.min_speed, spec.brake_time
+        self.kd = self.kd * (0.0 if spec.ablated("no_damping") else 1.0)
+        self.projection = not spec.ablated("no_projection")
 
     def __call__(self, t, state):
         magnitude, psi_f = self.force(t, state)
         v = self.plant.speed(state)
-        rate = magnitude * np.cos(self.plant.heading(state) - psi_f) - self.kd * v
+        along = np.cos(self.plant.heading(state) - psi_f) if self.projection else 1.0
+        rate = magnitude * along - self.kd * v
         if self.min_speed is not None:
             # braking at most exponential toward min_speed: the exact solution never crosses it, and RK4's
             # map of v' = -v/tau stays positive for dt/tau < 2.78; with tau = 5 ms the limit only acts

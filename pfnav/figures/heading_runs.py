@@ -62,15 +62,17 @@ class TrajectoriesSpec(FigureSpec):
     runs: dict[str, str] = Field(description="legend label -> run name (this run: its own name)")
     robot_radius: float = Field(0.2, description="m, for the collision count")
     trap_distance: float = Field(1.0, description="m, final distance to the target counted as trapped")
+    rim_clearance_runs: tuple[str, ...] = Field((), description="runs whose obstacles are grown by the robot "
+                                                "radius (min_clearance from the rim: collided below 0)")
 
-    def _outcome(self, rows: list[dict]) -> str:
+    def _outcome(self, rows: list[dict], contact: float) -> str:
         def number(r, key):
             value = r.get(key, "")
             return float(value) if value not in ("", "None") else float("nan")
 
         n = len(rows)
         reached = sum(r.get("reached") == "True" for r in rows)
-        collided = sum(number(r, "min_clearance") < self.robot_radius for r in rows)
+        collided = sum(number(r, "min_clearance") < contact for r in rows)
         trapped = sum(number(r, "final_goal_error") >= self.trap_distance for r in rows)
         return f"reached {reached}/{n}, collided {collided}/{n}, trapped {trapped}/{n}"
 
@@ -82,10 +84,11 @@ class TrajectoriesSpec(FigureSpec):
                                        strict=False):
             if (ctx.run_path(run) / "sweep.csv").exists():
                 points = ctx.sweep_points(run)
+                contact = 0.0 if run in self.rim_clearance_runs else self.robot_radius
                 paths = [series for _, series in points if series is not None]
                 for k, series in enumerate(paths):
                     ax.plot(series["x"], series["y"], color=color, lw=0.7, alpha=0.6,
-                            label=f"{label}: {self._outcome([r for r, _ in points])}" if k == 0 else None)
+                            label=f"{label}: {self._outcome([r for r, _ in points], contact)}" if k == 0 else None)
                     ax.plot(series["x"][-1], series["y"][-1], "o", color=color, ms=3)
                 continue
             series = ctx.timeseries(run)
@@ -93,12 +96,14 @@ class TrajectoriesSpec(FigureSpec):
             ax.plot(series["x"], series["y"], color=color, lw=1.6,
                     label=f"{label} ({'reaches the target' if reached else 'does not reach the target'})")
             ax.plot(series["x"][-1], series["y"][-1], "o", color=color, ms=5)
-        for obstacle in ctx.config.get("obstacles", []):
-            shape = obstacle["shape"]
+        for k, obstacle in enumerate(ctx.config.get("obstacles", [])):
+            shape, grown = obstacle["shape"], self.robot_radius
+            if shape["type"] == "grown":  # the obstacle itself and its growth by the robot radius
+                shape, grown = shape["shape"], shape["by"]
             if shape["type"] == "circle":
                 ax.add_patch(patches.Circle(shape["center"], shape["radius"], color="0.3"))
-                ax.add_patch(patches.Circle(shape["center"], shape["radius"] + self.robot_radius, fill=False,
-                                            ls=":", color="0.3", label="collision: robot centre inside"))
+                ax.add_patch(patches.Circle(shape["center"], shape["radius"] + grown, fill=False, ls=":",
+                                            color="0.3", label="collision: robot centre inside" if k == 0 else None))
         goal = ctx.config["controller"]["goal"]
         start = ctx.config["initial"]
         ax.plot(*goal, "*", color="gold", ms=16, mec="k", label="target")

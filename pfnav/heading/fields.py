@@ -75,6 +75,10 @@ class NLADParams:
     sensor_angles: tuple[float, ...]  # rad, sensor directions relative to the heading
     periodic: str = "images"  # how eq 18 lives on the circle: "images" | "principal"
     virtual_direction: str = "axis"  # psi_i: sensor axis (eq 18) | "bearing" (the cone ray that hit)
+    # ablations (issue 18; nlad_heading declares them): False / -1 breaks the ingredient
+    sigma_robot_term: bool = True  # eq 20's R / (R + d_i); False: sigma_i = dtheta / 2
+    distance_decay: bool = True  # eq 19's exp(-d_i / beta2); False: lambda_i = beta1 for every seen obstacle
+    obstacle_sign: float = 1.0  # eq 18's sign (+1 repels); -1: the virtual obstacles attract
 
 
 def nlad_lambda(d, beta1: float, beta2: float):
@@ -122,9 +126,9 @@ def nlad_terms(phi, psi_t, psi_obs, d_obs, p: NLADParams) -> HeadingTerms:
     target = nlad_target(phi, _align(psi_t, phi.ndim), p.lambda_t)
     psi_i = _align(psi_obs, phi.ndim, trailing=1)
     d_i = _align(d_obs, phi.ndim, trailing=1)
-    lam = nlad_lambda(d_i, p.beta1, p.beta2)
-    sig = nlad_sigma(np.where(np.isfinite(d_i), d_i, 0.0), p.dtheta, p.robot_radius)
-    obstacle = forcelet(phi[..., None], psi_i, lam, sig, p.periodic).sum(axis=-1)
+    lam = nlad_lambda(d_i, p.beta1, p.beta2) if p.distance_decay else np.where(np.isfinite(d_i), p.beta1, 0.0)
+    sig = nlad_sigma(np.where(np.isfinite(d_i), d_i, 0.0), p.dtheta, p.robot_radius if p.sigma_robot_term else 0.0)
+    obstacle = p.obstacle_sign * forcelet(phi[..., None], psi_i, lam, sig, p.periodic).sum(axis=-1)
     return HeadingTerms(target, obstacle, target + obstacle)
 
 

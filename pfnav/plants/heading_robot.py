@@ -7,7 +7,7 @@ path-velocity terms (eq 24, eq 27) add up into u_phi and u_v.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 
@@ -23,18 +23,25 @@ class HeadingRobotSpec(PlantSpec):
     type: Literal["heading_robot"] = "heading_robot"
 
     state_names = ("x", "y", "phi", "v")
+    ablations: ClassVar[dict[str, str]] = {
+        "heading_clockwise": "angle convention: phi measured clockwise in the kinematics (y' = -v sin phi) while "
+                             "the heading laws use the paper's counter-clockwise external referential",
+    }
 
     def build(self, batch=None, world=None) -> HeadingRobot:
-        return HeadingRobot()
+        return HeadingRobot(clockwise=self.ablated("heading_clockwise"))
 
 
 class HeadingRobot(PlanarVehicle):
     state_names = ("x", "y", "phi", "v")
     control_names = ("phi_rate", "v_rate")
 
+    def __init__(self, clockwise: bool = False):
+        self.turn = -1.0 if clockwise else 1.0
+
     def derivative(self, t, state, control):
         phi, v = state[:, 2], state[:, 3]
-        return np.stack([v * np.cos(phi), v * np.sin(phi), control[:, 0], control[:, 1]], axis=1)
+        return np.stack([v * np.cos(phi), self.turn * v * np.sin(phi), control[:, 0], control[:, 1]], axis=1)
 
     def jacobian(self, state):
         """d(x', y') / d(phi, v): the velocity Jacobian (heading terms do not use ``to_generalized``)."""

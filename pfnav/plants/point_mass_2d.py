@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
@@ -21,9 +21,16 @@ class PointMass2DSpec(PlantSpec):
 
     state_names = ("x", "y", "vx", "vy")
     batch_fields = ("mass", "damping")
+    ablations: ClassVar[dict[str, str]] = {
+        "no_damping": "eq 9 without the dissipative -kd x' (Khatib's eq 3 term)",
+        "unit_mass": "eq 9's unit mass assumed whatever `mass` says: x'' = u - kd x' instead of u/m - kd x'",
+    }
 
     def build(self, batch=None, world=None) -> PointMass2D:
-        return PointMass2D(self.stacked(batch, "mass"), self.stacked(batch, "damping"))
+        mass = self.stacked(batch, "mass")
+        mass = np.ones_like(mass) if self.ablated("unit_mass") else mass
+        damping = self.stacked(batch, "damping") * (0.0 if self.ablated("no_damping") else 1.0)
+        return PointMass2D(mass, damping)
 
 
 class PointMass2D(Plant):
