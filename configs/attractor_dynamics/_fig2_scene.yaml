@@ -1,9 +1,11 @@
 # attractor_dynamics, the Fig-2 scenario as a time simulation (base file, not run on its own):
 # "The robot is facing an obstacle and behind this obstacle there is a target to be reached."
 # The paper gives no geometry; the numbers below are the ones of the Fig 3-5 analyses
-# (pfnav/heading/PARAMETERS.md): a small disc (r = 0.1 m) straight ahead, the target 0.5 m behind its
-# surface on the same line. The robot is a disc of radius R = 0.2 m (eq 20's R): it collides when its
-# centre comes within R of the obstacle's surface, i.e. when min_clearance (centre to surface) < 0.2 m.
+# (pfnav/heading/PARAMETERS.md) for the disc: r = 0.1 m straight ahead; the target at (1.5, 0) is 1.4 m
+# behind its surface on the same line (the Fig 3-4 snapshots put it 0.5 m behind, khatib_critical_points
+# 0.6 m: three geometries, PARAMETERS.md section E). The robot is a disc of radius R = 0.2 m (eq 20's
+# R): it collides when its centre comes within R of the obstacle's surface (min_clearance, centre to
+# surface, < 0.2 m); the clearance claims ask for R + 5 cm.
 paper: attractor_dynamics
 plant:
   type: heading_robot        # states x, y, phi, v; controls phi' and v' (eqs 16-17)

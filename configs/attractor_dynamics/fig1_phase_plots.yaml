@@ -8,15 +8,18 @@ figures:
     id: fig1
     caption: "Fig. 1. Phase plot for the system Eq. 30 (top) and for the system Eq. 31 (bottom), where psi_F is the direction of the total force, F."
 expect:
-  - {kind: paper, figure: fig1, metric: eq30.attractors, op: eq, value: 1,
+  - {kind: check, figure: fig1, metric: eq30.attractors, op: eq, value: 1,
      quote: "we can see that it has only one fixed point, psi_F, which is asymptotically stable - an attractor, since Dh = -k < 0 (Fig. 1 - top)",
-     claim: "Eq 30 has only one fixed point, psi_F, an attractor"}
+     claim: "Eq 30 has only one fixed point, psi_F, an attractor",
+     note: "Algebra (issue 21): -k wrap(phi - psi_F) vanishes only at psi_F with slope -k; -k sin(phi - psi_F) at psi_F (slope -k) and psi_F + pi (+k), for every k > 0 and psi_F. Reproduces the paper's derivation, not a behaviour."}
   - {kind: check, figure: fig1, metric: eq30.jumps, op: eq, value: 1,
      claim: "On the circle eq 30 jumps at psi_F + pi (a jump repeller, not a zero; the paper draws the line)",
      note: "A consequence of wrapping phi - psi_F to (-pi, pi], where the paper is silent."}
-  - {kind: paper, figure: fig1, metric: eq31.attractors, op: eq, value: 1,
+  - {kind: check, figure: fig1, metric: eq31.attractors, op: eq, value: 1,
      quote: "So, psi_F is asymptotically stable - an attractor, and psi_F + pi is unstable - a repeller (Fig. 1 - bottom).",
-     claim: "Eq 31: psi_F is an attractor"}
-  - {kind: paper, figure: fig1, metric: eq31.repellers, op: eq, value: 1,
+     claim: "Eq 31: psi_F is an attractor",
+     note: "Algebra (issue 21): -k wrap(phi - psi_F) vanishes only at psi_F with slope -k; -k sin(phi - psi_F) at psi_F (slope -k) and psi_F + pi (+k), for every k > 0 and psi_F. Reproduces the paper's derivation, not a behaviour."}
+  - {kind: check, figure: fig1, metric: eq31.repellers, op: eq, value: 1,
      quote: "So, psi_F is asymptotically stable - an attractor, and psi_F + pi is unstable - a repeller (Fig. 1 - bottom).",
-     claim: "Eq 31: psi_F + pi is a repeller"}
+     claim: "Eq 31: psi_F + pi is a repeller",
+     note: "Algebra (issue 21): -k wrap(phi - psi_F) vanishes only at psi_F with slope -k; -k sin(phi - psi_F) at psi_F (slope -k) and psi_F + pi (+k), for every k > 0 and psi_F. Reproduces the paper's derivation, not a behaviour."}

@@ -14,6 +14,7 @@ expect:
   - {kind: paper, figure: fig5_sweep_beta1, metric: regimes.paper_picture, op: eq, value: true, over: rate, min_rate: 0.5,
      quote: "When distance is greater than 65 cm the dynamics presents an attractor and an repeller. From 65 cm to 20 cm the dynamics exhibits two attractors and two repellers. Finally, from 20 cm to 10 cm we have one attractor and one repeller.",
      claim: "The three regimes 1+1 > 2+2 > 1+1 appear over at least half of the beta1/lambda_t range"}
-  - {kind: paper, figure: fig5_sweep_beta1, metric: pitchfork.supercritical, op: eq, value: true, over: rate, min_rate: 0.5,
+  - {kind: check, figure: fig5_sweep_beta1, metric: pitchfork.supercritical, op: eq, value: true, over: rate, min_rate: 0.5,
      quote: "A pitch-fork (supercritical) bifurcation occurred",
-     claim: "The far transition is a supercritical pitchfork over at least half of the beta1/lambda_t range"}
+     claim: "The far transition is a supercritical pitchfork over at least half of the beta1/lambda_t range",
+     note: "Algebra (issue 21): at lambda = lambda_t the cubic coefficient lambda_t (1/6 - 1/(2 sigma^2)) is negative for every sigma < sqrt(3) rad, and eq 20 keeps sigma < pi/2: supercritical for every parameter set."}

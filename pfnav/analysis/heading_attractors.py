@@ -124,9 +124,14 @@ class HeadingAttractorsSpec(AnalysisSpec):
             tracking["first_two_attractors_time"] = float(t[two[0]]) if len(two) else None
             per_realisation.append(tracking)
         metrics["tracking"] = _worst(per_realisation)
+        if self.velocity_term in system.term_names:
+            closest = [self._closest_approach(system, result, b) for b in range(self.realisations)]
+            metrics["closest_approach"] = min(closest, key=lambda c: c["obstacle_dominance"])
+            metrics["closest_approach"]["max_min_reading"] = max(c["min_reading"] for c in closest)
         metrics["tracking_per_realisation"] = per_realisation
-        reached = [point_metrics(result, b)["reached"] for b in range(self.realisations)]
-        metrics["realisations_reached"] = int(sum(reached))
+        every = [point_metrics(result, b) for b in range(self.realisations)]
+        metrics["realisations_reached"] = int(sum(m["reached"] for m in every))
+        metrics["realisations_min_clearance"] = min(m["min_clearance"] for m in every)
         metrics["warnings"] = self._hierarchy(spec, heading)
         for warning in metrics["warnings"]:
             print(f"warning: {spec.name}: {warning}", file=sys.stderr)
@@ -157,6 +162,22 @@ class HeadingAttractorsSpec(AnalysisSpec):
         found = fixed_points_on_grid(field, np.arange(len(t), dtype=float), n_grid=self.n_grid)
         found["d"] = t[found["d"].astype(int)]
         return t, system.plant.heading(states), found
+
+    def _closest_approach(self, system, result, b: int) -> dict:
+        """Eq 24 where the sensors read least (batch row ``b``): the speed v and the two desired speeds.
+
+        ``obstacle_dominance`` = |v - V_tar| - |v - V_obs| > 0 when v is nearer V_obs ("in the presence of
+        strong obstacle contributions the obstacle, c2, term dominates")."""
+        velocity = system.terms[system.term_names.index(self.velocity_term)]
+        rows = result.rows(b)
+        t, states = result.t[rows], result.states[rows, b]
+        desired = [velocity.desired(tk, states[k:k + 1]) for k, tk in enumerate(t)]
+        readings = np.array([np.min(velocity.readings(tk, states[k:k + 1])) for k, tk in enumerate(t)])
+        k = int(np.argmin(readings))
+        v = float(system.plant.speed(states[k:k + 1])[0])
+        v_tar, v_obs, w = (float(x[0]) for x in desired[k])
+        return {"time": float(t[k]), "min_reading": float(readings[k]), "speed": v, "v_tar": v_tar, "v_obs": v_obs,
+                "obstacle_weight": w, "obstacle_dominance": abs(v - v_tar) - abs(v - v_obs)}
 
     def _hierarchy(self, spec, heading) -> list[str]:
         velocity = {t.label: t for t in spec.controller.terms}.get(self.velocity_term or "")

@@ -54,8 +54,22 @@ class HeadingPhasePortraitsSpec(AnalysisSpec):
         warnings = self.heading.warnings()
         for warning in warnings:
             print(f"warning: {spec.name}: {warning}", file=sys.stderr)
-        return {"law": self.heading.law, "warnings": warnings,
-                "at": {distance_label(d): summary(rows[rows["d"] == d]) for d in ds}}
+        metrics = {"law": self.heading.law, "warnings": warnings,
+                   "at": {distance_label(d): summary(rows[rows["d"] == d]) for d in ds}}
+        metrics["decomposition"] = self._decomposition(phi, ds, terms)
+        return metrics
+
+    def _decomposition(self, phi, ds, terms) -> dict:
+        """Fig 6's three curves against their equations: black = green + red (eq 23), green = eq 22
+        (-lambda_t sin(phi - psi_t), psi_t = 0 in the Fig-2 scene; NLAD only), and red repels at the
+        obstacle's direction 0: f_obs'(0) > 0 at every distance (eq 18 with lambda_i > 0)."""
+        out = {"max_sum_error": float(np.max(np.abs(terms.total - terms.target - terms.obstacle)))}
+        if self.heading.law == "nlad":
+            out["max_target_error"] = float(np.max(np.abs(terms.target + self.heading.nlad.lambda_t * np.sin(phi))))
+            h = 1e-5
+            side = self.heading.terms(np.tile(np.array([-h, h]), (len(ds), 1)), ds[:, None]).obstacle
+            out["min_obstacle_slope_at_obstacle"] = float(np.min((side[:, 1] - side[:, 0]) / (2 * h)))
+        return out
 
 
 @register("analysis", "pfm_phase_plots")

@@ -140,10 +140,15 @@ class NLADVelocity(Term):
             else 1.0
         self.target_sign = 0.0 if spec.ablated("no_target_term") else 1.0
 
+    def readings(self, t: float, state: np.ndarray) -> np.ndarray:
+        """Sensor readings d_i (B, n), m (inf: nothing seen)."""
+        return cone_readings(self.plant.task_position(state), self.plant.heading(state), self.obstacles, t,
+                             self.sensors)[1]
+
     def desired(self, t: float, state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(V_tar, V_obs, w), each (B,)."""
         position = self.plant.task_position(state)
-        _, d_i = cone_readings(position, self.plant.heading(state), self.obstacles, t, self.sensors)
+        d_i = self.readings(t, state)
         d_min = d_i.min(axis=1) if d_i.shape[1] else np.full(len(state), np.inf)
         d_target = np.linalg.norm(self.goal - position, axis=1)
         v_tar = np.minimum(self.psi_dot_max * d_target, self.v_max)

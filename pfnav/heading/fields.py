@@ -127,7 +127,9 @@ def nlad_terms(phi, psi_t, psi_obs, d_obs, p: NLADParams) -> HeadingTerms:
     psi_i = _align(psi_obs, phi.ndim, trailing=1)
     d_i = _align(d_obs, phi.ndim, trailing=1)
     lam = nlad_lambda(d_i, p.beta1, p.beta2) if p.distance_decay else np.where(np.isfinite(d_i), p.beta1, 0.0)
-    sig = nlad_sigma(np.where(np.isfinite(d_i), d_i, 0.0), p.dtheta, p.robot_radius if p.sigma_robot_term else 0.0)
+    sig = nlad_sigma(np.where(np.isfinite(d_i), d_i, 0.0), p.dtheta, p.robot_radius)
+    if not p.sigma_robot_term:
+        sig = np.full_like(sig, p.dtheta / 2.0)
     obstacle = p.obstacle_sign * forcelet(phi[..., None], psi_i, lam, sig, p.periodic).sum(axis=-1)
     return HeadingTerms(target, obstacle, target + obstacle)
 

@@ -24,14 +24,20 @@ A. The default (pfnav's NLAD everywhere)
   "gamma* = -beta2 exp(-lambda_t/beta1)" is garbled). Supercritical: f = (lambda - lambda_t) phi +
   (lambda_t/6 - lambda/(2 sigma^2)) phi^3 + ..., the cubic coefficient is < 0 at lambda = lambda_t.
   Claims on the 65 cm are therefore checks.
-* CHOSEN, not fitted to the 20 cm: the sensor ring, "n low-level distance sensors": 10 sensors 36 deg
-  apart, cones dtheta = 54 deg = 1.5 x the spacing (every direction seen by one or two sensors). Picked
-  among the round layouts "n evenly spaced sensors, cone 1.5 x spacing": n = 6, 8, 10, 12 put the near
-  transition at 0.207, 0.213, 0.191, 0.138 m (5 mm grid). Mechanism: below 0.339 m the two sensors at
-  +-36 deg also see the disc; their forcelets plus the central one's widening tails (eq 20) push the two
-  side attractors to the back, where they merge into one attractor at pi (a pitchfork at pi, read with d
-  increasing). On a thin pole (radius 0) only the central sensor ever sees it and there is no near
-  regime: the disc's size matters.
+* SELECTED, not fitted to the 20 cm (no equation is solved for it, but the layout was picked from a
+  family of candidates, so the 20 cm claim is a check): the sensor ring, "n low-level distance sensors":
+  10 sensors 36 deg apart, cones dtheta = 54 deg = 1.5 x the spacing (every direction seen by one or two
+  sensors). The family "n evenly spaced sensors, cone 1.25 / 1.5 / 1.75 x spacing", n = 6 ... 16
+  (fig5_sweep_sensors.yaml), puts the near transition anywhere in 0.105 ... 0.466 m, or nowhere (4 of 15
+  have no near regime); 4 of 15 land within 2.5 cm of 20 cm (6 x 1.5: 0.207, 8 x 1.5: 0.213, 10 x 1.5:
+  0.191, 12 x 1.75: 0.180 m). With the selected ring, the cone alone moves it from 0.143 m (48 deg) to
+  0.238 m (60 deg). Mechanism: below 0.339 m the two sensors at +-36 deg also see the disc; their
+  forcelets plus the central one's widening tails (eq 20) push the two side attractors to the back, where
+  they merge into one attractor at pi (a pitchfork at pi, read with d increasing). With THIS ring and
+  these gains a thin pole (radius 0) is seen by the central sensor only and has no near regime; that is a
+  property of the parameter set, not of NLAD: an independent parameter set (beta2 = 6 cm,
+  beta1 = 5e4 /s, cones of 30 deg) meets both transitions with a thin pole (issue 21's review; see
+  configs/attractor_dynamics/README.md for pfnav's own run of it).
 * Measured (fig5_nlad.yaml, 1 mm grid, thresholds bisected on the counts to 1 um): exactly two
   transitions, 1+1 -> 2+2 at 0.6500 m (supercritical, branch offset ~ (d* - d)^0.501) and 2+2 -> 1+1 at
   0.1905 m (f'(pi) = 0 at 0.190512 m by brentq); the near regime's attractor is pi. Fixed points
@@ -69,8 +75,14 @@ D. Choices where the paper is silent. (a) Periodic images: wrapping eq 18 litera
 
 PFM (Figs 3, 4): xi = 1 /s^2, eta = 0.02 m^3/s^2, d0 = 0.5 m, target 0.5 m behind the obstacle surface,
 k = 1. F = F_a + F_r points to the target for d > 0.241 m and away from the obstacle below (where U has
-its local minimum on the line); eq 14 keeps one attractor (psi_F) and eq 15 one attractor + one repeller
-at every distance.
+its local minimum on the line; in the plane it is a saddle, khatib_critical_points.yaml); eq 14 keeps one
+attractor (psi_F) and eq 15 one attractor + one repeller at every distance.
+
+E. Three Fig-2 geometries, not one (the paper gives none): the same disc (r = 0.1 m at the origin) with
+   the target 0.5 m behind its surface in the Fig 3-4 snapshots (target_gap), 0.6 m behind it in
+   khatib_critical_points.yaml (goal (0.7, 0): just outside d0, so U is smooth at the goal) and 1.4 m
+   behind it in the time simulations (_fig2_scene.yaml, goal (1.5, 0)). The trap scene
+   (_trap_scene.yaml: two discs, target 1.1 m behind the gap) is a fourth, built to have a true minimum.
 """
 
 from __future__ import annotations

@@ -24,19 +24,15 @@ def test_literal_wrapped_forcelet_breaks_the_regimes(tmp_path):
 
 
 def test_no_obstacle_forcelet_has_no_bifurcation(tmp_path):
-    """Ingredient: the obstacle forcelet (beta1 -> 0). Caught by the 22.5-62.5 cm band (two attractors)
-    and the supercritical pitchfork claim."""
+    """Ingredient: the obstacle forcelet (beta1 -> 0). Caught by the 22.5-62.5 cm band (two attractors)."""
     claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.beta1=0"], tmp_path)
     assert "Fig 5, 22.5 to 62.5 cm: two attractors at every distance (min)" in claims
-    assert any(c.startswith("At the far transition the attractor at psi_t becomes a repeller") for c in claims)
 
 
 def test_reversed_target_term(tmp_path):
-    """Ingredient: the sign of lambda_t (eq 22, the target attracts). Caught by the far band (one attractor
-    and one repeller beyond 67.5 cm) and the regime sequence."""
+    """Ingredient: the sign of lambda_t (eq 22, the target attracts). Caught by the regime sequence."""
     claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.lambda_t=-1.0"], tmp_path)
     assert "The counts from far to near are exactly 1+1, 2+2, 1+1" in claims
-    assert any(c.startswith("At the far transition") for c in claims)
 
 
 @pytest.mark.parametrize("override", ["analysis.heading.nlad.beta2=0.4", "analysis.heading.nlad.beta1=77.37"])
@@ -49,9 +45,8 @@ def test_a_beta_off_by_a_factor(tmp_path, override):
 
 def test_narrow_cones_lose_the_back_attractor(tmp_path):
     """Ingredient: the sensor cone (eq 20's dtheta, 54 -> 36 deg). The back never turns attracting; caught
-    by 'The near transition (2+2 -> 1+1) lies at 20 cm' and the 10-17.5 cm band."""
+    by the 10-17.5 cm band (the 20 cm threshold itself is a check: the layout was selected)."""
     claims = failing("fig5_nlad.yaml", [*COARSE, "analysis.heading.nlad.sensors.dtheta_deg=36"], tmp_path)
-    assert any(c.startswith("The near transition (2+2 -> 1+1) lies at 20 cm") for c in claims)
     assert "Fig 5, 10 to 17.5 cm: one attractor at every distance (min)" in claims
 
 
