@@ -71,3 +71,29 @@ def test_pfm_bifurcation_without_repulsion(tmp_path):
     'Fig 3: at 10 cm the repulsion dominates, the attractor psi_F points away from the obstacle (pi)'."""
     claims = failing("fig3_pfm_linear.yaml", [*COARSE, "analysis.heading.pfm.eta=0"], tmp_path)
     assert any(c.startswith("Fig 3: at 10 cm the repulsion dominates") for c in claims)
+
+
+def failing_checks(config, overrides, tmp_path):
+    from pfnav.runner import reevaluate_claims, run_config
+
+    outcome = run_config(PAPER / config, overrides, out=tmp_path, force=True, workers=1, progress=False, draw=False)
+    reevaluate_claims(outcome, tmp_path)
+    return {c.claim for c in outcome.claims if c.kind == "check" and not c.passed}
+
+
+@pytest.mark.parametrize("ablation", ["unit_mass", "no_damping"])
+def test_point_mass_ablations_miss_the_closed_form(tmp_path, ablation):
+    """Ingredient: eq 9's mass and damping (declared ablations of point_mass_2d). The m = 2 kg well's
+    undershoot exp(-pi zeta / sqrt(1 - zeta^2)) = 0.0432 becomes 0.163 (unit mass) or 1.0 (no damping)."""
+    claims = failing_checks("point_mass_well.yaml", [f"plant.ablate=[{ablation}]"], tmp_path)
+    assert any(c.startswith("Eqs 9-10 with m = 2") for c in claims)
+
+
+@pytest.mark.parametrize("override", ["plant.ablate=[heading_clockwise]", "controller.terms[1].ablate=[no_damping]",
+                                      "controller.terms[0].ablate=[force_direction_arctan]"])
+def test_polar_form_breaks_with_a_heading_robot_ablation(tmp_path, override):
+    """Ingredients: the turning sense, eq 27's damping, psi_F's quadrant. Eqs 26-27 on the heading robot
+    then no longer follow the point mass of eqs 9-10 (run first, unablated)."""
+    failing_checks("polar_point_mass.yaml", [], tmp_path)
+    claims = failing_checks("polar_heading_robot.yaml", [override], tmp_path)
+    assert any(c.startswith("Eqs 26-27 are eqs 9-10 in polar form") for c in claims)
