@@ -18,3 +18,6 @@ expect:
      quote: "U_r(x) should tend to infinity as the robot approaches the obstacles' surface.",
      claim: "Trap scene: the PFM eq-14 robot keeps its rim more than 5 cm from both discs (centre clearance > R + 0.05 m)",
      note: "Measured 0.275-0.284 m."}
+  - {kind: check, figure: trap_comparison, metric: term_peak_control.heading, op: le, value: 3.14159266, over: all,
+     claim: "Eq 14 on the circle turns at most k pi = 3.1416 rad/s (|wrap(phi - psi_F)| <= pi)",
+     note: "By construction of the wrapped law (pfnav's reading of eq 14 on the circle; the paper writes phi on the line). Measured <= 3.065 rad/s; with the difference unwrapped (ablation unwrapped_difference) phi winds up and the rate reaches 4.8 rad/s, the robot spinning in place at 3-8 m/s in front of the gap."}
