@@ -5,7 +5,10 @@ U(x) = xi |x - x_t|^2 / 2 + sum_i eta (1/d_i - 1/d0)^2 / 2 (d_i < d0), d_i the s
 experiment's obstacles (any shape). Each critical point gets its Hessian, the eq-11 Jacobian eigenvalues
 (numerically) and those of eqs 12-13 (closed form); both are written to ``critical_points.csv``. A second
 check on a case with a closed form: the single quadratic well (no obstacle) has A = C = xi, B = 0, so
-each of mu_{1,2}, mu_{3,4} is the double pair (-kd +- sqrt(kd^2 - 4 xi)) / 2.
+each of mu_{1,2}, mu_{3,4} is the double pair (-kd +- sqrt(kd^2 - 4 xi)) / 2. With disc obstacles only,
+each Hessian is also compared with its closed form (:func:`disc_hessian`). ``robot_radius`` measures d from
+a disc robot's rim, as the heading-robot PFM terms do. A sink away from the goal (a spurious minimum, the
+paper's footnote 2) is reported with its Hessian eigenvalues (``spurious_minimum``).
 """
 
 from __future__ import annotations
@@ -45,9 +48,10 @@ def khatib_potential(obstacles, goal, xi: float, eta: float, d0: float, robot_ra
     return U
 
 
-def disc_hessian(point, discs, goal, xi: float, eta: float, d0: float, robot_radius: float = 0.0) -> np.ndarray:
+def disc_hessian(point, discs, xi: float, eta: float, d0: float, robot_radius: float = 0.0) -> np.ndarray:
     """Closed-form Hessian of U (eqs 4-5) at ``point`` for disc obstacles ``discs = [(centre, radius), ...]``.
 
+    The attractive part gives xi I.
     Each disc's U_r depends on x through d = |x - c| - r - R only: with n = (x - c)/|x - c|,
     grad d = n and Hess d = (I - n n^T)/|x - c|, so Hess U_r = U_r''(d) n n^T + U_r'(d) (I - n n^T)/|x - c|,
     U_r' = -eta (1/d - 1/d0)/d^2, U_r'' = eta (1/d^4 + 2 (1/d - 1/d0)/d^3) (d < d0; 0 beyond). An
@@ -118,7 +122,7 @@ class KhatibCriticalPointsSpec(AnalysisSpec):
                  for o in spec.obstacles if isinstance(o.shape, CircleSpec)]
         analytic = None
         if len(discs) == len(spec.obstacles):  # every obstacle a disc: Hessians in closed form
-            analytic = max((float(np.max(np.abs(p.hessian - disc_hessian((p.x, p.y), discs, self.goal, self.xi,
+            analytic = max((float(np.max(np.abs(p.hessian - disc_hessian((p.x, p.y), discs, self.xi,
                                                                           self.eta, self.d0, self.robot_radius))))
                             / max(1.0, float(np.max(np.abs(p.hessian)))) for p in points), default=None)
         kinds = [p.kind for p in points]

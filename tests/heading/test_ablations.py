@@ -167,4 +167,4 @@ def test_disc_hessian_matches_finite_differences():
     U = khatib_potential(obstacles, np.array([1.2, 0.0]), 1.0, 0.02, 0.5, robot_radius=0.2)
     for point in [(-0.5, 0.05), (-0.6, -0.2), (0.4, 0.6)]:
         np.testing.assert_allclose(hessian_fd(U, *point, step=1e-5),
-                                   disc_hessian(point, discs, (1.2, 0.0), 1.0, 0.02, 0.5, 0.2), rtol=1e-5, atol=1e-6)
+                                   disc_hessian(point, discs, 1.0, 0.02, 0.5, 0.2), rtol=1e-5, atol=1e-6)
