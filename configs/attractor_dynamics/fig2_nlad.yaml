@@ -22,6 +22,7 @@ expect:
   - {kind: paper, figure: fig2_comparison, metric: reached, op: eq, value: true, over: rate, min_rate: 1.0,
      quote: "The obvious advantage of this method is the asymptotical stability of the entire control scheme, making the system concomitantly robust against perturbations.",
      claim: "Fig-2 scene: the NLAD robot goes around the obstacle to the target in every perturbed run"}
-  - {kind: paper, figure: fig2_comparison, metric: min_clearance, op: ge, value: 0.2, over: rate, min_rate: 1.0,
+  - {kind: paper, figure: fig2_comparison, metric: min_clearance, op: gt, value: 0.25, over: rate, min_rate: 1.0,
      quote: "For the navigation of a robot in the plane, and to the behaviours avoid obstacles and go to target",
-     claim: "Fig-2 scene: the NLAD robot (radius 0.2 m) never touches the obstacle (centre clearance >= R)"}
+     claim: "Fig-2 scene: the NLAD robot keeps its rim more than 5 cm from the obstacle (centre clearance > R + 0.05 m) in every run",
+     note: "Strict (issue 21): R = 0.2 m plus a stated 5 cm margin, not contact (>= R passed at contact). Measured 0.515-0.603 m (centre)."}

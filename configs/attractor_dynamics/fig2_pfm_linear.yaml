@@ -15,9 +15,10 @@ expect:
      quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",
      claim: "Fig-2 scene: PFM eq 14 trapped in front of the obstacle (>= 1 m from the target at 60 s) in none of the 20 perturbed runs",
      note: "The critical point of U in front of the pole is a saddle (khatib_critical_points), and eq 14's jump at psi_F + pi turns the robot to one side as F reverses: with the stochastic force and +-2 cm / +-2 deg start perturbations PFM eq 14 goes around the pole and reaches the target in 20/20 runs (at 9.4-9.9 s, 4x faster than NLAD), never trapped."}
-  - {kind: paper, figure: fig2_comparison, metric: min_clearance, op: ge, value: 0.2, over: rate, min_rate: 1.0,
+  - {kind: paper, figure: fig2_comparison, metric: min_clearance, op: gt, value: 0.25, over: rate, min_rate: 1.0,
      quote: "U_r(x) should tend to infinity as the robot approaches the obstacles' surface.",
-     claim: "Fig-2 scene: the PFM eq-14 robot (radius 0.2 m) never touches the obstacle in the 20 runs"}
+     claim: "Fig-2 scene: the PFM eq-14 robot keeps its rim more than 5 cm from the obstacle (centre clearance > R + 0.05 m) in every run",
+     note: "Strict (issue 21): R = 0.2 m plus a stated 5 cm margin, not contact (>= R passed at contact). Measured 0.2665-0.2667 m (centre)."}
   - {kind: check, figure: fig2_comparison, metric: reached, op: eq, value: true, over: rate, min_rate: 1.0,
      claim: "PFM eq 14 reaches the target in every perturbed run",
      note: "Not a statement of the paper; the recorded outcome of the fair comparison (see the finding above)."}

@@ -20,9 +20,10 @@ expect:
   - {kind: check, figure: fig2_comparison, metric: state_min.v, op: ge, value: -1.0e-6, over: all,
      claim: "The PFM speed stays >= 0 (eq 26 needs v > 0)",
      note: "Guaranteed by the min_speed projection of pfm_speed; shown to document the choice."}
-  - {kind: paper, figure: fig2_comparison, metric: min_clearance, op: ge, value: 0.2, over: rate, min_rate: 1.0,
+  - {kind: paper, figure: fig2_comparison, metric: min_clearance, op: gt, value: 0.25, over: rate, min_rate: 1.0,
      quote: "U_r(x) should tend to infinity as the robot approaches the obstacles' surface.",
-     claim: "Fig-2 scene: the PFM eq-15 robot (radius 0.2 m) never touches the obstacle in the 20 runs"}
+     claim: "Fig-2 scene: the PFM eq-15 robot keeps its rim more than 5 cm from the obstacle (centre clearance > R + 0.05 m) in every run",
+     note: "Strict (issue 21): R = 0.2 m plus a stated 5 cm margin, not contact (>= R passed at contact). Measured 0.2666-0.2673 m (centre)."}
   - {kind: check, figure: fig2_comparison, metric: final_goal_error, op: le, value: 0.15, over: rate, min_rate: 1.0,
      claim: "PFM eq 15 passes the obstacle and ends within 15 cm of the target in every run (reached within 5 cm: 0/20)",
      note: "Not a statement of the paper; recorded outcome. Near the target |F| -> 0, so eq 15's turning rate k|F| vanishes and the stochastic force keeps the robot circling 9-10 cm from the target."}

@@ -62,7 +62,7 @@ def test_pfm_sine_without_repulsion_collides(tmp_path):
     """Ingredient: Khatib's repulsive potential (eta -> 0) in eqs 15/27: caught by the no-collision rate."""
     overrides = ["controller.terms[0].eta=0", "controller.terms[2].eta=0", "sweep.random.n=2", "sim.t_final=10"]
     claims = failing("fig2_pfm_sine.yaml", overrides, tmp_path)
-    assert any("never touches the obstacle" in c for c in claims)
+    assert any("keeps its rim more than 5 cm from the obstacle" in c for c in claims)
 
 
 def test_pfm_bifurcation_without_repulsion(tmp_path):
