@@ -40,7 +40,7 @@ expect:
      value_from: {run: attractor_dynamics/trap_critical_points, metric: spurious_minimum.x},
      quote: "However, the summation of the contributions from target and obstacles, may result in a minimum other than the target's position.",
      claim: "The PFM point mass (eqs 9-10) is trapped at rest at the spurious minimum of U (final x within 1 mm of it) from perturbed starts",
-     note: "The paper gives no rate; the claim is that trapping occurs (>= 1 of 20). Measured: 16/20 end at the minimum (-0.463, 0); the 4 with |vy0| >= 0.055 m/s slip round a disc and reach the target in 9.8-10.9 s."}
+     note: "The paper gives no rate; the claim is that trapping occurs (>= 1 of 20). Measured: 16/20 end at the minimum (-0.463, 0); the 4 that escape (vy0 = -0.092, -0.088, 0.055, 0.096 m/s; 5 other starts with |vy0| >= 0.055 m/s are trapped) slip round a disc and reach the target in 9.8-10.9 s."}
   - {kind: paper, figure: trap_comparison, metric: final_goal_error, op: ge, value: 1.0, over: rate, min_rate: 0.05,
      quote: "its most documented limitation - the existence of a local minimum",
      claim: "A trapped PFM run ends >= 1 m from the target (on the near side of the pair), never reaching it",
