@@ -7,9 +7,11 @@ plant:
   # The paper's arm: 4 links of l_i = 0.2 m, l = 0.8 m, rho = 0.07 kg/m, D = 0.05 m (section 4.1). The
   # continuum of the paper is the limit N -> infinity; convergence.yaml shows that the motion converges
   # (second order) as N doubles, and N = 4 is the paper's own link count. Each segment is a uniform rigid
-  # cylinder (mass rho h, perpendicular inertia m (h^2/12 + D^2/16)); the equations of motion are derived
-  # from eqs 24-25 and eq 12 with Lagrange's equations (the printed eq 11 is garbled): see
-  # pfnav/plants/tentacle_arm.py.
+  # rod (mass rho h, perpendicular inertia m h^2/12: eq 11's string, rho/2 int |r'(s)|^2 ds, exactly, for
+  # angles constant on the segment; no rotary inertia of the cross-section, which eq 11 does not have:
+  # ablation rotary_inertia adds it); the equations of motion are derived from eqs 24-25 and eq 12 with
+  # Lagrange's equations (the printed eq 11 is garbled): see pfnav/plants/tentacle_arm.py. D = 0.05 m is
+  # the arm's diameter: its surface radius D/2 is the clearance of test 2.
   segments: 4
   length: 0.8
   density: 0.07

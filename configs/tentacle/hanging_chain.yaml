@@ -43,18 +43,18 @@ figures:
   - {type: tentacle_hanging_chain, id: hanging_chain,
      caption: "Not in the paper: the passive hanging arm's simulated oscillation and its frequencies vs the hanging chain"}
 expect:
-  # Tolerances, a priori. (a) Continuum: the string has no rotary inertia; the rods' (I = m (h^2/12 +
-  # D^2/16)) and the discretisation shift the lowest mode, whose shape spans the whole arm, by a fraction of
-  # (D/L)^2 = 0.4 % and of 1/(2N)^2 <= 1.6 %; 1 % in frequency is 2 % in inertia: a mass matrix off by
-  # more than that fails. Higher modes resolve the arm's discretisation (mode 2 at N = 4 is several %
+  # Tolerances, a priori. (a) Continuum: the model is eq 11's string cut into N uniform rods (no rotary
+  # inertia of the cross-section); the discretisation shifts the lowest mode, whose shape spans the whole
+  # arm, by a fraction of 1/(2N)^2 <= 1.6 % (measured 0.18 % at N = 4); 1 % in frequency is 2 % in
+  # inertia: a mass matrix off by more than that fails (point masses at the segment ends: -5.5 %). Higher modes resolve the arm's discretisation (mode 2 at N = 4 is several %
   # off the string), so only mode 1 is compared with the continuum. (b) Linearisation: the same model, so
   # only the fit (6.7 periods, tight tolerances) and the amplitude (6e-6) separate them: 1e-3.
   - {kind: check, metric: lowest_vs_continuum_relative, op: le, value: 0.01, figure: hanging_chain,
      claim: "The passive arm's lowest simulated frequency is the hanging chain's (j_01/2) sqrt(g/L) = 4.21 rad/s within 1 %",
-     note: "not in the paper: physics of the continuum the paper models; sees the mass matrix (diagonal M: +103 %, 10 M: -68 %)"}
+     note: "not in the paper: physics of the continuum the paper models; sees the mass matrix and its distribution (ablations inertia_coupling, inertia_x10, point_masses, gravity_sign)"}
   - {kind: check, metric: lowest_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
      claim: "The lowest simulated frequency agrees with the N-rod linearisation eig(C^-1 K) within 1e-3",
-     note: "not in the paper: the simulated nonlinear model against its own linearisation, built independently"}
+     note: "not in the paper: the simulated nonlinear model against the string's linearisation, built independently from the nominal rho, l, g"}
   - {kind: check, metric: max_vs_linearised_relative, op: le, value: 1.0e-3, figure: hanging_chain,
      claim: "The three lowest simulated frequencies agree with the N-rod linearisation within 1e-3",
-     note: "not in the paper: as above, for modes 1-3"}
+     note: "not in the paper: as above, for modes 1-3 (sees the rotary inertia m D^2/16 that eq 11 lacks: mode 3 shifts by 1.2 % at N = 4)"}

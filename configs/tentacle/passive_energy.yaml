@@ -4,8 +4,9 @@
 # theta = pi - 0.8 (46 deg from hanging, in the plane of gravity), q = 0.3 rad out of it, turning at
 # theta' = 0.4 rad/s, so that it swings through the hanging position in 3-D (the tip rods by 4.2 rad at
 # N = 32). Released from pi/2 instead, the light tip rods whip round (311 rad at N = 32), which only costs. Lagrange's equations
-# conserve the total energy; it is computed in the analysis from the rods' velocities (not from the
-# plant's mass matrix), so dropping c(p, p'), a wrong M, or an integrator error shows up as a drift.
+# conserve the total energy; it is computed in the analysis from the rods' velocities with the nominal
+# rho, l, g (eqs 11-12, 24; not from the plant's mass matrix), so dropping the Coriolis or the
+# centrifugal part of c(p, p'), a wrong M or mass distribution, or an integrator error shows up as a drift.
 # Gravity along -y as in hanging_chain.yaml (keeps the swing away from cos q = 0).
 # Run at other N with --set plant.segments=N.
 paper: tentacle
@@ -41,7 +42,7 @@ expect:
   # 1e-11, so the drift of a conservative model stays far below it; a missing or wrong term is O(1).
   - {kind: check, metric: energy_relative_drift, op: le, value: 1.0e-6, figure: passive_energy,
      claim: "A large passive swing conserves the total energy: max |E(t) - E(0)| <= 1e-6 of E(0) - E_hanging over 2 s",
-     note: "not in the paper: Lagrange's equations conserve energy; sees c(p, p') (dropped: drift 0.019 in 0.2 s) and M"}
+     note: "not in the paper: Lagrange's equations conserve energy; sees the Coriolis and centrifugal terms (ablations coriolis, centrifugal), M and the bodies"}
   - {kind: check, metric: max_angle_swing_rad, op: ge, value: 1.0, figure: passive_energy,
      claim: "The swing is large: some angle moves by more than 1 rad (not a small oscillation)",
      note: "the scene's construction: velocities large enough for the Coriolis terms to matter"}

@@ -12,6 +12,23 @@ states (never re-simulated):
   sampled 500 times (the stiff start's spike decays within ~1 ms, faster than the record grid).
 The integrals are midpoint sums over the segments (exact for the piecewise-constant discretised angles).
 
+The references the claims compare with are built HERE from the paper's equations and the arm's nominal
+parameters, never from the plant's code (so that a plant ablation, issue 18, shows as a mismatch):
+- the target curve Gamma_T (``target_shape.csv``): eq 24 summed over the segments at p_T, in the paper's
+  frame (theta from Y toward X, q up);
+- the rods' mass matrix M_rods(p) = sum_k m J_k^T J_k + m h^2/12 sum_k K_k^T K_k (eq 11's string in
+  uniform rods), with J_k, K_k the central differences of the rods' centres and directions of eq 24;
+- Fig 3c/6c: at rest at t = 0 the acceleration is M_rods(p0)^-1 (u(0) - dE_pot/dp(p0)) (eq 12's gradient),
+  the largest of the motion (the stiff start: the PD's pull is largest and no damping acts yet);
+- Fig 3a/3b: the closed loop linearised about p_T, M_rods(p_T) x'' + k2 h x' + k1 h x = 0, has slow rates
+  r(mu) = (k2 h - sqrt(k2^2 h^2 - 4 mu k1 h)) / (2 mu) between k1/k2 (mu -> 0) and r(mu_max); the decay
+  rate of e fitted over the last second lies in that bracket (``e_decay_rate_in_bracket`` in [0, 1]).
+- the Lyapunov bound of test 2 (``eta_guarantee``): with exact compensation E = T + Pi_att + Pi_rep never
+  grows, so Pi_rep(t) <= Pi(0); a centreline within d of the point puts at least the arm's length on one
+  side of its closest point within d + |sigma| (|r(s) - r(s*)| <= |s - s*|), so Pi_rep >= eta/2 B(d),
+  B(d) = int_d^d0 (1/x - 1/d0)^2 dx. With Pi(0) = Pi_att(0) + eta P0 (P0: Pi_rep(0) per unit eta), the
+  surface (D/2) stays clear for eta > Pi_att(0) / (B(D/2)/2 - P0) (up to the term's quadrature of eq 23).
+
 In a sweep (test2_sweep*.yaml) the engine executes the analysis for every point.
 
 ``tentacle_convergence`` runs the same spec with N = 4, 8, 16, .. segments and measures how the tip
@@ -60,12 +77,62 @@ def _build(build_system, specs):
         raise SpecError(specs[0].name, str(exc)) from None
 
 
+def refuse_vertical_drop(spec, plant) -> None:
+    """A passive arm (no control terms) falls to hang along gravity; along the paper's -z (or any
+    direction within 60 deg of the z axis) the hanging segments sit at or near cos q = 0, the (theta, q)
+    chart's singularity (theta undefined, M singular): refused with the reason instead of a stalled run."""
+    from pfnav.spec.errors import SpecError
+
+    vertical = abs(float(plant.gravity_direction[2]))
+    if not spec.controller.terms and vertical > np.sin(np.pi / 3):
+        raise SpecError(spec.name, (
+            f"plant.gravity_direction {list(spec.plant.gravity_direction)} with controller.terms empty: the "
+            "passive arm falls to hang along gravity, i.e. near cos q = 0, where theta is undefined and the mass "
+            "matrix of eqs 11, 24 is singular (the integration would stall). Expected a gravity direction "
+            "with a horizontal axis for a passive arm, e.g. [0, -1, 0] (hanging_chain.yaml, passive_energy.yaml: "
+            "the world rotated by 90 deg, which changes nothing physical), or control terms that hold the arm."))
+
+
 def _term(spec, label: str, kind: str):
     terms = {t.label: t for t in spec.controller.terms}
     term = terms.get(label)
     if term is None or term.type != kind:
         raise ValueError(f"{spec.name}: the analysis needs a {kind} term named {label!r}; terms: {list(terms)}")
     return term
+
+
+def eq24_joints(angles: np.ndarray, length: float) -> np.ndarray:
+    """The joints r(0), r(h), .., r(l) (N + 1, 3) of eq 24 for angles (theta_1..theta_N, q_1..q_N)
+    constant on N equal segments: r(kh) = h sum_{j<k} (sin th_j cos q_j, cos th_j cos q_j, sin q_j)."""
+    n = len(angles) // 2
+    theta, q = angles[:n], angles[n:]
+    steps = length / n * np.column_stack([np.sin(theta) * np.cos(q), np.cos(theta) * np.cos(q), np.sin(q)])
+    return np.concatenate([np.zeros((1, 3)), np.cumsum(steps, axis=0)])
+
+
+def rods_mass_matrix(angles: np.ndarray, length: float, density: float, eps: float = 1e-6) -> np.ndarray:
+    """M_rods(p) (2N x 2N) of uniform rods on eq 24's polyline (eq 11's string): m sum_k J_k^T J_k +
+    m h^2/12 sum_k K_k^T K_k, J_k = d(centre_k)/dp and K_k = d(direction_k)/dp by central differences."""
+    n = len(angles) // 2
+    h = length / n
+
+    def centres_and_directions(p):
+        joints = eq24_joints(p, length)
+        return np.concatenate([(joints[:-1] + joints[1:]) / 2, np.diff(joints, axis=0) / h])  # (2N, 3)
+
+    columns = [(centres_and_directions(angles + eps * e) - centres_and_directions(angles - eps * e)) / (2 * eps)
+               for e in np.eye(2 * n)]
+    jac = np.stack(columns, axis=-1)  # (2N bodies: N centres then N directions, 3, 2N)
+    centres, turns = jac[:n], jac[n:]
+    mass = density * h
+    return mass * np.einsum("kdi,kdj->ij", centres, centres) + mass * h**2 / 12 * np.einsum("kdi,kdj->ij", turns, turns)
+
+
+def barrier_integral(d: float, d0: float) -> float:
+    """B(d) = int_d^d0 (1/x - 1/d0)^2 dx (0 for d >= d0)."""
+    if d >= d0:
+        return 0.0
+    return (1 / d - 1 / d0) - 2 / d0 * np.log(d0 / d) + (d0 - d) / d0**2
 
 
 def _whole_arm(plant, states: np.ndarray, target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -99,8 +166,8 @@ class TentacleMotionSpec(AnalysisSpec):
         """Whole-arm time series from logged states: e, e', joints, obstacle distance, accelerations."""
         target = _term(spec, self.shape_term, "tentacle_shape_pd").target_angles(plant)
         e, e_dot = _whole_arm(plant, states, target)
-        joints = plant.joints(states)  # (T, N + 1, 3)
-        target_joints = plant.joints(np.concatenate([target, np.zeros_like(target)])[None])[0]
+        joints = plant.joints(states)  # (T, N + 1, 3): the plant's own kinematics
+        target_joints = eq24_joints(target, plant.length)  # eq 24 in the paper's frame, independently
         obstacle = self._obstacle(spec)
         if obstacle is not None:
             distance, closest_s = polyline_closest(joints, obstacle)
@@ -110,6 +177,40 @@ class TentacleMotionSpec(AnalysisSpec):
         return dict(t=t, states=states, control=control, target=target, e=e, e_dot=e_dot, joints=joints,
                     target_joints=target_joints, obstacle=obstacle, distance=distance, closest_s=closest_s,
                     accelerations=plant.accelerations(states, control))
+
+    def figure_3_metrics(self, spec, plant, q: dict, start_accelerations: np.ndarray | None) -> dict:
+        """Figs 3/6: the peak acceleration against the rods' t = 0 value, the settling rates of e against
+        the linearised closed loop's slow-rate bracket, the final rates."""
+        from pfnav.control.tentacle import eq12_gradient
+        from pfnav.plants.tentacle_arm import unit_derivative
+
+        m, n = plant.n_controls, plant.segments
+        t, states = q["t"], q["states"]
+        shape = _term(spec, self.shape_term, "tentacle_shape_pd")
+        out = {"final_max_rate": float(np.max(np.abs(states[-1, m:])))}
+        accelerations = q["accelerations"] if start_accelerations is None else np.concatenate(
+            [start_accelerations, q["accelerations"]])
+        out["peak_acceleration"] = float(np.max(np.abs(accelerations)))
+        p0 = states[0, :m]
+        if np.all(states[0, m:] == 0):  # at rest: no velocity terms
+            gravity = np.concatenate([eq12_gradient(p0[None, :n], p0[None, n:], lambda th, qq, i=i, j=j:
+                                                    unit_derivative(th, qq, i, j), plant.density, plant.gravity,
+                                                    plant.length, plant.gravity_direction)[0]
+                                      for i, j in ((1, 0), (0, 1))])
+            expected = np.linalg.solve(rods_mass_matrix(p0, plant.length, plant.density), q["control"][0] - gravity)
+            out["initial_acceleration_rods"] = float(np.max(np.abs(expected)))
+            out["peak_acceleration_vs_rods"] = float(abs(out["peak_acceleration"] / np.max(np.abs(expected)) - 1))
+        k1, k2, h = shape.k1, shape.k2, plant.h
+        mu_max = float(np.linalg.eigvalsh(rods_mass_matrix(q["target"], plant.length, plant.density)).max())
+        low = k1 / k2
+        disc = (k2 * h) ** 2 - 4 * mu_max * k1 * h
+        high = (k2 * h - np.sqrt(disc)) / (2 * mu_max) if disc >= 0 else k2 * h / (2 * mu_max)
+        late = (t >= t[-1] - 1.0) & (np.abs(q["e"]) > 0)
+        if late.sum() >= 10 and k2 > 0:
+            rate = float(-np.polyfit(t[late], np.log(np.abs(q["e"][late])), 1)[0])
+            out.update(e_decay_rate=rate, slow_rate_low=float(low), slow_rate_high=float(high),
+                       e_decay_rate_in_bracket=float((rate - low) / (high - low)))
+        return out
 
     def arm_metrics(self, plant, q: dict) -> dict:
         m = plant.n_controls
@@ -136,6 +237,23 @@ class TentacleMotionSpec(AnalysisSpec):
                                                                               q["obstacle"])[0]))
         return arm
 
+    def barrier_metrics(self, spec, plant, q: dict) -> dict:
+        """Test 2: the eta above which the Lyapunov bound guarantees the surface's clearance (module doc)."""
+        repulsion = next((t for t in spec.controller.terms if t.type == "tentacle_repulsion"), None)
+        if repulsion is None or q["obstacle"] is None:
+            return {}
+        shape = _term(spec, self.shape_term, "tentacle_shape_pd")
+        m = plant.n_controls
+        attraction = 0.5 * shape.k1 * plant.h * float(np.sum((q["states"][0, :m] - q["target"]) ** 2))
+        # Pi_rep(0) per unit eta, with the term's own quadrature (the arm at rest at t = 0: T(0) = 0)
+        k = repulsion.points_per_segment
+        s = (np.arange(plant.segments * k) + 0.5) * plant.h / k
+        d = np.linalg.norm(plant.points(q["states"][:1], s)[0] - q["obstacle"], axis=-1)
+        start = float(np.sum(np.where(d <= repulsion.d0, 0.5 * (1 / d - 1 / repulsion.d0) ** 2, 0.0))) * plant.h / k
+        barrier = 0.5 * barrier_integral(plant.diameter / 2, repulsion.d0)
+        return {"start_potential": attraction + repulsion.eta * start,
+                "eta_guarantee": attraction / (barrier - start) if barrier > start else None}
+
     def execute(self, spec, run_dir: Path) -> dict:
         from pfnav.analysis.metrics import point_metrics
         from pfnav.sim.simulate import simulate
@@ -143,6 +261,7 @@ class TentacleMotionSpec(AnalysisSpec):
 
         system = _build(build_system, [spec])
         plant = system.plant
+        refuse_vertical_drop(spec, plant)
         result = simulate(system, spec.sim)
         write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
         metrics = point_metrics(result, 0)
@@ -162,12 +281,19 @@ class TentacleMotionSpec(AnalysisSpec):
         names = [n.replace("_dot_", "_ddot_") for n in plant.state_names[m:]]
         write_csv(run_dir / "accelerations.csv", ["t", *names], np.column_stack([t, q["accelerations"]]))
         metrics["arm"] = self.arm_metrics(plant, q)
+        start_accelerations = None
         if self.start_detail > 0:
             step = self.start_detail / 500
             start_sim = spec.sim.model_copy(update={"t_final": self.start_detail, "dt": step, "record_dt": step})
             start = simulate(system, start_sim)
-            accelerations = plant.accelerations(start.states[:, 0], start.total_control[:, 0])
-            write_csv(run_dir / "accelerations_start.csv", ["t", *names], np.column_stack([start.t, accelerations]))
+            start_accelerations = plant.accelerations(start.states[:, 0], start.total_control[:, 0])
+            write_csv(run_dir / "accelerations_start.csv", ["t", *names],
+                      np.column_stack([start.t, start_accelerations]))
+        metrics["arm"].update(self.figure_3_metrics(spec, plant, q, start_accelerations))
+        metrics["arm"].update(self.barrier_metrics(spec, plant, q))
+        # a diverged run (an ablation, say): a non-finite value is not measured (None fails its claims)
+        metrics["arm"] = {k: None if isinstance(v, float) and not np.isfinite(v) else v
+                          for k, v in metrics["arm"].items()}
         return metrics
 
 

@@ -9,9 +9,13 @@ time series what the inertia terms decide:
   series) and compared with (a) the continuum hanging chain (a heavy string), omega_n = (j_{0,n} / 2)
   sqrt(g / L), j_{0,n} the zeros of J0, and (b) the linearisation of the N-rod chain, omega^2 the
   eigenvalues of C^-1 K, built here from the rods' geometry (not from the plant's code): C = m W^T W + I Id
-  (the rods' centre weights W, m = rho h, I = m (h^2/12 + D^2/16)), K = diag(m g (l - s_k)).
+  (the rods' centre weights W, m = rho h, I = m h^2/12: eq 11's string), K = diag(m g (l - s_k)).
 - ``tentacle_passive_energy``: a large passive swing; the total energy, computed here from the rods'
   velocities (r_k' = sum_j W_kj u_j', not from the plant's mass matrix), is conserved.
+
+Both build their reference model from the arm's NOMINAL parameters (the spec's rho, l, g and the direction
+of gravity, eqs 11-12 and 24), never from the plant's bodies: a plant ablation (issue 18) is then a
+mismatch these checks see.
 
 Both set their own initial shape (so that it does not depend on N, unlike the ``initial:`` state names).
 Gravity: the spec's ``plant.gravity_direction``; the configs use -y so that the hanging arm lies along -y,
@@ -32,13 +36,14 @@ from pfnav.registry import register
 
 
 def _simulate_from(spec, initial: np.ndarray):
-    from pfnav.analysis.tentacle import _build
+    from pfnav.analysis.tentacle import _build, refuse_vertical_drop
     from pfnav.sim.simulate import simulate
     from pfnav.sim.system import build_system
 
     system = _build(build_system, [spec])
     if system.terms:
         raise ValueError(f"{spec.name}: the passive-arm analyses need a controller without terms")
+    refuse_vertical_drop(spec, system.plant)
     system.initial = initial[None].copy()
     return system.plant, simulate(system, spec.sim)
 
@@ -49,13 +54,14 @@ def hanging_angles(plant) -> tuple[float, float]:
     return float(np.arctan2(g[0], g[1])), float(np.arcsin(np.clip(g[2], -1.0, 1.0)))
 
 
-def rod_matrices(segments: int, length: float, density: float, diameter: float, gravity: float):
-    """The N-rod chain's inertia C (N x N) and gravity stiffness K (N x N) about the hanging equilibrium."""
+def rod_matrices(segments: int, length: float, density: float, gravity: float):
+    """The N-rod chain's inertia C (N x N, eq 11's string: uniform rods, no rotary inertia of the
+    cross-section) and gravity stiffness K (N x N) about the hanging equilibrium."""
     h = length / segments
     m = density * h
     s = (np.arange(segments) + 0.5) * h
     weights = np.clip(s[:, None] - np.arange(segments)[None, :] * h, 0.0, h)
-    inertia = m * weights.T @ weights + m * (h**2 / 12 + diameter**2 / 16) * np.eye(segments)
+    inertia = m * weights.T @ weights + m * h**2 / 12 * np.eye(segments)
     return inertia, np.diag(m * gravity * (length - s))
 
 
@@ -121,8 +127,8 @@ class TentacleHangingChainSpec(AnalysisSpec):
         # pulled aside as a straight line (every segment by the same angle), out of the plane of theta
         initial = np.concatenate([np.full(n, theta0), np.full(n, q0 + self.amplitude), np.zeros(2 * n)])
         plant, result = _simulate_from(spec, initial)
-        if result.status[0] != "ok":
-            raise ValueError(f"{spec.name}: the simulation failed: {result.errors[0]}")
+        if result.status[0] != "ok":  # e.g. gravity reversed (an ablation): no oscillation to fit
+            return {"status": result.status[0], "error": result.errors[0], "segments": n}
         t, states = result.t, result.states[:, 0]
         deflection = np.sum(states[:, n : 2 * n] - q0, axis=1) * plant.h  # int (q - q0) ds
         tip_angle = states[:, 2 * n - 1] - q0  # the tip rod's angle: large in every mode (free end)
@@ -130,7 +136,7 @@ class TentacleHangingChainSpec(AnalysisSpec):
                   np.column_stack([t, deflection, tip_angle]))
         measured = fitted_frequencies(t, tip_angle, self.modes)
         continuum = continuum_frequencies(self.modes, arm.length, arm.gravity)
-        inertia, stiffness = rod_matrices(n, arm.length, arm.density, arm.diameter, arm.gravity)
+        inertia, stiffness = rod_matrices(n, arm.length, arm.density, arm.gravity)
         from scipy.linalg import eigh
 
         linearised = np.sqrt(eigh(stiffness, inertia, eigvals_only=True))[: self.modes]
@@ -158,18 +164,22 @@ class TentacleHangingChainSpec(AnalysisSpec):
 
 
 def arm_energy(plant, states: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Kinetic and potential energy (T,) from the rods' kinematics: T = sum m/2 |r_k'|^2 + I/2 |u_k'|^2."""
+    """Kinetic and potential energy (T,) of the nominal arm (eqs 11-12, 24: uniform rods of mass rho h,
+    spread m h^2/12, in the paper's frame) from its kinematics: T = sum m/2 |r_k'|^2 + I/2 |u_k'|^2."""
     from pfnav.plants.tentacle_arm import directions
 
-    n = plant.segments
+    n, h = plant.segments, plant.length / plant.segments
+    mass = plant.density * h
     theta, q, dtheta, dq = states[:, :n], states[:, n : 2 * n], states[:, 2 * n : 3 * n], states[:, 3 * n :]
     u, a, b = directions(theta, q)
     u_dot = a * dtheta[..., None] + b * dq[..., None]  # (T, N, 3)
-    centre_velocity = np.einsum("kj,tjd->tkd", plant.weights(plant.s_mid), u_dot)
-    kinetic = 0.5 * plant.mass * np.sum(centre_velocity**2, axis=(1, 2)) + 0.5 * plant.inertia * np.sum(
+    centre = (np.arange(n) + 0.5) * h
+    weights = np.clip(centre[:, None] - np.arange(n)[None, :] * h, 0.0, h)  # rod k's centre: sum_j W_kj u_j
+    centre_velocity = np.einsum("kj,tjd->tkd", weights, u_dot)
+    kinetic = 0.5 * mass * np.sum(centre_velocity**2, axis=(1, 2)) + 0.5 * mass * h**2 / 12 * np.sum(
         u_dot**2, axis=(1, 2))
-    centres = np.einsum("kj,tjd->tkd", plant.weights(plant.s_mid), u)
-    potential = -plant.mass * plant.gravity * np.sum(centres @ plant.gravity_direction, axis=1)
+    centres = np.einsum("kj,tjd->tkd", weights, u)
+    potential = -mass * plant.gravity * np.sum(centres @ plant.gravity_direction, axis=1)
     return kinetic, potential
 
 

@@ -1,8 +1,10 @@
 """Figures of the tentacle paper, drawn from a ``tentacle_motion`` run's files (never re-simulated).
 
 - ``tentacle_arm_3d`` (Figs 1, 4): the arm shapes of ``shapes.csv`` at several logged times, initial to
-  final, with the target shape, the obstacle point with a sphere of the arm's radius D/2 (and a wireframe
-  of d0), the shape at the closest approach, and a panel of the whole arm's distance to the point vs t.
+  final, in an orthographic 3-D view beside orthographic top (X-Y) and side (Y-Z) views, with the target
+  shape, the obstacle point with a sphere (a disc in the views) of the arm's radius D/2 and a wireframe
+  (a dotted circle) of d0, the shape at the closest approach, a colour bar of the shapes' times, and a
+  panel of the whole arm's distance to the point vs t.
 - ``tentacle_phase`` (Figs 2, 5): e'(t) against e(t) from ``arm.csv``.
 - ``tentacle_coordinates`` (Figs 3, 6): a. theta_k, q_k; b. their derivatives (``timeseries.csv``);
   c. their accelerations (``accelerations.csv``), on two linear axes: the fast start and the rest.
@@ -47,7 +49,8 @@ def _shape_times(t: np.ndarray, tip: np.ndarray, n: int, until: float | None) ->
 
 @register("figure", "tentacle_arm_3d")
 class TentacleArm3DSpec(FigureSpec):
-    """The arm in 3-D from the initial to the final shape with intermediate shapes (tentacle Figs 1, 4)."""
+    """The arm in 3-D from the initial to the final shape with intermediate shapes, beside orthographic top
+    (X-Y) and side (Y-Z) views (tentacle Figs 1, 4)."""
 
     type: Literal["tentacle_arm_3d"] = "tentacle_arm_3d"
     shapes: PositiveInt = Field(12, description="how many logged shapes to draw")
@@ -57,6 +60,8 @@ class TentacleArm3DSpec(FigureSpec):
 
     def draw(self, ctx: FigureContext):
         import matplotlib.pyplot as plt
+        from matplotlib.cm import ScalarMappable
+        from matplotlib.colors import Normalize
 
         table = ctx.table("shapes.csv")
         t, x, y, z = _columns(table, "t", "x", "y", "z")
@@ -67,22 +72,36 @@ class TentacleArm3DSpec(FigureSpec):
         arm_t, distance = _columns(arm, "t", "obstacle_distance")
         obstacle = _obstacle_point(ctx.config)
         with_distance = obstacle is not None and np.all(np.isfinite(distance))
-        fig = plt.figure(figsize=(13, 6.2) if with_distance else (7.5, 6.5))
-        ax = fig.add_subplot(1, 2 if with_distance else 1, 1, projection="3d")
-        ax.set_proj_type("ortho")
-        floor = min(z.min(), 0.0) - 0.05  # the shapes' shadows (projections on a horizontal plane)
-        colours = plt.cm.viridis(np.linspace(0.0, 0.9, len(chosen)))
-        for k, (tk, colour) in enumerate(zip(chosen, colours, strict=True)):
-            rows = t == tk
-            label = "initial (t = 0)" if k == 0 else None
-            ax.plot(x[rows], y[rows], z[rows], "-o", color=colour, ms=3, lw=1.6 if k else 2.2, label=label)
-            ax.plot(x[rows], y[rows], np.full(rows.sum(), floor), "-", color="0.8", lw=0.8)
-        last = t == times[-1]
-        ax.plot(x[last], y[last], z[last], "-o", color="C3", ms=4, lw=2.4, label=f"final (t = {times[-1]:g} s)")
         target = ctx.table("target_shape.csv")
         tx, ty, tz = _columns(target, "x", "y", "z")
-        ax.plot(tx, ty, tz, "k--", lw=1.2, label="target shape $\\Gamma_T$")
         radius = float(ctx.config.get("plant", {}).get("diameter", 0.0)) / 2
+        fig = plt.figure(figsize=(16, 8.5) if with_distance else (12.5, 8), layout="constrained")
+        grid = fig.add_gridspec(2, 3 if with_distance else 2, width_ratios=[1.6, 1, 1][: 3 if with_distance else 2])
+        ax = fig.add_subplot(grid[:, 0], projection="3d")
+        views = [fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1, 1])]  # top (X-Y), side (Y-Z)
+        planes = ((0, 1, "X [m]", "Y [m]", "top view, from +Z (orthographic)"),
+                  (1, 2, "Y [m]", "Z [m]", "side view, from +X (orthographic)"))
+        ax.set_proj_type("ortho")
+        floor = min(z.min(), 0.0) - 0.05  # the shapes' shadows (projections on a horizontal plane)
+        last_time = chosen[-1]
+        norm = Normalize(0.0, last_time if last_time > 0 else 1.0)
+        colours = plt.cm.viridis(norm(chosen))  # the colour bar's mapping
+
+        def draw_shape(points, **style):
+            ax.plot(*points.T, **style)
+            for view, (i, j, *_rest) in zip(views, planes, strict=True):
+                view.plot(points[:, i], points[:, j], **{k: v for k, v in style.items() if k != "label"})
+
+        for k, (tk, colour) in enumerate(zip(chosen, colours, strict=True)):
+            rows = t == tk
+            label = "initial (t = 0): along OY" if k == 0 else None
+            draw_shape(np.column_stack([x[rows], y[rows], z[rows]]), ls="-", marker="o", color=colour, ms=3,
+                       lw=1.6 if k else 2.2, label=label)
+            ax.plot(x[rows], y[rows], np.full(rows.sum(), floor), "-", color="0.8", lw=0.8)
+        last = t == times[-1]
+        draw_shape(np.column_stack([x[last], y[last], z[last]]), ls="-", marker="o", color="C3", ms=4, lw=2.4,
+                   label=f"final (t = {times[-1]:g} s, the run's end)")
+        draw_shape(np.column_stack([tx, ty, tz]), ls="--", color="k", lw=1.2, label="target shape $\\Gamma_T$")
         if obstacle is not None:
             centre, d0 = obstacle
             ax.scatter(*centre, color="k", marker="x", s=60, label="obstacle point")
@@ -93,27 +112,50 @@ class TentacleArm3DSpec(FigureSpec):
                                 alpha=0.35, lw=0)
             if d0 is not None:
                 ax.plot_wireframe(*(c + d0 * s for c, s in zip(centre, sphere, strict=True)), color="0.75", lw=0.3)
+            for view, (i, j, *_rest) in zip(views, planes, strict=True):
+                view.plot(centre[i], centre[j], "kx", ms=8)
+                if radius > 0:
+                    view.add_patch(plt.Circle((centre[i], centre[j]), radius, color="C1", alpha=0.35, lw=0))
+                if d0 is not None:
+                    view.add_patch(plt.Circle((centre[i], centre[j]), d0, fill=False, color="0.6", lw=0.8, ls=":"))
             if with_distance:  # the closest approach: its shape and the shortest segment to the point
                 k = int(np.argmin(distance))
                 rows = t == arm_t[k]
-                ax.plot(x[rows], y[rows], z[rows], "-", color="C1", lw=3.0,
-                        label=f"closest approach (t = {arm_t[k]:.3g} s, {1e3 * distance[k]:.1f} mm)")
-                near = _closest_on_polyline(np.column_stack([x[rows], y[rows], z[rows]]), centre)
-                ax.plot(*np.column_stack([centre, near]), color="C1", lw=1.0, ls=":")
+                shape = np.column_stack([x[rows], y[rows], z[rows]])
+                draw_shape(shape, ls="-", color="C1", lw=3.0,
+                           label=f"closest approach (t = {arm_t[k]:.3g} s, {1e3 * distance[k]:.1f} mm)")
+                near = _closest_on_polyline(shape, centre)
+                draw_shape(np.vstack([centre, near]), color="C1", lw=1.0, ls=":")
         ax.set(xlabel="X [m]", ylabel="Y [m]", zlabel="Z [m]")
-        lows = [min(x.min(), tx.min()), min(y.min(), ty.min()), floor]
-        highs = [max(x.max(), tx.max()), max(y.max(), ty.max()), max(z.max(), tz.max())]
-        span = 1.05 * max(hi - lo for lo, hi in zip(lows, highs, strict=True))  # equal scales on the three axes
-        for setter, lo, hi in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), lows, highs, strict=True):
-            mid = (lo + hi) / 2
+        lows = np.array([min(x.min(), tx.min()), min(y.min(), ty.min()), floor])
+        highs = np.array([max(x.max(), tx.max()), max(y.max(), ty.max()), max(z.max(), tz.max())])
+        if obstacle is not None:  # the point and its D/2 disc inside the views
+            lows, highs = np.minimum(lows, obstacle[0] - radius), np.maximum(highs, obstacle[0] + radius)
+        span = 1.05 * max(highs - lows)  # equal scales on the three axes
+        middle = (lows + highs) / 2
+        for setter, mid in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), middle, strict=True):
             setter(mid - span / 2, mid + span / 2)
         ax.set_box_aspect((1, 1, 1))
         ax.view_init(elev=self.elevation, azim=self.azimuth)
         ax.legend(loc="upper left", fontsize=7)
-        note = f"; orange sphere: the arm's radius D/2 = {1e3 * radius:.0f} mm" if obstacle and radius > 0 else ""
-        ax.set_title(f"shapes at t = {', '.join(f'{v:.2g}' for v in chosen)} s{note}", fontsize=8)
+        note = (f"\norange: the arm's radius D/2 = {1e3 * radius:.0f} mm around the point"
+                if obstacle and radius > 0 else "")
+        ax.set_title(f"3-D view (orthographic); intermediate shapes at\nt = {', '.join(f'{v:.2g}' for v in chosen)} s"
+                     f"{note}", fontsize=8)
+        for view, (i, j, xlabel, ylabel, title) in zip(views, planes, strict=True):
+            margin = 0.04
+            view.set(xlabel=xlabel, ylabel=ylabel, title=title, aspect="equal",
+                     xlim=(lows[i] - margin, highs[i] + margin), ylim=(min(lows[j], 0.0) - margin, highs[j] + margin))
+            view.axhline(0.0, color="0.85", lw=0.6, zorder=0)
+            view.axvline(0.0, color="0.85", lw=0.6, zorder=0)
+            view.grid(alpha=0.3)
+        bar = fig.colorbar(ScalarMappable(norm=norm, cmap=plt.cm.viridis), ax=ax, orientation="horizontal",
+                           shrink=0.6, pad=0.06)
+        bar.set_label(f"t [s] of the intermediate shapes (0 to {last_time:.2g} s; final shape in red: "
+                      f"t = {times[-1]:g} s)", fontsize=8)
         if with_distance:
-            panel = fig.add_subplot(1, 2, 2)
+            panel = fig.add_subplot(grid[:, 2])
+            panel.set_box_aspect(1.4)
             until = self.until if self.until is not None else arm_t[-1]
             shown = arm_t <= until
             panel.plot(arm_t[shown], 1e3 * distance[shown], color="C0", label="arm (centreline) to obstacle point")
@@ -126,8 +168,7 @@ class TentacleArm3DSpec(FigureSpec):
             panel.set(xlabel="t [s]", ylabel="distance [mm]", title="distance of the whole arm to the obstacle point",
                       ylim=(0, None))
             panel.grid(alpha=0.3)
-            panel.legend(fontsize=8)
-        fig.tight_layout()
+            panel.legend(fontsize=8, loc="center right")
         return fig
 
 
@@ -315,19 +356,22 @@ class TentacleSweepPlotSpec(FigureSpec):
         keys = sorted(k for k in rows[0] if ".point[" in k)  # the swept coordinates of the obstacle point
         for row in rows:
             row["placement"] = "(" + ", ".join(f"{float(row[k]):g}" for k in keys) + ")"
-            row.setdefault("plant.segments", ctx.config.get("plant", {}).get("segments"))  # not swept: the config's
-        placement_key = "placement"
-        placements = list(dict.fromkeys(row[placement_key] for row in rows))
-        segments = sorted({int(row["plant.segments"]) for row in rows})
+        # the series: the other swept parameter (N, or the repulsion's eta), else the config's N
+        series_key = next((k for k in ("plant.segments", "controller.terms[2].eta") if k in rows[0]), None)
+        label = {"plant.segments": "N = {:g}", "controller.terms[2].eta": "$\\eta$ = {:g}"}.get(series_key, "N = {:g}")
+        for row in rows:
+            row["series"] = float(row[series_key]) if series_key else float(ctx.config["plant"]["segments"])
+        placements = list(dict.fromkeys(row["placement"] for row in rows))
+        series = sorted({row["series"] for row in rows})
         radius = float(ctx.config.get("plant", {}).get("diameter", 0.0)) / 2
         fig, (top, bottom) = new_figure(2, 1, figsize=(9, 7.5))
-        width = 0.8 / len(segments)
-        for k, n in enumerate(segments):
-            mine = [next(r for r in rows if r[placement_key] == p and int(r["plant.segments"]) == n)
-                    for p in placements]
-            x = np.arange(len(placements)) + (k - (len(segments) - 1) / 2) * width
-            top.bar(x, [1e3 * float(r["arm.obstacle_min_distance"]) for r in mine], width, label=f"N = {n}")
-            bottom.bar(x, [1e3 * float(r["arm.final_max_joint_to_target"]) for r in mine], width, label=f"N = {n}")
+        width = 0.8 / len(series)
+        for k, value in enumerate(series):
+            mine = [next(r for r in rows if r["placement"] == p and r["series"] == value) for p in placements]
+            x = np.arange(len(placements)) + (k - (len(series) - 1) / 2) * width
+            name = label.format(value)
+            top.bar(x, [1e3 * float(r["arm.obstacle_min_distance"]) for r in mine], width, label=name)
+            bottom.bar(x, [1e3 * float(r["arm.final_max_joint_to_target"]) for r in mine], width, label=name)
         top.axhline(1e3 * radius, color="C3", lw=1.2, label=f"D/2 = {1e3 * radius:.0f} mm")
         top.set(ylabel="closest approach of the arm [mm]", title="whole arm to the obstacle point, per placement")
         bottom.axhline(0.1, color="C3", lw=1.2, ls="--", label="0.1 mm (test 1's threshold)")

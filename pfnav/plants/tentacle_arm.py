@@ -8,11 +8,13 @@ r(s) = sum_k w_k(s) u_k with w_k(s) = clip(s - k h, 0, h) (the length of segment
 generalized coordinates are p = (theta_1..theta_N, q_1..q_N).
 
 Equations of motion (the printed kinetic energy, eq 11, is garbled, so they are derived here from the
-kinematics with Lagrange's equations). Each segment is a uniform cylinder of mass m = rho h (line density
-rho, eq 12's rho), diameter D, centre r_k = r(s_k), s_k = (k + 1/2) h:
-    T = sum_k [ m/2 |r_k'|^2 + I/2 |u_k'|^2 ],   I = m (h^2/12 + D^2/16)  (perpendicular moment of inertia;
-                                                                              |u_k'| is the rod's rate of turn)
+kinematics with Lagrange's equations). Eq 11 is the kinetic energy of a STRING, rho/2 int_0^l |r'(s)|^2 ds:
+with the angles constant on segment k, its part over the segment is that of a uniform rod of mass
+m = rho h (line density rho, eq 12's rho) with centre r_k = r(s_k), s_k = (k + 1/2) h:
+    T = sum_k [ m/2 |r_k'|^2 + I/2 |u_k'|^2 ],   I = m h^2/12  (the rod's mass spread along its length;
+                                                                |u_k'| is the rod's rate of turn)
     V = sum_k m g z_k = rho g int_0^l z(s) ds = rho g int_0^l int_0^s sin q ds' ds   (eq 12, exact)
+(the cross-section's rotary inertia m D^2/16 of a thick rod is not in eq 11: ablation ``rotary_inertia``).
 With a_k = du/dtheta_k = (cos th cos q, -sin th cos q, 0), b_k = du/dq_k = (-sin th sin q, -cos th sin q,
 cos q) (a_k . b_k = 0, |a_k| = cos q_k, |b_k| = 1) the Jacobian of r_i has the columns w_k(s_i) a_k and
 w_k(s_i) b_k, so
@@ -22,7 +24,8 @@ C = m W^T W + I Id (N x N, CONSTANT, W_ik = w_k(s_i)) tiled 2 x 2 into C~. Lagra
 T = sum m/2 |J_i p'|^2 give the velocity terms c = sum_i m J_i^T (J_i' p') (+ the same for the rotation),
 which is the Christoffel form dM/dt p' - 1/2 d(p'^T M p')/dp; with J_i' p' = sum_k W_ik alpha_k,
     alpha_k = d2u/dth2 th'^2 + 2 d2u/dth dq th' q' + d2u/dq2 q'^2      (d2u/dq2 = -u)
-the DOF of segment k gets  c = a_k . (C alpha)_k  (theta_k)  and  b_k . (C alpha)_k  (q_k). Gravity:
+the DOF of segment k gets  c = a_k . (C alpha)_k  (theta_k)  and  b_k . (C alpha)_k  (q_k): the squared
+rates are the centrifugal terms, the product th' q' the Coriolis term. Gravity:
 dV/dtheta_k = 0, dV/dq_k = rho g h cos q_k (l - s_k)  (the density rho g cos q(s) (l - s) of eq 12).
     M(p) p'' = u - c(p, p') - g(p),  solved with numpy.linalg.solve over the batch.
 M is symmetric positive definite except where a segment is vertical (cos q_k = 0: theta_k is then
@@ -40,9 +43,11 @@ inertial force is M A + c = (a_k . (C beta)_k, b_k . (C beta)_k) with beta_k = u
               delta = d beta / d(theta, q) (third derivatives of u),
 and M dA = du - dg - dR (implicit differentiation of M A + c = u - g at the current A).
 
-``ablation`` (power tests only, never in a paper config): ``no_velocity_terms`` drops c (Coriolis and
-centrifugal), ``diagonal_mass`` keeps only M's diagonal, ``mass_x10`` multiplies M by 10. The ablated arm's
-Jacobian is taken by batched central differences.
+Ablations (issue 18; ``ablate: [...]`` on the plant, see ``TentacleArmSpec.ablations``): each breaks one
+ingredient of the model. The mass distribution, the frame, the gravity sign and the mass scale enter C, the
+gravity lever and the frame matrix P (world = P (angle frame)), so the analytic Jacobian stays exact; M's
+diagonal and the velocity terms are dropped in the formulas, and that arm's Jacobian is taken by batched
+central differences.
 
 Verified in tests/components/test_tentacle_arm.py: energy conservation (u = 0), M against finite-difference
 Jacobians, c against finite differences of M, g against finite differences of V, the analytic Jacobian
@@ -51,7 +56,8 @@ against finite differences, convergence in N.
 
 from __future__ import annotations
 
-from typing import Literal
+import warnings
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, PositiveFloat, PositiveInt, model_validator
@@ -59,21 +65,48 @@ from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 from pfnav.plants.base import Plant, PlantSpec
 from pfnav.registry import register
 
+VERTICAL_COS = 1e-3  # |cos q| below it: a segment at the vertical, the (theta, q) chart's singularity
+VERTICAL_WARNING = (
+    "tentacle_arm: a segment reached the vertical (|cos q| < 1e-3), where theta is undefined and the mass "
+    "matrix singular: the point is reported failed (non-finite accelerations). A passive arm under the "
+    "paper's -z gravity falls there; give gravity_direction a horizontal axis (e.g. [0, -1, 0], as "
+    "hanging_chain.yaml) so that the hanging arm lies at a regular point of the angles.")
+MASS_ERROR = 1.1  # ablation mass_error: the arm 10 % heavier than its nominal rho
+# the ablations whose formulas the analytic Jacobian does not follow (finite differences instead)
+_NOT_ANALYTIC = frozenset({"inertia_coupling", "coriolis", "centrifugal"})
+
 
 @register("plant", "tentacle_arm")
 class TentacleArmSpec(PlantSpec):
-    """3-D tentacle arm of N rigid segments with absolute angles theta_k, q_k (tentacle eqs 12, 24-25)."""
+    """3-D tentacle arm of N rigid segments with absolute angles theta_k, q_k (tentacle eqs 11-12, 24-25)."""
 
     type: Literal["tentacle_arm"] = "tentacle_arm"
     segments: PositiveInt = Field(4, description="N; the paper's arm: 4 links of 0.2 m")
     length: PositiveFloat = Field(0.8, description="l [m]")
     density: PositiveFloat = Field(0.07, description="rho [kg/m]")
-    diameter: float = Field(0.05, ge=0.0, description="D [m] (enters the segments' moment of inertia)")
+    diameter: float = Field(0.05, ge=0.0, description="D [m]: the arm's surface radius D/2 for clearances (and "
+                            "the rotary inertia m D^2/16 of ablation rotary_inertia; eq 11 has none)")
     gravity: float = Field(9.81, ge=0.0, description="g [m/s^2], along gravity_direction")
     gravity_direction: tuple[float, float, float] = Field(
         (0.0, 0.0, -1.0), description="unit vector of gravity (eq 12: -z); normalised")
-    ablation: Literal["no_velocity_terms", "diagonal_mass", "mass_x10"] | None = Field(
-        None, description="POWER TESTS ONLY: break one ingredient of the dynamics (see the module docstring)")
+
+    ablations: ClassVar[dict[str, str]] = {
+        "gravity_sign": "gravity points along -gravity_direction (eq 12 with -rho g: E_pot falls with z)",
+        "point_masses": "each segment's mass rho h lumped at its end, no spread along it (eq 11-12's uniform "
+                        "density rho along s replaced by N point masses)",
+        "mirrored_theta": "theta measured from X toward Y: x = int cos theta cos q, y = int sin theta cos q "
+                          "(eq 24 mirrored in the plane x = y)",
+        "mirrored_q": "q measured downward: z = -int sin q ds (eq 24 mirrored in z = 0)",
+        "rotary_inertia": "adds the cross-section's rotary inertia m D^2/16 per segment (a thick rod), which "
+                          "eq 11's string does not have",
+        "inertia_coupling": "keeps only M's diagonal: no inertial coupling between the coordinates (eq 11's "
+                            "integrals of the velocities squared, cross terms dropped)",
+        "coriolis": "drops the Coriolis terms (the products theta_k' q_k') of Lagrange's equations 9-10",
+        "centrifugal": "drops the centrifugal terms (theta_k'^2, q_k'^2) of Lagrange's equations 9-10",
+        "inertia_x10": "the kinetic energy (eq 11) times 10, gravity unchanged",
+        "mass_error": "the arm 10 % heavier than its nominal rho (eq 11-12 with 1.1 rho: inertia and gravity), "
+                      "which the gravity compensation (nominal rho, eq 12) does not know",
+    }
 
     @model_validator(mode="after")
     def _direction(self):
@@ -86,7 +119,7 @@ class TentacleArmSpec(PlantSpec):
         if any(s.model_dump() != self.model_dump() for s in specs):
             raise ValueError("tentacle_arm: every point of a batch must share the arm's parameters")
         return TentacleArm(self.segments, self.length, self.density, self.diameter, self.gravity,
-                           self.gravity_direction, self.ablation)
+                           self.gravity_direction, tuple(name for name in self.ablations if self.ablated(name)))
 
 
 def unit_derivative(theta: np.ndarray, q: np.ndarray, i: int, j: int) -> np.ndarray:
@@ -111,14 +144,17 @@ class TentacleArm(Plant):
     output_names = ("tip_x", "tip_y", "tip_z")
 
     def __init__(self, segments: int, length: float, density: float, diameter: float, gravity: float,
-                 gravity_direction=(0.0, 0.0, -1.0), ablation: str | None = None):
+                 gravity_direction=(0.0, 0.0, -1.0), ablate: tuple[str, ...] = ()):
         n = self.segments = int(segments)
+        unknown = set(ablate) - set(TentacleArmSpec.ablations)
+        if unknown:
+            raise KeyError(f"TentacleArm declares no ablation {sorted(unknown)}")
+        # the NOMINAL parameters (what a controller or an analysis may know); the ablations act below
         self.length, self.density, self.diameter, self.gravity = length, density, diameter, gravity
         self.gravity_direction = np.asarray(gravity_direction, float) / np.linalg.norm(gravity_direction)
-        self.ablation = ablation
+        self.ablate = tuple(ablate)
+        self._warned = False
         self.h = length / n
-        self.mass = density * self.h
-        self.inertia = self.mass * (self.h**2 / 12 + diameter**2 / 16)
         self.s_mid = (np.arange(n) + 0.5) * self.h
         index = [str(k) for k in range(1, n + 1)]
         self.state_names = tuple(
@@ -126,10 +162,22 @@ class TentacleArm(Plant):
             + [f"theta_dot_{k}" for k in index] + [f"q_dot_{k}" for k in index]
         )
         self.control_names = tuple([f"F_theta_{k}" for k in index] + [f"F_q_{k}" for k in index])
-        w = self.weights(self.s_mid)  # (N, N)
-        self.C = self.mass * w.T @ w + self.inertia * np.eye(n)
+        # the bodies: N uniform rods (centres s_k, spread m h^2/12), or N point masses at the segment ends
+        lumped = "point_masses" in ablate
+        self.mass = density * self.h * (MASS_ERROR if "mass_error" in ablate else 1.0)
+        self.s_mass = (np.arange(n) + 1.0) * self.h if lumped else self.s_mid
+        self.inertia = self.mass * ((0.0 if lumped else self.h**2 / 12)
+                                    + (diameter**2 / 16 if "rotary_inertia" in ablate else 0.0))
+        w = self.weights(self.s_mass)  # (N, N)
+        self.C = (self.mass * w.T @ w + self.inertia * np.eye(n)) * (10.0 if "inertia_x10" in ablate else 1.0)
         self.C2 = np.tile(self.C, (2, 2))
-        self.gravity_lever = self.mass * gravity * (length - self.s_mid)  # m g (l - s_k) = sum_i m g W_ik
+        # world = frame @ (the angle frame of eq 24); gravity seen in the angle frame, with its sign
+        self.frame = np.diag([1.0, 1.0, -1.0 if "mirrored_q" in ablate else 1.0])
+        if "mirrored_theta" in ablate:
+            self.frame = self.frame[[1, 0, 2]]
+        self.gravity_world = -self.gravity_direction if "gravity_sign" in ablate else self.gravity_direction
+        self.gravity_angles = self.frame.T @ self.gravity_world
+        self.gravity_lever = self.mass * gravity * w.sum(axis=0)  # sum_i m g W_ik (rods: m g (l - s_k))
 
     # --- geometry -------------------------------------------------------------------------------------
     def weights(self, s: np.ndarray) -> np.ndarray:
@@ -144,7 +192,7 @@ class TentacleArm(Plant):
     def points(self, state: np.ndarray, s: np.ndarray) -> np.ndarray:
         """Positions r(s) (B, P, 3) of the arm points at arc lengths ``s`` (P,)."""
         theta, q = self.split(state)[:2]
-        u = directions(theta, q)[0]
+        u = directions(theta, q)[0] @ self.frame.T
         return np.einsum("pk,bkd->bpd", self.weights(s), u)
 
     def joints(self, state: np.ndarray) -> np.ndarray:
@@ -154,7 +202,7 @@ class TentacleArm(Plant):
     def point_jacobians(self, state: np.ndarray, s: np.ndarray) -> np.ndarray:
         """dr(s)/dp, (B, P, 3, 2N)."""
         theta, q = self.split(state)[:2]
-        _, a, b = directions(theta, q)
+        _, a, b = (v @ self.frame.T for v in directions(theta, q))
         w = self.weights(s)
         return np.concatenate([np.einsum("pk,bkd->bpdk", w, a), np.einsum("pk,bkd->bpdk", w, b)], axis=3)
 
@@ -164,9 +212,9 @@ class TentacleArm(Plant):
         _, a, b = directions(theta, q)
         v = np.concatenate([a, b], axis=1)  # (B, 2N, 3)
         mass = self.C2 * np.einsum("bjd,bld->bjl", v, v)
-        if self.ablation == "diagonal_mass":
+        if "inertia_coupling" in self.ablate:
             return np.einsum("bjj->bj", mass)[:, :, None] * np.eye(mass.shape[1])
-        return 10.0 * mass if self.ablation == "mass_x10" else mass
+        return mass
 
     def velocity_terms(self, state: np.ndarray) -> np.ndarray:
         """c(p, p') = dM/dt p' - 1/2 d(p'^T M p')/dp (see the module docstring)."""
@@ -175,10 +223,11 @@ class TentacleArm(Plant):
         st, ct, sq, cq = np.sin(theta), np.cos(theta), np.sin(q), np.cos(q)
         d_tt = -np.stack([st * cq, ct * cq, np.zeros_like(q)], axis=-1)
         d_tq = np.stack([-ct * sq, st * sq, np.zeros_like(q)], axis=-1)
-        alpha = d_tt * (dtheta**2)[..., None] + 2 * d_tq * (dtheta * dq)[..., None] - u * (dq**2)[..., None]
+        centrifugal = d_tt * (dtheta**2)[..., None] - u * (dq**2)[..., None]
+        coriolis = 2 * d_tq * (dtheta * dq)[..., None]
+        alpha = (0.0 if "centrifugal" in self.ablate else centrifugal) + (
+            0.0 if "coriolis" in self.ablate else coriolis)
         c_alpha = np.einsum("kl,bld->bkd", self.C, alpha)
-        if self.ablation == "no_velocity_terms":
-            return np.zeros_like(state[:, : 2 * self.segments])
         return np.concatenate([np.einsum("bkd,bkd->bk", a, c_alpha), np.einsum("bkd,bkd->bk", b, c_alpha)], axis=1)
 
     def gravity_torque(self, state: np.ndarray) -> np.ndarray:
@@ -186,18 +235,18 @@ class TentacleArm(Plant):
         theta, q = self.split(state)[:2]
         _, a, b = directions(theta, q)
         lever = -self.gravity_lever
-        return np.concatenate([lever * (a @ self.gravity_direction), lever * (b @ self.gravity_direction)], axis=1)
+        return np.concatenate([lever * (a @ self.gravity_angles), lever * (b @ self.gravity_angles)], axis=1)
 
     def gravity_torque_jacobian(self, state: np.ndarray) -> np.ndarray:
         """d(gravity_torque)/dp, (B, 2N, 2N): block diagonal, the 2 x 2 block of segment k from u_20, u_11, u_02."""
         theta, q = self.split(state)[:2]
-        g = self.gravity_direction
+        g = self.gravity_angles
         lever = -self.gravity_lever
         blocks = [lever * (unit_derivative(theta, q, i, j) @ g) for i, j in ((2, 0), (1, 1), (0, 2))]
         return _block_diagonal(blocks[0], blocks[1], blocks[1], blocks[2])
 
     def potential_energy(self, state: np.ndarray) -> np.ndarray:
-        heights = -self.points(state, self.s_mid) @ self.gravity_direction
+        heights = -self.points(state, self.s_mass) @ self.gravity_world
         return self.mass * self.gravity * heights.sum(axis=1)
 
     def kinetic_energy(self, state: np.ndarray) -> np.ndarray:
@@ -206,8 +255,16 @@ class TentacleArm(Plant):
         return 0.5 * np.einsum("bj,bjl,bl->b", velocity, self.mass_matrix(state), velocity)
 
     def accelerations(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
+        """M^-1 (u - c - g); NaN for a point with a segment at the vertical (|cos q_k| < VERTICAL_COS), where
+        theta_k is undefined and M singular: the integrator then reports the point failed instead of
+        shrinking its steps toward the singularity (a stall), and a warning names the reason."""
         rhs = control - self.velocity_terms(state) - self.gravity_torque(state)
-        return np.linalg.solve(self.mass_matrix(state), rhs[..., None])[..., 0]
+        vertical = np.min(np.abs(np.cos(self.split(state)[1])), axis=1) < VERTICAL_COS
+        if np.any(vertical) and not self._warned:
+            self._warned = True
+            warnings.warn(VERTICAL_WARNING, RuntimeWarning, stacklevel=2)
+        mass = np.where(vertical[:, None, None], np.eye(rhs.shape[1]), self.mass_matrix(state))
+        return np.where(vertical[:, None], np.nan, np.linalg.solve(mass, rhs[..., None])[..., 0])
 
     def derivative(self, t, state, control):
         n = self.segments
@@ -216,7 +273,7 @@ class TentacleArm(Plant):
     def derivative_jacobian(self, t, state, control, control_jacobian) -> np.ndarray:
         """d derivative / d state (B, 4N, 4N) when the control depends on the state with
         ``control_jacobian`` = du/dx (B, 2N, 4N): M^-1 (du/dx - dg/dx - dR/dx) in the velocity rows."""
-        if self.ablation is not None:
+        if _NOT_ANALYTIC & set(self.ablate):
             jac_x, jac_u = self._finite_difference_jacobian(t, state, control)
             return jac_x + np.einsum("bim,bmj->bij", jac_u, control_jacobian)
         n, m = self.segments, 2 * self.segments

@@ -90,9 +90,10 @@ def test_free_arm_conserves_energy():
 
 def test_a_rigid_rotation_of_the_straight_arm_has_the_rods_inertia_and_gravity_torque():
     """Restricted to q_k = phi for every k (a rigid straight arm), M and g give a pinned uniform rod:
-    inertia rho l^3/3 (+ the cylinders' D^2/16 term) and gravity torque rho l g l/2, for any N."""
-    for n in (4, 8, 16):
-        arm = _arm(n)
+    inertia rho l^3/3 (the string of eq 11; + the cylinders' D^2/16 with ablation rotary_inertia) and
+    gravity torque rho l g l/2, for any N."""
+    for n, ablate in ((4, ()), (8, ()), (16, ()), (4, ("rotary_inertia",)), (8, ("rotary_inertia",))):
+        arm = TentacleArmSpec(segments=n, ablate=ablate).build()
         state = np.zeros((1, 4 * n))
         # a rigid rotation q_k = phi for all k: the generalized inertia is 1^T M_qq 1, gravity 1^T g_q
         mass = arm.mass_matrix(state)[0, n:, n:]
@@ -101,7 +102,7 @@ def test_a_rigid_rotation_of_the_straight_arm_has_the_rods_inertia_and_gravity_t
         torque = ones @ arm.gravity_torque(state)[0, n:]
         total = arm.density * arm.length
         np.testing.assert_allclose(torque, total * arm.gravity * arm.length / 2, rtol=1e-12)
-        rod = total * arm.length**2 / 3 + total * arm.diameter**2 / 16  # thin rod + the cylinders' D term
+        rod = total * arm.length**2 / 3 + (total * arm.diameter**2 / 16 if ablate else 0.0)
         np.testing.assert_allclose(inertia, rod, rtol=1e-12)
 
 
@@ -147,17 +148,72 @@ def test_gravity_along_any_direction_is_the_gradient_of_the_potential():
                                _fd(lambda x: arm.gravity_torque(x)[:, 0], state, range(12)), atol=1e-8)
 
 
-@pytest.mark.parametrize("ablation", ["no_velocity_terms", "diagonal_mass", "mass_x10"])
-def test_each_ablation_breaks_exactly_its_ingredient(ablation):
-    """The power tests' switches: c = 0; M's off-diagonal entries dropped; M times 10."""
-    intact = _arm(4)
-    broken = TentacleArmSpec(segments=4, ablation=ablation).build()
+def test_each_ablation_breaks_exactly_its_ingredient():
+    """The declared ablations (issue 18), each against the intact arm at random states."""
+    intact, state = _arm(4), _state(4)
+    mass, velocity, gravity = intact.mass_matrix(state), intact.velocity_terms(state), intact.gravity_torque(state)
+
+    def broken(name):
+        return TentacleArmSpec(segments=4, ablate=[name]).build()
+
+    np.testing.assert_array_equal(broken("inertia_coupling").mass_matrix(state), mass * np.eye(8))
+    np.testing.assert_allclose(broken("inertia_x10").mass_matrix(state), 10 * mass, rtol=1e-14)
+    np.testing.assert_allclose(broken("mass_error").mass_matrix(state), 1.1 * mass, rtol=1e-14)
+    np.testing.assert_allclose(broken("mass_error").gravity_torque(state), 1.1 * gravity, rtol=1e-14)
+    np.testing.assert_allclose(broken("gravity_sign").gravity_torque(state), -gravity, rtol=1e-14)
+    coriolis, centrifugal = broken("coriolis").velocity_terms(state), broken("centrifugal").velocity_terms(state)
+    np.testing.assert_allclose(coriolis + centrifugal, velocity, atol=1e-15)  # the two parts of c
+    assert np.abs(coriolis - velocity).max() > 1e-3 and np.abs(centrifugal - velocity).max() > 1e-3
+    # point masses at the segment ends: more inertia and a longer gravity lever than the rods'
+    lumped = broken("point_masses")
+    np.testing.assert_allclose(lumped.gravity_torque(state)[:, 4:] / gravity[:, 4:],
+                               np.tile((4 - np.arange(4)) / (3.5 - np.arange(4)), (3, 1)), rtol=1e-12)
+    assert np.all(np.linalg.eigvalsh(lumped.mass_matrix(state) - mass) > -1e-15)
+    # the mirrored frames: the same dynamics (M, c invariant under the reflection), mirrored points
+    for name, axes in (("mirrored_theta", [1, 0, 2]), ("mirrored_q", [0, 1, 2])):
+        arm = broken(name)
+        np.testing.assert_allclose(arm.mass_matrix(state), mass, atol=1e-15)
+        np.testing.assert_allclose(arm.velocity_terms(state), velocity, atol=1e-15)
+        points = intact.points(state, arm.s_mid)[..., axes]
+        if name == "mirrored_q":
+            points[..., 2] *= -1
+        np.testing.assert_allclose(arm.points(state, arm.s_mid), points, atol=1e-15)
+    np.testing.assert_allclose(broken("mirrored_q").gravity_torque(state), -gravity, atol=1e-15)  # z flips
+    np.testing.assert_allclose(broken("mirrored_theta").gravity_torque(state), gravity, atol=1e-15)
+
+
+@pytest.mark.parametrize("ablate", [["point_masses"], ["mirrored_theta", "gravity_sign"], ["rotary_inertia"],
+                                    ["coriolis"], ["inertia_coupling"]])
+def test_an_ablated_arm_is_still_a_lagrangian_system_where_it_should_be(ablate):
+    """The analytic Jacobian follows every ablation it claims to (finite differences elsewhere), and the
+    ablated arm's own energy (its gravity with its masses) is the gradient of its potential."""
+    arm = TentacleArmSpec(segments=4, gravity_direction=(0.3, -1.0, 0.2), ablate=ablate).build()
     state = _state(4)
-    if ablation == "no_velocity_terms":
-        assert np.all(broken.velocity_terms(state) == 0) and np.any(intact.velocity_terms(state) != 0)
-        np.testing.assert_array_equal(broken.mass_matrix(state), intact.mass_matrix(state))
-    elif ablation == "diagonal_mass":
-        mass = intact.mass_matrix(state)
-        np.testing.assert_array_equal(broken.mass_matrix(state), mass * np.eye(8))
-    else:
-        np.testing.assert_allclose(broken.mass_matrix(state), 10 * intact.mass_matrix(state), rtol=1e-15)
+    control = RNG.normal(size=(3, 8)) * 0.01
+    control_jacobian = RNG.normal(size=(3, 8, 16))
+    exact = arm.derivative_jacobian(0.0, state, control, control_jacobian)
+    numeric_x, numeric_u = arm._finite_difference_jacobian(0.0, state, control, eps=1e-6)
+    numeric = numeric_x + np.einsum("bim,bmj->bij", numeric_u, control_jacobian)
+    np.testing.assert_allclose(exact, numeric, atol=1e-6 * np.abs(numeric).max())
+    np.testing.assert_allclose(arm.gravity_torque(state), _fd(arm.potential_energy, state, range(8)), atol=1e-9)
+
+
+def test_a_segment_at_the_vertical_gives_non_finite_accelerations_and_a_warning():
+    """cos q_k = 0: theta_k undefined, M singular; the point fails (NaN) instead of stalling the integrator."""
+    arm = _arm(4)
+    state = np.zeros((2, 16))
+    state[1, 5] = -np.pi / 2 + 1e-4  # segment 2 of point 1 at the vertical
+    with pytest.warns(RuntimeWarning, match="vertical"):
+        accelerations = arm.accelerations(state, np.zeros((2, 8)))
+    assert np.all(np.isfinite(accelerations[0])) and np.all(np.isnan(accelerations[1]))
+
+
+def test_a_passive_drop_under_the_papers_gravity_is_refused_with_the_reason(tmp_path):
+    from pfnav.runner import run_config
+    from pfnav.spec.errors import SpecError
+
+    config = tmp_path / "drop.yaml"
+    config.write_text("paper: tentacle\nname: drop\nplant: {type: tentacle_arm}\ncontroller: {terms: []}\n"
+                      "analysis: {type: tentacle_motion}\nsim: {integrator: solve_ivp, method: LSODA, t_final: 0.1}\n")
+    with pytest.raises(SpecError, match="cos q = 0"):
+        run_config(config, [], out=tmp_path / "out", force=True, workers=1, progress=False, draw=False)

@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 
 from pfnav.control.base import World
 from pfnav.control.tentacle import (
@@ -14,8 +15,8 @@ from pfnav.control.tentacle import (
 from pfnav.plants.tentacle_arm import TentacleArmSpec
 
 
-def _world(n=4, batch=2):
-    spec = TentacleArmSpec(segments=n)
+def _world(n=4, batch=2, **arm):
+    spec = TentacleArmSpec(segments=n, **arm)
     return World(plant=spec.build([spec] * batch), goal=np.zeros((batch, 3)))
 
 
@@ -56,6 +57,62 @@ def test_gravity_compensation_cancels_gravity():
     state[:, 8:] = 0.0
     np.testing.assert_allclose(world.plant.accelerations(state, term(0.0, state)), 0.0, atol=1e-9)
     assert np.all(term(0.0, np.zeros((2, 16)))[:, 4:] > 0)  # holding a horizontal arm up: positive q-torques
+
+
+def test_gravity_compensation_is_the_gradient_of_eq_12_by_quadrature():
+    """The compensation's closed form against eq 12 itself: E_pot = rho g int_0^l int_0^s sin q ds' ds,
+    both integrals by fine midpoint sums of the piecewise-constant q, differentiated numerically."""
+    world = _world(n=5, batch=1)
+    arm = world.plant
+    term = TentacleGravityCompensationSpec().build(None, world)
+    rng = np.random.default_rng(7)
+    state = np.concatenate([rng.uniform(-1, 1, 10), np.zeros(10)])[None]
+    fine = (np.arange(4000) + 0.5) * arm.length / 4000
+
+    def eq_12(p):
+        q = p[5:10][np.minimum((fine / arm.h).astype(int), 4)]  # q(s) on the fine grid
+        z = np.cumsum(np.sin(q)) * (fine[1] - fine[0])  # z(s) = int_0^s sin q ds'
+        return arm.density * arm.gravity * np.sum(z) * (fine[1] - fine[0])
+
+    eps = 1e-6
+    gradient = [(eq_12(state[0] + eps * e) - eq_12(state[0] - eps * e)) / (2 * eps) for e in np.eye(20)[:10]]
+    np.testing.assert_allclose(term(0.0, state)[0], gradient, rtol=2e-3, atol=1e-9)
+
+
+def test_gravity_compensation_does_not_see_the_plants_ablations():
+    """Built from eq 12 with the nominal parameters: on an arm whose gravity or masses are not eq 12's it
+    leaves a residual torque (what makes test 1's target claims see those ablations)."""
+    state = np.concatenate([np.full(8, 0.3), np.zeros(8)])[None]
+    for ablate in (["gravity_sign"], ["point_masses"], ["mirrored_q"], ["mass_error"]):
+        world = _world(n=4, batch=1, ablate=ablate)
+        term = TentacleGravityCompensationSpec().build(None, world)
+        residual = world.plant.gravity_torque(state) - term(0.0, state)
+        assert np.abs(residual).max() > 1e-3 * np.abs(term(0.0, state)).max(), ablate
+    world = _world(n=4, batch=1)
+    np.testing.assert_allclose(TentacleGravityCompensationSpec(ablate=["sign"]).build(None, world)(0.0, state),
+                               -world.plant.gravity_torque(state), rtol=1e-14)
+    np.testing.assert_array_equal(TentacleGravityCompensationSpec(ablate=["omitted"]).build(None, world)(0.0, state),
+                                  0.0)
+
+
+def test_pd_and_repulsion_ablations_flip_or_drop_their_factor():
+    world = _world(n=4, batch=1)
+    state = np.random.default_rng(3).uniform(-0.3, 0.3, (1, 16))
+    pd = {a: TentacleShapePDSpec(ablate=a).build(None, world)(0.0, state) for a in
+          ((), ("proportional",), ("derivative",), ("proportional_sign",), ("derivative_sign",))}
+    proportional, derivative = pd[("derivative",)], pd[("proportional",)]
+    np.testing.assert_allclose(proportional + derivative, pd[()], atol=1e-15)
+    np.testing.assert_allclose(pd[("proportional_sign",)], derivative - proportional, atol=1e-15)
+    np.testing.assert_allclose(pd[("derivative_sign",)], proportional - derivative, atol=1e-15)
+    near = dict(point=(0.03, 0.35, 0.0), eta=0.02, d0=0.1)
+    straight = np.zeros((1, 16))  # segments 1-3 within d0 of the point
+    rep = {a: TentacleRepulsionSpec(**near, ablate=a).build(None, world)(0.0, straight) for a in
+           ((), ("sign",), ("omitted",), ("gradient_factor",))}
+    assert np.abs(rep[()]).max() > 0
+    np.testing.assert_allclose(rep[("sign",)], -rep[()], atol=1e-15)
+    np.testing.assert_array_equal(rep[("omitted",)], 0.0)
+    ratio = np.abs(rep[("gradient_factor",)]).max() / np.abs(rep[()]).max()
+    assert 0.01**2 < ratio < 0.1**2  # the 1/d^2 dropped, for d between 0.01 and 0.1
 
 
 def test_repulsive_force_is_minus_the_gradient_of_eq_23_and_vanishes_beyond_d0():
@@ -114,12 +171,18 @@ def test_tip_only_repulsion_ignores_an_obstacle_near_the_middle():
     assert np.all(tip[0, :4] < 0)  # every theta_k moves the tip: all pushed toward -x
 
 
-def test_every_term_has_its_exact_state_jacobian():
-    """state_jacobian (used by the implicit solver) against central differences, near the obstacle point."""
-    world = _world(n=8, batch=1)
+@pytest.mark.parametrize("ablate", [(), ("mirrored_theta",), ("mirrored_q",)])
+def test_every_term_has_its_exact_state_jacobian(ablate):
+    """state_jacobian (used by the implicit solver) against central differences, near the obstacle point,
+    also on a mirrored arm and for the terms' ablations."""
+    world = _world(n=8, batch=1, ablate=ablate)
     rng = np.random.default_rng(4)
-    specs = [TentacleGravityCompensationSpec(), TentacleShapePDSpec(),
-             TentacleRepulsionSpec(point=(0.095, 0.785, 0.085), eta=0.02, d0=0.1)]
+    point = (0.095, 0.785, 0.085) if not ablate else tuple(world.plant.points(
+        np.concatenate([np.full(16, 0.12), np.zeros(16)])[None], np.array([0.8]))[0, 0])
+    specs = [TentacleGravityCompensationSpec(), TentacleGravityCompensationSpec(ablate=["sign"]),
+             TentacleShapePDSpec(), TentacleShapePDSpec(ablate=["derivative_sign", "proportional"]),
+             TentacleRepulsionSpec(point=point, eta=0.02, d0=0.1),
+             TentacleRepulsionSpec(point=point, eta=0.02, d0=0.1, ablate=["gradient_factor"])]
     for spec in specs:
         term = spec.build([spec], world)
         for _ in range(3):  # tip near the point: the repulsion acts on part of the arm
@@ -131,7 +194,7 @@ def test_every_term_has_its_exact_state_jacobian():
             scale = max(np.abs(numeric).max(), 1e-12)
             np.testing.assert_allclose(exact, numeric, atol=1e-6 * scale)
         if isinstance(spec, TentacleRepulsionSpec):
-            assert np.abs(numeric).max() > 1.0  # the repulsion did act
+            assert np.abs(numeric).max() > (1e-3 if spec.ablate else 1.0)  # the repulsion did act
 
 
 def test_the_system_jacobian_differentiates_a_term_without_state_jacobian_numerically(monkeypatch):

@@ -1,9 +1,11 @@
-"""tentacle power tests: break one physical ingredient and see a claim fail (issue 7 item 3, issue 13).
+"""tentacle power tests: every declared ablation of the tentacle components (issue 18) fails at least one
+`paper` claim or physics `check` of the paper's configs (the kill, by hand, that `pfnav power` tabulates).
 
-The controlled runs (tests 1-2) are overdamped and nearly kinematic, so their `paper` claims catch broken
-CONTROL ingredients (gravity compensation, a gain, the repulsion); broken INERTIA ingredients (Coriolis and
-centrifugal terms, the mass matrix) are caught by the passive-arm `check` claims of hanging_chain.yaml and
-passive_energy.yaml (plant.ablation is the plant's power-test switch)."""
+The controlled runs (tests 1-2) catch the broken CONTROL ingredients and, since the gravity compensation is
+eq 12's gradient from the nominal parameters and Gamma_T is eq 24 summed in the analysis, the plant's
+gravity, mass distribution and angle frame (paper claims); the inertia ingredients are caught by physics
+checks: Fig 3c's t = 0 acceleration against the rods' M (test1.yaml), the hanging chain's frequencies and
+the passive swing's energy."""
 
 import pytest
 
@@ -12,51 +14,60 @@ from tests.conftest import CONFIGS
 from tests.power import failing_paper_claims
 
 TENTACLE = CONFIGS / "tentacle"
+TARGET = {"arm.final_max_angle_error", "arm.final_max_joint_to_target"}  # test 1's paper claims
+START = ["sim.t_final=0.05"]  # enough for the t = 0 acceleration check (Fig 3c)
+
+# (ablation override, config, extra overrides, the claims of which at least one must fail, their kind)
+KILLS = [
+    ("plant.ablate=[gravity_sign]", "test1.yaml", [], TARGET, "paper"),
+    ("plant.ablate=[point_masses]", "test1.yaml", [], TARGET, "paper"),
+    ("plant.ablate=[mirrored_theta]", "test1.yaml", [], {"arm.final_max_joint_to_target"}, "paper"),
+    ("plant.ablate=[mirrored_q]", "test1.yaml", [], TARGET, "paper"),
+    ("plant.ablate=[mass_error]", "test1.yaml", [], TARGET, "paper"),
+    ("plant.ablate=[rotary_inertia]", "test1.yaml", START, {"arm.peak_acceleration_vs_rods"}, "check"),
+    ("plant.ablate=[inertia_coupling]", "test1.yaml", START, {"arm.peak_acceleration_vs_rods"}, "check"),
+    ("plant.ablate=[inertia_x10]", "test1.yaml", START, {"arm.peak_acceleration_vs_rods"}, "check"),
+    ("plant.ablate=[coriolis]", "passive_energy.yaml", ["sim.t_final=0.2"], {"energy_relative_drift"}, "check"),
+    ("plant.ablate=[centrifugal]", "passive_energy.yaml", ["sim.t_final=0.2"], {"energy_relative_drift"}, "check"),
+    ("controller.terms[0].ablate=[sign]", "test1.yaml", [], TARGET, "paper"),
+    ("controller.terms[0].ablate=[omitted]", "test1.yaml", [], TARGET, "paper"),
+    ("controller.terms[1].ablate=[proportional]", "test1.yaml", [], TARGET, "paper"),
+    ("controller.terms[1].ablate=[derivative]", "test1.yaml", [], TARGET, "paper"),
+    ("controller.terms[1].ablate=[proportional_sign]", "test1.yaml", ["sim.t_final=0.3"], TARGET, "paper"),
+    ("controller.terms[1].ablate=[derivative_sign]", "test1.yaml", ["sim.t_final=0.3"], TARGET, "paper"),
+    ("controller.terms[2].ablate=[sign]", "test2.yaml", [], {"arm.obstacle_min_distance"}, "paper"),
+    ("controller.terms[2].ablate=[omitted]", "test2.yaml", [], {"arm.obstacle_min_distance"}, "paper"),
+    ("controller.terms[2].ablate=[gradient_factor]", "test2.yaml", [], {"arm.obstacle_min_distance"}, "paper"),
+]
 
 
-def _failing_claims(config, overrides, out):
+def _failing(config, overrides, out, kind):
+    if kind == "paper":
+        return {c.metric for c in failing_paper_claims(config, overrides, out)}
     outcome = run_config(config, overrides, out=out, force=True, workers=1, progress=False, draw=False)
-    return {c.metric for c in outcome.claims if not c.passed}
+    return {c.metric for c in outcome.claims if c.kind == kind and not c.passed}
 
 
-def test_without_gravity_compensation_test_1_misses_the_target(tmp_path):
-    """Breaks: the gravity compensation (first terms of eqs 16-17). Caught by: test1's paper claims
-    arm.final_max_angle_error / arm.final_max_joint_to_target (the arm sags ~0.03 rad below p_T)."""
-    failing = failing_paper_claims(TENTACLE / "test1.yaml",
-                                   ["controller.terms=[{type: tentacle_shape_pd, name: shape}]"], tmp_path)
-    assert {"arm.final_max_angle_error", "arm.final_max_joint_to_target"} <= {c.metric for c in failing}
+@pytest.mark.parametrize(("ablation", "config", "extra", "claims", "kind"), KILLS, ids=[k[0] for k in KILLS])
+def test_each_ablation_fails_a_claim(tmp_path, ablation, config, extra, claims, kind):
+    failing = _failing(TENTACLE / config, [ablation, *extra], tmp_path, kind)
+    assert claims & failing, f"{ablation} on {config}: none of {sorted(claims)} failed (failing: {sorted(failing)})"
 
 
-@pytest.mark.parametrize("gain", ["k1", "k2"])
-def test_a_pd_gain_at_zero_fails_test_1(tmp_path, gain):
-    """Breaks: k1 (no pull to p_T: the arm stays where it is) or k2 (no damping: it oscillates about p_T)
-    of eq 31. Caught by: test1's paper claim arm.final_max_angle_error."""
-    failing = failing_paper_claims(TENTACLE / "test1.yaml", [f"controller.terms[1].{gain}=0"], tmp_path)
-    assert "arm.final_max_angle_error" in {c.metric for c in failing}
+def test_every_declared_ablation_is_killed_here():
+    """The table above covers every ablation the tentacle components declare (a new one needs its kill)."""
+    from pfnav.control.tentacle import TentacleGravityCompensationSpec, TentacleRepulsionSpec, TentacleShapePDSpec
+    from pfnav.plants.tentacle_arm import TentacleArmSpec
+
+    declared = {f"plant.ablate=[{a}]" for a in TentacleArmSpec.ablations}
+    for index, spec in enumerate((TentacleGravityCompensationSpec, TentacleShapePDSpec, TentacleRepulsionSpec)):
+        declared |= {f"controller.terms[{index}].ablate=[{a}]" for a in spec.ablations}
+    assert declared == {k[0] for k in KILLS}
 
 
-def test_without_repulsion_test_2_collides(tmp_path):
-    """Breaks: the repulsion (eta of eq 23 at ~0). Caught by: test2's paper claim arm.obstacle_min_distance
-    (the free arm passes 7.8 mm from the point, inside the arm's radius)."""
-    failing = failing_paper_claims(TENTACLE / "test2.yaml", ["controller.terms[2].eta=1e-9"], tmp_path)
-    assert "arm.obstacle_min_distance" in {c.metric for c in failing}
-
-
-def test_without_coriolis_terms_energy_is_not_conserved(tmp_path):
-    """Breaks: the Coriolis and centrifugal terms c(p, p'). Caught by: passive_energy's check
-    energy_relative_drift (measured 0.019 after 0.2 s, against <= 1e-6)."""
-    failing = _failing_claims(TENTACLE / "passive_energy.yaml",
-                              ["plant.ablation=no_velocity_terms", "sim.t_final=0.2"], tmp_path)
-    assert "energy_relative_drift" in failing
-
-
-@pytest.mark.parametrize("ablation", ["diagonal_mass", "mass_x10"])
-def test_a_wrong_mass_matrix_changes_the_hanging_frequencies_and_the_energy(tmp_path, ablation):
-    """Breaks: the mass matrix (off-diagonal coupling dropped, or M x 10). Caught by: hanging_chain's checks
-    lowest_vs_continuum_relative and lowest_vs_linearised_relative (diagonal: the lowest frequency doubles;
-    x10: it drops by sqrt(10)), and passive_energy's energy_relative_drift."""
-    hanging = _failing_claims(TENTACLE / "hanging_chain.yaml", [f"plant.ablation={ablation}"], tmp_path / "h")
-    assert {"lowest_vs_continuum_relative", "lowest_vs_linearised_relative"} <= hanging
-    energy = _failing_claims(TENTACLE / "passive_energy.yaml", [f"plant.ablation={ablation}", "sim.t_final=0.2"],
-                             tmp_path / "e")
-    assert "energy_relative_drift" in energy
+@pytest.mark.parametrize("ablation", ["rotary_inertia", "point_masses", "inertia_coupling", "inertia_x10"])
+def test_the_hanging_chain_sees_the_mass_distribution(tmp_path, ablation):
+    """The same ingredients through the passive arm's frequencies (the string's linearisation and the
+    continuum): rotary inertia shifts mode 3 by 1.2 %, point masses mode 1 by -5.5 %."""
+    failing = _failing(TENTACLE / "hanging_chain.yaml", [f"plant.ablate=[{ablation}]"], tmp_path, "check")
+    assert failing & {"lowest_vs_continuum_relative", "max_vs_linearised_relative"}
