@@ -46,7 +46,7 @@ expect:
   # Figs 3a-c (the paper states no value; checks with thresholds from physics, see pfnav/analysis/tentacle.py).
   - {kind: check, metric: arm.peak_acceleration_vs_rods, op: le, value: 1.0e-6, figure: fig3,
      claim: "Fig 3c: the peak acceleration (12,300 rad/s^2 at t = 0, the stiff start) is the rods' M_rods(0)^-1 k1 h p_T within 1e-6",
-     note: "physics: at rest the PD's pull k1 h p_T is largest and nothing damps it yet; M_rods is built in the analysis from eq 24's rods (eq 11's string), so a wrong mass matrix, mass distribution or gravity in the plant fails it (rotary inertia: 6 %)"}
+     note: "physics: at rest the PD's pull k1 h p_T is largest and nothing damps it yet; M_rods is built in the analysis from eq 24's rods (eq 11's string), so a wrong mass matrix, mass distribution or gravity in the plant fails it (rotary inertia: 3 % at N = 4)"}
   - {kind: check, metric: arm.e_decay_rate_in_bracket, op: ge, value: 0.0, figure: fig3,
      claim: "Figs 3a-b: the coordinates settle at the closed loop's slow rates: e's decay rate (fit over the last second) >= k1/k2 = 7.91 /s",
      note: "physics: the loop linearised about p_T has slow rates r(mu) in [k1/k2, r(mu_max)], mu the eigenvalues of M_rods(p_T); the metric is (rate - k1/k2) / (r(mu_max) - k1/k2)"}

@@ -104,7 +104,9 @@ class TentacleArm3DSpec(FigureSpec):
         draw_shape(np.column_stack([tx, ty, tz]), ls="--", color="k", lw=1.2, label="target shape $\\Gamma_T$")
         if obstacle is not None:
             centre, d0 = obstacle
-            ax.scatter(*centre, color="k", marker="x", s=60, label="obstacle point")
+            acting = _repulsion(ctx.config) is not None
+            ax.scatter(*centre, color="k", marker="x", s=60,
+                       label="obstacle point" if acting else "test 2's obstacle point (no repulsion here)")
             u, v = np.mgrid[0 : 2 * np.pi : 24j, 0 : np.pi : 12j]
             sphere = np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)
             if radius > 0:  # the arm's centreline must stay outside: its surface then clears the point
@@ -374,6 +376,7 @@ class TentacleSweepPlotSpec(FigureSpec):
             bottom.bar(x, [1e3 * float(r["arm.final_max_joint_to_target"]) for r in mine], width, label=name)
         top.axhline(1e3 * radius, color="C3", lw=1.2, label=f"D/2 = {1e3 * radius:.0f} mm")
         top.set(ylabel="closest approach of the arm [mm]", title="whole arm to the obstacle point, per placement")
+        top.set_ylim(0, 1.3 * max(1e3 * float(r["arm.obstacle_min_distance"]) for r in rows))  # room for the legend
         bottom.axhline(0.1, color="C3", lw=1.2, ls="--", label="0.1 mm (test 1's threshold)")
         bottom.set_yscale("log")
         bottom.set(ylabel="final max |joint - $\\Gamma_T$| [mm]", title="final distance from the target shape")

@@ -1,7 +1,7 @@
 """tentacle: every config's claims hold on freshly computed data, every figure is drawn, and the derived
 files (arm.csv, shapes.csv, accelerations.csv) agree with the logged states.
 
-The two test-2 sweeps (test2_sweep*.yaml, 28 runs up to N = 32) are left to `pfnav check tentacle`
+The test-2 sweeps (test2_sweep*.yaml, test2_eta*.yaml: 48 runs up to N = 32) are left to `pfnav check tentacle`
 (their cost would exceed this file's budget); one sweep point per file runs here through the same
 point_metrics path."""
 
@@ -16,10 +16,11 @@ from tests.conftest import CONFIGS
 @pytest.fixture(scope="module")
 def outcomes(tmp_path_factory):
     from pfnav.cli import _configs_for
+    from pfnav.spec.load import load_spec
     from tests.conftest import CONFIGS
 
     out = tmp_path_factory.mktemp("tentacle")
-    configs = [f for f in _configs_for("tentacle", CONFIGS) if "sweep" not in f.name]
+    configs = [f for f in _configs_for("tentacle", CONFIGS) if load_spec(f, []).sweep is None]
     runs = [run_config(f, out=out, workers=1, progress=False) for f in configs]
     return {o.name.split("/")[-1]: o for o in runs}
 
@@ -164,3 +165,21 @@ def test_a_sweep_point_gets_the_whole_arm_metrics(tmp_path):
     header = (outcome.run_dir / "sweep.csv").read_text().splitlines()[0]
     assert "arm.obstacle_min_distance" in header
     assert [p.name for p in outcome.figures] == ["fig4_sweep.png"]
+
+
+def test_the_analysis_references_are_the_papers_equations():
+    """Gamma_T (eq 24 summed), the rods' M (finite differences of eq 24's rods) and the barrier integral
+    B(d) against the plant's intact kinematics, its mass matrix and a fine quadrature."""
+    from pfnav.analysis.tentacle import barrier_integral, eq24_joints, rods_mass_matrix
+    from pfnav.plants.tentacle_arm import TentacleArmSpec
+
+    arm = TentacleArmSpec(segments=6).build()
+    angles = np.random.default_rng(5).uniform(-1, 1, 12)
+    state = np.concatenate([angles, np.zeros(12)])[None]
+    np.testing.assert_allclose(eq24_joints(angles, arm.length), arm.joints(state)[0], atol=1e-15)
+    np.testing.assert_allclose(rods_mass_matrix(angles, arm.length, arm.density), arm.mass_matrix(state)[0],
+                               atol=1e-10)
+    x = np.linspace(0.025, 0.1, 200001)
+    quadrature = np.sum(((1 / x - 1 / 0.1) ** 2)[:-1] + ((1 / x - 1 / 0.1) ** 2)[1:]) / 2 * (x[1] - x[0])
+    np.testing.assert_allclose(barrier_integral(0.025, 0.1), quadrature, rtol=1e-8)
+    assert barrier_integral(0.2, 0.1) == 0.0
