@@ -237,6 +237,30 @@ class TentacleMotionSpec(AnalysisSpec):
                                                                               q["obstacle"])[0]))
         return arm
 
+    def mismatch_metrics(self, spec, plant, q: dict) -> dict:
+        """A plant heavier or lighter than the compensation's model of rho (test1_mass_error.yaml): the
+        static equilibrium k1 h (p - p_T) + (rho - rho_c) dE_pot/dp / rho = 0 of eqs 12, 29-31 (theta_k =
+        theta_T,k; q_k by Newton per segment) against the settled shape."""
+        compensation = next((t for t in spec.controller.terms if t.type == "tentacle_gravity_compensation"), None)
+        if compensation is None or compensation.density in (None, plant.density) or compensation.ablate:
+            return {}
+        shape = _term(spec, self.shape_term, "tentacle_shape_pd")
+        n = plant.segments
+        lever = (plant.density - compensation.density) * plant.gravity * plant.h * (plant.length - plant.s_mid)
+        if abs(plant.gravity_direction[2]) != 1.0:
+            return {}  # the per-segment form below is eq 12's for gravity along z
+        lever = lever * -plant.gravity_direction[2]
+        stiffness = shape.k1 * plant.h
+        q_target = q["target"][n:]
+        angle = q_target.copy()
+        for _ in range(50):  # Newton on k1 h (q - q_T) + lever cos q = 0
+            angle -= (stiffness * (angle - q_target) + lever * np.cos(angle)) / (stiffness - lever * np.sin(angle))
+        equilibrium = np.concatenate([q["target"][:n], angle])
+        offset = np.max(np.abs(equilibrium - q["target"]))
+        settled = q["states"][-1, : 2 * n]
+        return {"predicted_static_offset": float(offset),
+                "static_offset_vs_equilibrium": float(np.max(np.abs(settled - equilibrium)) / offset)}
+
     def barrier_metrics(self, spec, plant, q: dict) -> dict:
         """Test 2: the eta above which the Lyapunov bound guarantees the surface's clearance (module doc)."""
         repulsion = next((t for t in spec.controller.terms if t.type == "tentacle_repulsion"), None)
@@ -291,6 +315,7 @@ class TentacleMotionSpec(AnalysisSpec):
                       np.column_stack([start.t, start_accelerations]))
         metrics["arm"].update(self.figure_3_metrics(spec, plant, q, start_accelerations))
         metrics["arm"].update(self.barrier_metrics(spec, plant, q))
+        metrics["arm"].update(self.mismatch_metrics(spec, plant, q))
         # a diverged run (an ablation, say): a non-finite value is not measured (None fails its claims)
         metrics["arm"] = {k: None if isinstance(v, float) and not np.isfinite(v) else v
                           for k, v in metrics["arm"].items()}

@@ -49,6 +49,9 @@ class TentacleGravityCompensationSpec(TermSpec):
     """Gravity compensation + dE_pot/dp from eq 12 with the arm's nominal rho, g, l (tentacle eqs 12, 16-17)."""
 
     type: Literal["tentacle_gravity_compensation"] = "tentacle_gravity_compensation"
+    density: PositiveFloat | None = Field(
+        None, description="the compensation's model of rho [kg/m]; default: the plant's nominal density (set it "
+        "to run a plant whose mass the controller does not know, test1_mass_error.yaml)")
 
     ablations: ClassVar[dict[str, str]] = {
         "sign": "subtracts dE_pot/dp instead of adding it (eqs 16-17's first term with the wrong sign)",
@@ -62,7 +65,7 @@ class TentacleGravityCompensationSpec(TermSpec):
     def build(self, batch=None, world: World | None = None) -> GravityCompensation:
         _require_arm(world.plant, self.type)
         sign = 0.0 if self.ablated("omitted") else -1.0 if self.ablated("sign") else 1.0
-        return GravityCompensation(self.label, world.plant, sign)
+        return GravityCompensation(self.label, world.plant, sign, self.density)
 
 
 def eq12_gradient(theta: np.ndarray, q: np.ndarray, derivative, density: float, gravity: float, length: float,
@@ -77,13 +80,14 @@ def eq12_gradient(theta: np.ndarray, q: np.ndarray, derivative, density: float, 
 
 
 class GravityCompensation(Term):
-    def __init__(self, name, plant, sign: float = 1.0):
+    def __init__(self, name, plant, sign: float = 1.0, density: float | None = None):
         from pfnav.plants.tentacle_arm import unit_derivative
 
         self.name, self.plant, self.sign = name, plant, sign
         self._unit = unit_derivative
         # the nominal model: eq 12 with the plant's declared parameters, not its (possibly ablated) bodies
-        self._model = (plant.density, plant.gravity, plant.length, plant.gravity_direction)
+        self._model = (plant.density if density is None else density, plant.gravity, plant.length,
+                       plant.gravity_direction)
 
     def _gradient(self, state, i, j):
         n = self.plant.segments

@@ -348,8 +348,8 @@ class TentacleConvergencePlotSpec(FigureSpec):
 
 @register("figure", "tentacle_sweep")
 class TentacleSweepPlotSpec(FigureSpec):
-    """Test 2 over obstacle placements x N (a test2_sweep run): the whole arm's closest approach and its
-    final distance from the target shape, per point (sweep.csv)."""
+    """Test 2 over obstacle placements x N or eta (a test2_sweep or test2_eta run): the whole arm's closest
+    approach and its final distance from the target shape, per point (sweep.csv)."""
 
     type: Literal["tentacle_sweep"] = "tentacle_sweep"
 
