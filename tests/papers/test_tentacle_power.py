@@ -16,6 +16,10 @@ from tests.power import failing_paper_claims
 TENTACLE = CONFIGS / "tentacle"
 TARGET = {"arm.final_max_angle_error", "arm.final_max_joint_to_target"}  # test 1's paper claims
 START = ["sim.t_final=0.05"]  # enough for the t = 0 acceleration check (Fig 3c)
+# negative damping: the fast modes grow as exp(7500 t), which stalls LSODA; 3 ms of fixed-step RK4 (stable
+# for the intact arm: dt 7500 /s = 0.075) show the acceleration far above its t = 0 peak
+SHORT_RK4 = ["sim.integrator=rk4", "sim.dt=1.0e-5", "sim.record_dt=1.0e-4", "sim.t_final=0.003",
+             "analysis.start_detail=0"]
 
 # (ablation override, config, extra overrides, the claims of which at least one must fail, their kind)
 KILLS = [
@@ -34,7 +38,8 @@ KILLS = [
     ("controller.terms[1].ablate=[proportional]", "test1.yaml", [], TARGET, "paper"),
     ("controller.terms[1].ablate=[derivative]", "test1.yaml", [], TARGET, "paper"),
     ("controller.terms[1].ablate=[proportional_sign]", "test1.yaml", ["sim.t_final=0.3"], TARGET, "paper"),
-    ("controller.terms[1].ablate=[derivative_sign]", "test1.yaml", ["sim.t_final=0.3"], TARGET, "paper"),
+    ("controller.terms[1].ablate=[derivative_sign]", "test1.yaml", SHORT_RK4, {"arm.peak_acceleration_vs_rods"},
+     "check"),
     ("controller.terms[2].ablate=[sign]", "test2.yaml", [], {"arm.obstacle_min_distance"}, "paper"),
     ("controller.terms[2].ablate=[omitted]", "test2.yaml", [], {"arm.obstacle_min_distance"}, "paper"),
     ("controller.terms[2].ablate=[gradient_factor]", "test2.yaml", [], {"arm.obstacle_min_distance"}, "paper"),
@@ -52,6 +57,12 @@ def _failing(config, overrides, out, kind):
 def test_each_ablation_fails_a_claim(tmp_path, ablation, config, extra, claims, kind):
     failing = _failing(TENTACLE / config, [ablation, *extra], tmp_path, kind)
     assert claims & failing, f"{ablation} on {config}: none of {sorted(claims)} failed (failing: {sorted(failing)})"
+
+
+def test_the_short_runs_pass_their_check_on_the_intact_arm(tmp_path):
+    """The shortened runs above are fair: the intact arm passes the check they use."""
+    for extra in (START, SHORT_RK4):
+        assert "arm.peak_acceleration_vs_rods" not in _failing(TENTACLE / "test1.yaml", extra, tmp_path, "check")
 
 
 def test_every_declared_ablation_is_killed_here():
