@@ -52,6 +52,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from pfnav.arrays import namespace
+
 RK4_CONSTANT = 1 / 6  # (omega T)(omega dt)^4 / 6: 10x the 1/60 that RK4's error constant gives (see above)
 SOLVE_IVP_MARGIN = 100.0
 ROUNDOFF = 1e-12
@@ -59,7 +61,8 @@ ROUNDOFF = 1e-12
 
 def _per_point(value, batch: int) -> np.ndarray:
     """A plant parameter (a number, (B,) or (B, 1)) as (B,)."""
-    return np.broadcast_to(np.ravel(np.asarray(value, dtype=float)), (batch,))
+    xp = namespace(value)
+    return xp.broadcast_to(xp.ravel(xp.asarray(value, dtype=float)), (batch,))
 
 
 class EnergyModel:
@@ -72,17 +75,17 @@ class EnergyModel:
         raise NotImplementedError
 
     def potential(self, state: np.ndarray) -> np.ndarray:
-        return np.zeros(state.shape[0])
+        return namespace(state).zeros(state.shape[0])
 
     def velocity(self, state: np.ndarray) -> np.ndarray:
         """q', paired with the plant's generalized forces u."""
         raise NotImplementedError
 
     def loss_power(self, t: float, state: np.ndarray) -> np.ndarray:
-        return np.zeros(state.shape[0])
+        return namespace(state).zeros(state.shape[0])
 
     def control_power(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
-        return np.sum(self.velocity(state) * control, axis=1)
+        return namespace(state, control).sum(self.velocity(state) * control, axis=1)
 
 
 class PointMass1DEnergy(EnergyModel):
@@ -95,21 +98,23 @@ class PointMass1DEnergy(EnergyModel):
 
 class PointMass2DEnergy(EnergyModel):
     def kinetic(self, state):
-        return 0.5 * _per_point(self.plant.mass, len(state)) * np.sum(state[:, 2:4] ** 2, axis=1)
+        return 0.5 * _per_point(self.plant.mass, len(state)) * namespace(state).sum(state[:, 2:4] ** 2, axis=1)
 
     def velocity(self, state):
         return state[:, 2:4]
 
     def loss_power(self, t, state):
         b = len(state)
-        return _per_point(self.plant.mass, b) * _per_point(self.plant.damping, b) * np.sum(state[:, 2:4] ** 2, axis=1)
+        speed_sq = namespace(state).sum(state[:, 2:4] ** 2, axis=1)
+        return _per_point(self.plant.mass, b) * _per_point(self.plant.damping, b) * speed_sq
 
 
 class PolarArmEnergy(EnergyModel):
     def kinetic(self, state):
         theta, r, theta_dot, r_dot = state.T
-        vx = r_dot * np.cos(theta) - r * theta_dot * np.sin(theta)  # d/dt r cos theta
-        vy = r_dot * np.sin(theta) + r * theta_dot * np.cos(theta)  # d/dt r sin theta
+        xp = namespace(state)
+        vx = r_dot * xp.cos(theta) - r * theta_dot * xp.sin(theta)  # d/dt r cos theta
+        vy = r_dot * xp.sin(theta) + r * theta_dot * xp.cos(theta)  # d/dt r sin theta
         return 0.5 * _per_point(self.plant.mass, len(state)) * (vx**2 + vy**2)
 
     def velocity(self, state):
@@ -218,50 +223,65 @@ class EnergyBalance:
         """Points (mask) that stopped at ``final_time`` (B,): the work ends there, not at their last sample."""
         self.final_time = np.where(points, final_time, self.final_time)
 
-    def update(self, i: int, state: np.ndarray, control: np.ndarray, within: np.ndarray | None,
-               work: np.ndarray | None = None) -> None:
+    # the accumulators a compiled engine carries between samples (pfnav.sim.compiled)
+    CARRY = ("energy0", "work", "residual_max", "kinetic_max", "abs_work", "abs_loss", "potential_min",
+             "potential_max", "work_coarse", "quadrature", "state_curvature", "state_min", "state_max", "power",
+             "states", "last_control", "last_loss", "last_row", "final_time")
+
+    def update(self, i, state: np.ndarray, control: np.ndarray, within: np.ndarray | None,
+               work: np.ndarray | None = None, times=None) -> None:
         """Sample ``i`` of the batch: ``control`` the total generalized force there; ``within`` the points
         whose rows include it (None: all). ``work``: int (q' . u - P_loss) dt since t = 0 if the integrator
-        accumulates it through its stages (then no quadrature is needed), else the trapezoid rule here."""
+        accumulates it through its stages (then no quadrature is needed), else the trapezoid rule here.
+
+        Array code (pfnav.arrays): the compiled engine runs it with a traced ``i`` >= 1 and ``times`` = (t_i,
+        t_(i-1), t_(i-2)); sample 0 always runs eagerly and sets the windows (two samples each)."""
         model = self.model
+        xp = namespace(state, control)
+        if times is None:
+            times = (self.t[i], self.t[i - 1] if i else 0.0, self.t[i - 2] if i >= 2 else 0.0)
+        t_i, t_1, t_2 = times
         kinetic, potential = model.kinetic(state), model.potential(state)
         energy = kinetic + potential
-        loss = model.loss_power(self.t[i], state)
+        loss = model.loss_power(t_i, state)
         control_power = model.control_power(state, control)
         power = control_power - loss
-        keep = np.ones(len(state), dtype=bool) if within is None else within
-        if i == 0:
+        keep = xp.ones(len(state), dtype=bool) if within is None else within
+        if self.energy0 is None:  # sample 0
             self.energy0 = energy
-            self.state_min, self.state_max = state.copy(), state.copy()
-            self.state_curvature = np.zeros_like(state)
+            self.state_min, self.state_max = state + 0.0, state + 0.0
+            self.state_curvature = xp.zeros_like(state)
+            self.power, self.states = [power, power], [state, state]
         else:
-            step = np.clip(np.minimum(self.t[i], self.final_time) - self.t[i - 1], 0.0, None)
+            step = xp.clip(xp.minimum(t_i, self.final_time) - t_1, 0.0, None)
             trapezoid = self.work + 0.5 * (self.power[-1] + power) * step
-            self.work = np.where(keep, trapezoid if work is None else work, self.work)
-            moved = 0.5 * (np.abs(self.last_control) + np.abs(control_power)) * step
-            self.abs_work = np.where(keep, self.abs_work + moved, self.abs_work)
-            lost = 0.5 * (np.abs(self.last_loss) + np.abs(loss)) * step
-            self.abs_loss = np.where(keep, self.abs_loss + lost, self.abs_loss)
-            self.state_min = np.where(keep[:, None], np.minimum(self.state_min, state), self.state_min)
-            self.state_max = np.where(keep[:, None], np.maximum(self.state_max, state), self.state_max)
-        if i >= 2:
-            bend = np.abs(state - 2 * self.states[-1] + self.states[-2])
-            self.state_curvature = np.where(keep[:, None], np.maximum(self.state_curvature, bend), self.state_curvature)
-            if i % 2 == 0 and work is None:
-                span = np.clip(np.minimum(self.t[i], self.final_time) - self.t[i - 2], 0.0, None)
+            self.work = xp.where(keep, trapezoid if work is None else work, self.work)
+            moved = 0.5 * (xp.abs(self.last_control) + xp.abs(control_power)) * step
+            self.abs_work = xp.where(keep, self.abs_work + moved, self.abs_work)
+            lost = 0.5 * (xp.abs(self.last_loss) + xp.abs(loss)) * step
+            self.abs_loss = xp.where(keep, self.abs_loss + lost, self.abs_loss)
+            self.state_min = xp.where(keep[:, None], xp.minimum(self.state_min, state), self.state_min)
+            self.state_max = xp.where(keep[:, None], xp.maximum(self.state_max, state), self.state_max)
+            second = keep & (i >= 2)
+            bend = xp.abs(state - 2 * self.states[-1] + self.states[-2])
+            self.state_curvature = xp.where(second[:, None], xp.maximum(self.state_curvature, bend),
+                                            self.state_curvature)
+            if work is None:
+                even = second & (i % 2 == 0)
+                span = xp.clip(xp.minimum(t_i, self.final_time) - t_2, 0.0, None)
                 coarse = self.work_coarse + 0.5 * (self.power[-2] + power) * span
-                self.work_coarse = np.where(keep, coarse, self.work_coarse)
-                error = np.abs(self.work - coarse)  # the error of a first-order rule; 3x a second-order one
-                self.quadrature = np.where(keep, np.maximum(self.quadrature, error), self.quadrature)
-        residual = np.abs(energy - self.energy0 - self.work)
-        self.residual_max = np.where(keep, np.maximum(self.residual_max, residual), self.residual_max)
-        self.kinetic_max = np.where(keep, np.maximum(self.kinetic_max, kinetic), self.kinetic_max)
-        self.potential_min = np.where(keep, np.minimum(self.potential_min, potential), self.potential_min)
-        self.potential_max = np.where(keep, np.maximum(self.potential_max, potential), self.potential_max)
+                self.work_coarse = xp.where(even, coarse, self.work_coarse)
+                error = xp.abs(self.work - coarse)  # the error of a first-order rule; 3x a second-order one
+                self.quadrature = xp.where(even, xp.maximum(self.quadrature, error), self.quadrature)
+        residual = xp.abs(energy - self.energy0 - self.work)
+        self.residual_max = xp.where(keep, xp.maximum(self.residual_max, residual), self.residual_max)
+        self.kinetic_max = xp.where(keep, xp.maximum(self.kinetic_max, kinetic), self.kinetic_max)
+        self.potential_min = xp.where(keep, xp.minimum(self.potential_min, potential), self.potential_min)
+        self.potential_max = xp.where(keep, xp.maximum(self.potential_max, potential), self.potential_max)
         self.last_control, self.last_loss = control_power, loss
-        self.power = [*self.power[-1:], power]
-        self.states = [*self.states[-1:], state]
-        self.last_row = np.where(keep, i, self.last_row)
+        self.power = [self.power[-1], power]
+        self.states = [self.states[-1], state]
+        self.last_row = xp.where(keep, i, self.last_row)
 
     def columns(self) -> dict[str, np.ndarray]:
         """``energy_scale``, ``energy_residual``, ``energy_tolerance``, ``energy_omega``, ``energy_balance``."""

@@ -14,7 +14,7 @@ import numpy as np
 from pydantic import Field, PositiveFloat, model_validator
 
 from pfnav.arrays import namespace
-from pfnav.obstacles.shapes import ShapeSpec
+from pfnav.obstacles.shapes import Geometry, ShapeSpec
 from pfnav.registry import register
 
 
@@ -24,13 +24,33 @@ def _to_polyline(points, a: np.ndarray, b: np.ndarray):
     xp = namespace(points)
     p = xp.asarray(points, dtype=float)[..., None, :]  # (..., 1, 2)
     edge = b - a  # (E, 2)
-    length_sq = np.maximum(np.sum(edge * edge, axis=-1), 1e-300)
+    length_sq = xp.maximum(xp.sum(edge * edge, axis=-1), 1e-300)
     s = xp.clip(xp.sum((p - a) * edge, axis=-1) / length_sq, 0.0, 1.0)  # (..., E)
     offset = p - (a + s[..., None] * edge)  # (..., E, 2)
     distance = xp.sqrt(xp.sum(offset * offset, axis=-1))
     nearest = xp.argmin(distance, axis=-1)
     picked = xp.take_along_axis(offset, nearest[..., None, None], axis=-2)[..., 0, :]
     return xp.min(distance, axis=-1), picked
+
+
+class Capsules(Geometry):
+    """The geometry: capsules of ``thickness`` around the segments a -> b (E, 2) (not batched)."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray, thickness: float):
+        self.a, self.b, self.thickness = a, b, thickness
+        self.centre = np.mean(np.vstack([a, b[-1:]]), axis=0)  # the centre line's mean point
+        self.fallback = np.array([-(b - a)[0, 1], (b - a)[0, 0]]) / np.linalg.norm(b[0] - a[0])
+
+    def signed_distance(self, points):
+        distance, _ = _to_polyline(points, self.a, self.b)
+        return distance - self.thickness / 2
+
+    def normal(self, points):
+        """The unit vector from the nearest centre-line point (any unit vector on the line itself)."""
+        xp = namespace(points)
+        distance, offset = _to_polyline(points, self.a, self.b)
+        on_line = distance[..., None] <= 1e-300
+        return xp.where(on_line, self.fallback, offset / xp.maximum(distance[..., None], 1e-300))
 
 
 class _Capsules(ShapeSpec):
@@ -41,25 +61,13 @@ class _Capsules(ShapeSpec):
     def _segments(self) -> tuple[np.ndarray, np.ndarray]:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def signed_distance(self, points):
-        a, b = self._segments()
-        distance, _ = _to_polyline(points, a, b)
-        return distance - self.thickness / 2
-
-    def normal(self, points):
-        """The unit vector from the nearest centre-line point (any unit vector on the line itself)."""
-        xp = namespace(points)
-        a, b = self._segments()
-        distance, offset = _to_polyline(points, a, b)
-        fallback = np.array([-(b - a)[0, 1], (b - a)[0, 0]]) / np.linalg.norm(b[0] - a[0])
-        on_line = distance[..., None] <= 1e-300
-        return xp.where(on_line, fallback, offset / xp.maximum(distance[..., None], 1e-300))
+    def build(self, batch=None, world=None) -> Capsules:
+        return Capsules(*self._segments(), self.thickness)
 
     @property
     def center(self) -> np.ndarray:
         """The mean of the centre line's points (a reference point, e.g. for figures)."""
-        a, b = self._segments()
-        return np.mean(np.vstack([a, b[-1:]]), axis=0)
+        return self.geometry.centre
 
 
 @register("shape", "segment")

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from pfnav.analysis.energy import EnergyBalance, energy_balance, energy_model
 from pfnav.analysis.metrics import BOUNCE_DEADBAND, HEADING_MIN_SPEED, MetricStream
 from pfnav.sim.result import Result
 from pfnav.sim.simulate import DOUBLING_EVERY, DOUBLING_LIMIT, BatchRun, record_times
@@ -212,6 +213,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
     def block(leaves, carry, times, settings):
         system: System = rebuild(template, leaves)
         plant = system.plant
+        energy = energy_model(plant)
         dt, every, n_steps, n_samples, speed_tolerance, keep = settings
 
         @jax.jit  # traced once for every stage that calls it: half the tracing and lowering
@@ -228,7 +230,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             return jnp.max(jnp.abs(values), axis=1)
 
         def one_step(s, c):
-            state, active, final_time, code, mismatch_at, two_back, two_back_rate = c
+            state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min = c
             t = (s - 1) * dt
             valid = s <= n_steps
             live = active & valid
@@ -245,10 +247,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
                 return row_max_abs(proposed - one) / jnp.maximum(1.0, row_max_abs(proposed))
 
             check = (s % DOUBLING_EVERY == 0) & valid
-            if os.environ.get("XWHERE"):
-                mismatch = jnp.where(check, doubled(None), 0.0)
-            else:
-                mismatch = lax.cond(check, doubled, lambda _: jnp.zeros(state.shape[0]), None)
+            mismatch = lax.cond(check, doubled, lambda _: jnp.zeros(state.shape[0]), None)
             unresolved = live & check & ~(mismatch <= DOUBLING_LIMIT)
             final_time = jnp.where(unresolved, t, final_time)
             code = jnp.where(unresolved, UNRESOLVED, code)
@@ -264,7 +263,15 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
                 arrived = active & valid & (error < system.goal_tolerance) & (speed < speed_tolerance)
                 final_time = jnp.where(arrived, s * dt, final_time)
                 active = active & ~arrived
-            return state, active, final_time, code, mismatch_at, two_back, two_back_rate
+            if step_min:  # boundaries between samples (MetricStream.between): exact min_clearance
+                between = valid & (s % every != 0)
+                step_min = [jnp.where(between, jnp.minimum(low, x), low)
+                            for low, x in zip(step_min, boundaries(s * dt, state), strict=True)]
+            return state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min
+
+        def boundaries(t, x):
+            task = plant.task_position(x)
+            return [c.margin(x) for c in system.constraints] + [o.signed_distance(task, t) for o in system.obstacles]
 
         def observe(t, x):
             terms = [term(t, x) for term in system.terms]
@@ -282,14 +289,22 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             state, final_time = integ[0], integ[2]
             terms, total, outputs, task, margins, distances = observe(t_i, state)
             m, kept = _update(m, i, (t_i, t_1, t_2, t_3), n_samples, final_time, state, terms, total, outputs,
-                              task, margins, distances)
+                              task, margins, distances, integ[7])
+            integ = (*integ[:7], [jnp.full_like(low, jnp.inf) for low in integ[7]])
+            if "energy" in m:  # the work-energy balance: EnergyBalance.update, traced
+                balance = object.__new__(EnergyBalance)
+                balance.__dict__.update(m["energy"], model=energy, final_time=final_time)
+                within = (t_1 < final_time - 1e-12) & (i < n_samples)
+                balance.update(i, state, total, within, times=(t_i, t_1, t_2))
+                m = {**m, "energy": {k: getattr(balance, k) for k in m["energy"]}}
             picked = (state[keep], outputs[keep], task[keep], [u[keep] for u in terms], total[keep],
                       [x[keep] for x in margins], [x[keep] for x in distances]) if n_keep else ()
             return (integ, m), picked
 
         return lax.scan(sample, carry, times)
 
-    def _update(m, i, times, n_samples, final_time, state, terms, total, outputs, task, margins, distances):
+    def _update(m, i, times, n_samples, final_time, state, terms, total, outputs, task, margins, distances,
+                step_min):
         t_i, t_1, t_2, t_3 = times
         # one (B,) array per quantity: 1-D updates fuse into a few loops (stacked (K, B) ones did not)
         values = [state[:, k] for k in range(state.shape[1])] + [outputs[:, k] for k in range(outputs.shape[1])]
@@ -303,8 +318,8 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
         p1 = m["p1"]
         m["path_length"] = m["path_length"] + jnp.where(within, norm(task - p1), 0.0)
         boundaries = [*margins, *distances]
-        m["boundary_min"] = [jnp.where(within, jnp.minimum(low, x), low) for low, x in zip(m["boundary_min"],
-                                                                                          boundaries, strict=True)]
+        m["boundary_min"] = [jnp.where(within, jnp.minimum(jnp.minimum(low, x), between), low)
+                             for low, x, between in zip(m["boundary_min"], boundaries, step_min, strict=True)]
         m["final_boundary"] = [jnp.where(within, x, last) for last, x in zip(m["final_boundary"], boundaries,
                                                                               strict=True)]
         m["last_outside"] = jnp.where((error > m["band"]) & within, i, m["last_outside"])
@@ -411,11 +426,14 @@ def _run(system: System, sim, keep: np.ndarray) -> BatchRun:
         outputs0, task0 = plant.outputs(state0), plant.task_position(state0)
         margins0 = [c.margin(state0) for c in system.constraints]
         distances0 = [o.signed_distance(task0, t_samples[0]) for o in system.obstacles]
-    stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, _names(system))
+    stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, _names(system),
+                          energy=energy_balance(plant, sim, t_samples, batch))
     stream.update(0, state0, outputs0, task0, terms0, total0, margins0, distances0)
     m = _initial_metrics(stream, system, state0, task0, terms0, distances0, planar, plane)
+    if stream.energy is not None:
+        m["energy"] = {k: getattr(stream.energy, k) for k in EnergyBalance.CARRY if k != "final_time"}
     integ = (state0, np.ones(batch, bool), np.full(batch, np.inf), np.zeros(batch, np.int32), np.zeros(batch),
-             state0, np.zeros_like(state0))
+             state0, np.zeros_like(state0), [np.full(batch, np.inf) for _ in (*system.constraints, *system.obstacles)])
     carry = (integ, m)  # numpy arrays go into the program as they are (jnp.asarray would compile a copy each)
     settings = (float(sim.dt), int(every), int(n_steps), int(n_samples), float(sim.goal_speed_tolerance),
                 np.asarray(keep, dtype=np.int64))
@@ -524,6 +542,10 @@ def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_b
     stream.bounces = list(m["bounces"])
     if "heading_sum" in m:
         stream.heading_sum = m["heading_sum"]
+    if stream.energy is not None:
+        for name, value in m["energy"].items():
+            setattr(stream.energy, name, value)
+        stream.energy.final_time = np.where(stopped, final_time, np.inf)
     if planar:
         stream.normal_sq_sum = m["normal_sq_sum"] + np.where(stream.last_row >= 2, m["pending_end"], 0.0)
     metrics = stream.finish(final_time, status, errors)

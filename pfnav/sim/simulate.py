@@ -118,6 +118,7 @@ def run_batch(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
 
 def run_numpy(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
     """The numpy engine (the reference the compiled one is tested against)."""
+    from pfnav.analysis.energy import energy_balance
     from pfnav.analysis.metrics import MetricStream
 
     t_samples, n_steps, every = record_times(sim)
@@ -130,7 +131,8 @@ def run_numpy(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
     names = {"states": plant.state_names, "outputs": plant.output_names, "terms": system.term_names,
              "task": plant.task_names,
              "margins": [c.name for c in system.constraints], "distances": [o.name for o in system.obstacles]}
-    stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, names)
+    stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, names,
+                          energy=energy_balance(plant, sim, t_samples, batch))
     store = _Samples(system, len(t_samples), keep, batch) if len(keep) else None
 
     def sample(i: int, x: np.ndarray) -> np.ndarray:
@@ -220,6 +222,10 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
         if step % every == 0:
             last_sample = step // every
             total = sample(last_sample, state)
+        elif stream.margin_min or stream.distance_min:  # boundaries between samples: exact min_clearance
+            task = system.plant.task_position(state)
+            stream.between([c.margin(state) for c in system.constraints],
+                           [o.signed_distance(task, step * sim.dt) for o in system.obstacles])
         if not all_active and not active.any():  # every point is frozen: remaining samples hold final states
             end = len(t_samples) - 1 if storing else int(stream.last_row.max())
             for i in range(last_sample + 1, end + 1):

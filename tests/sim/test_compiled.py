@@ -29,8 +29,8 @@ NOT_YET_COMPILED = {
              "nlad_velocity", "normal_damping", "pfm_heading", "pfm_speed", "tentacle_gravity_compensation",
              "tentacle_repulsion"},
     "constraint": set(),
-    "shape": {"polygon", "rectangle"},
-    "motion": {"circular", "waypoints"},
+    "shape": set(),
+    "motion": set(),
 }
 
 

@@ -94,8 +94,28 @@ def test_streamed_metrics_equal_the_stored_sample_reference(keep):
                 assert measured is None or not np.isfinite(measured), (b, name)
             elif isinstance(value, bool):
                 assert bool(measured) == value, (b, name)
+            elif name.split(".")[0] in BETWEEN_SAMPLES:  # every step counts, not only the samples
+                assert measured <= value + 1e-12, (b, name)
             else:
                 assert measured == pytest.approx(value, rel=1e-12, abs=1e-12), (b, name)
+
+
+# boundary minima are taken at every integration step (MetricStream.between), the sample reference only sees
+# the recorded samples: the streamed value is at most the reference's, and equal to a run sampling every step
+BETWEEN_SAMPLES = {"min_clearance", "obstacle_min_distance", "constraint_min_margin", "max_constraint_violation"}
+
+
+@pytest.mark.parametrize("engine", ["numpy", "compiled"])
+def test_min_clearance_counts_every_step(engine, monkeypatch):
+    monkeypatch.setenv("PFNAV_ENGINE", engine)
+    specs = planar_specs()[:3]
+    every_step = [s.model_copy(update={"sim": s.sim.model_copy(update={"record_dt": None})}) for s in specs]
+    coarse = run_batch(build_system(specs), specs[0].sim, np.array([], dtype=int))
+    fine = run_batch(build_system(every_step), every_step[0].sim, np.array([], dtype=int))
+    sampled = run_batch(build_system(specs), specs[0].sim).result
+    for name in ("min_clearance", "obstacle_min_distance.disc"):
+        np.testing.assert_allclose(coarse.metrics[name], fine.metrics[name], rtol=1e-12, atol=1e-12)
+    assert np.any(coarse.metrics["min_clearance"] < np.min(sampled.obstacle_distances["disc"], axis=0) - 1e-9)
 
 
 def test_point_metrics_is_json_ready_without_non_finite_values():
