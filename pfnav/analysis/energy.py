@@ -43,9 +43,10 @@ The energies, by plant (q, u as the plant defines them):
   (vector_potential eq 20), q' . u = theta' tau + r' F.
 - unicycle_dynamic: m vC^2 / 2 + J omega^2 / 2, P_loss = N_t vC + N_r omega (harmonic_smc eqs 2-3).
 - tentacle_arm: N uniform cylinders (mass rho h, length h, diameter D) along u(theta, q) = (sin theta cos q,
-  cos theta cos q, sin q) (eqs 24-25): sum m |v_c|^2 / 2 + I |u'|^2 / 2 with I = m (h^2/12 + D^2/16) (a
-  solid cylinder about a diameter through its centre; no spin about its own axis, which the angles do not
-  describe) and V = sum m g h_c (the centres' heights against the gravity direction, eq 12).
+  cos theta cos q, sin q) (eqs 24-25): sum m |v_c|^2 / 2 + I |u'|^2 / 2 with I = m h^2/12 (+ m D^2/16 under
+  the plant's rotary_inertia: a solid cylinder about a diameter through its centre; no spin about its own
+  axis, which the angles do not describe) and V = sum m g h_c (the centres' heights against the gravity
+  direction, eq 12).
 """
 
 from __future__ import annotations
@@ -144,7 +145,10 @@ class TentacleEnergy(EnergyModel):
         n = self.n = int(plant.segments)
         self.h = float(plant.length) / n
         self.m = float(plant.density) * self.h
-        self.inertia = self.m * (self.h**2 / 12 + float(plant.diameter) ** 2 / 16)
+        # a uniform rod's spread about its centre, h^2/12 (eq 11's string has no cross-section: the thick rod's
+        # D^2/16 only under the plant's `rotary_inertia` ablation, which models it)
+        thick = "rotary_inertia" in getattr(plant, "ablate", ())
+        self.inertia = self.m * (self.h**2 / 12 + (float(plant.diameter) ** 2 / 16 if thick else 0.0))
         down = np.asarray(plant.gravity_direction, dtype=float)
         self.down = down / np.linalg.norm(down)
         self.g = float(plant.gravity)

@@ -225,8 +225,8 @@ class TentacleArm(Plant):
         d_tq = np.stack([-ct * sq, st * sq, np.zeros_like(q)], axis=-1)
         centrifugal = d_tt * (dtheta**2)[..., None] - u * (dq**2)[..., None]
         coriolis = 2 * d_tq * (dtheta * dq)[..., None]
-        alpha = (0.0 if "centrifugal" in self.ablate else centrifugal) + (
-            0.0 if "coriolis" in self.ablate else coriolis)
+        alpha = (0.0 * centrifugal if "centrifugal" in self.ablate else centrifugal) + (
+            0.0 * coriolis if "coriolis" in self.ablate else coriolis)  # an array even with both dropped
         c_alpha = np.einsum("kl,bld->bkd", self.C, alpha)
         return np.concatenate([np.einsum("bkd,bkd->bk", a, c_alpha), np.einsum("bkd,bkd->bk", b, c_alpha)], axis=1)
 

@@ -186,8 +186,15 @@ def fingerprint(template, leaves, memo: dict | None = None):
     if isinstance(template, _CONSTANT_TYPES) or _is_pydantic(template):
         return (type(template).__qualname__, repr(template))
     memo[key] = len(memo)
-    return (type(template).__module__, type(template).__qualname__,
+    return (type(template).__module__, type(template).__qualname__, _methods(type(template)),
             tuple((k, fingerprint(v, leaves, memo)) for k, v in vars(template).items()))
+
+
+def _methods(cls) -> tuple:
+    """The identities of a class's functions (its MRO's): a method replaced at run time (a test's monkeypatch,
+    a reloaded module) is another program."""
+    return tuple((name, id(value)) for base in cls.__mro__[:-1] for name, value in vars(base).items()
+                 if callable(value) or isinstance(value, (property, staticmethod, classmethod)))
 
 
 # ------------------------------------------------------------------------------------------- the program
@@ -538,7 +545,7 @@ def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_b
     stream.final_boundary = list(m["final_boundary"])
     stream.last_outside = m["last_outside"]
     stream.peak, stream.term_peak = m["peaks"][0], list(m["peaks"][1:])
-    stream.term_active = np.array(m["term_active"]).reshape(len(m["term_active"]), -1)
+    stream.term_active = np.array(m["term_active"]).reshape(len(m["term_active"]), batch)
     stream.bounces = list(m["bounces"])
     if "heading_sum" in m:
         stream.heading_sum = m["heading_sum"]

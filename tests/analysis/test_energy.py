@@ -14,7 +14,6 @@ from pfnav.plants.unicycle_dynamic import UnicycleDynamic
 from pfnav.sim.simulate import simulate
 from pfnav.sim.system import build_system
 from pfnav.spec.model import validate_spec
-from tests.energy_wiring import wired
 
 KEYS = ("energy_residual", "energy_tolerance", "energy_balance", "energy_scale")
 
@@ -22,8 +21,7 @@ KEYS = ("energy_residual", "energy_tolerance", "energy_balance", "energy_scale")
 def _balance(spec: dict) -> dict:
     """The energy metrics of point 0 of a spec run through the engine's MetricStream."""
     spec = validate_spec({"name": "energy", **spec}, "test.yaml")
-    with wired():
-        result = simulate(build_system([spec]), spec.sim)
+    result = simulate(build_system([spec]), spec.sim)
     columns = result._metric_columns
     return {**{k: float(columns[k][0]) for k in KEYS}, "result": result}
 
@@ -125,7 +123,8 @@ def test_a_unicycle_with_the_wrong_inertia_breaks_the_balance(monkeypatch):
 def test_tentacle_energy_closed_forms():
     """The rods' energy (built from the kinematics, not from the plant's mass matrix): a straight arm
     hanging along gravity has V = -rho g l^2 / 2; turning rigidly at rate W about its base it has
-    T = W^2 rho l (l^2/3 + D^2/16) / 2; and any state agrees with the plant's own M-based energy."""
+    T = W^2 rho l l^2/3 / 2 (eq 11's rods; + D^2/16 under the plant's rotary_inertia); and any state agrees
+    with the plant's own M-based energy."""
     n, rho, length, d, g = 5, 0.07, 0.8, 0.05, 9.81
     plant = TentacleArmSpec(segments=n, length=length, density=rho, diameter=d, gravity=g,
                             gravity_direction=(0.0, -1.0, 0.0)).build()
@@ -136,8 +135,11 @@ def test_tentacle_energy_closed_forms():
     w = 0.7
     turning = np.concatenate([np.full(n, 0.4), np.full(n, 0.2), np.full(n, w), np.zeros(n)])[None]  # theta' only
     spin = w * math.cos(0.2)  # |u'| of a rod at elevation q turning about the vertical at theta' = w
-    assert model.kinetic(turning)[0] == pytest.approx(0.5 * spin**2 * rho * length * (length**2 / 3 + d**2 / 16),
-                                                      rel=1e-12)
+    assert model.kinetic(turning)[0] == pytest.approx(0.5 * spin**2 * rho * length * length**2 / 3, rel=1e-12)
+    thick = TentacleArmSpec(segments=n, length=length, density=rho, diameter=d, gravity=g,
+                            gravity_direction=(0.0, -1.0, 0.0), ablate=("rotary_inertia",)).build()
+    assert energy_model(thick).kinetic(turning)[0] == pytest.approx(
+        0.5 * spin**2 * rho * length * (length**2 / 3 + d**2 / 16), rel=1e-12)
     states = np.random.default_rng(0).normal(size=(6, 4 * n))
     assert np.allclose(model.kinetic(states), plant.kinetic_energy(states), rtol=1e-12, atol=0)
     assert np.allclose(model.potential(states), plant.potential_energy(states), rtol=1e-12, atol=1e-15)
@@ -155,9 +157,11 @@ def test_a_swinging_hanging_chain_conserves_energy():
     assert run["energy_residual"] < 1e-6
 
 
-@pytest.mark.parametrize("ablation", ["no_velocity_terms", "diagonal_mass", "mass_x10"])
+@pytest.mark.parametrize("ablation", [["coriolis", "centrifugal"], ["coriolis"], ["inertia_coupling"],
+                                      ["inertia_x10"], ["gravity_sign"], ["point_masses"]])
 def test_a_broken_tentacle_breaks_the_balance(ablation):
-    run = _balance({**HANGING_CHAIN, "plant": {**HANGING_CHAIN["plant"], "ablation": ablation}})
+    """The plant's declared ablations of eqs 9-12 (pfnav.plants.tentacle_arm), each caught by the balance."""
+    run = _balance({**HANGING_CHAIN, "plant": {**HANGING_CHAIN["plant"], "ablate": ablation}})
     assert run["energy_balance"] > 10, run
 
 
@@ -188,8 +192,7 @@ def test_points_that_stop_early_keep_their_own_balance():
                                            "terms": [{"type": "pd_goal", "kp": 1.0, "kd": 2.0}]},
                             "sim": {"t_final": 20.0, "dt": 1e-3, "record_dt": 1e-2, "stop_at_goal": True,
                                     "goal_speed_tolerance": 0.05}}, "x.yaml") for x0 in (0.3, 2.0)]
-    with wired():
-        result = simulate(build_system(specs), specs[0].sim)
+    result = simulate(build_system(specs), specs[0].sim)
     columns = result._metric_columns
     assert result.final_time[0] < result.final_time[1] < 20.0
     assert np.all(columns["energy_balance"] <= 1.0)
