@@ -41,7 +41,7 @@ def _main(
 
     given = plugin_registry.split_names(plugins)
     with _errors():
-        plugin_registry.enable(plugin_registry.names_from_env(), plugin_registry.ENV)
+        plugin_registry.enabled()  # PFNAV_PLUGINS first
         plugin_registry.enable(given, "--plugins")
 
 

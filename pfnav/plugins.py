@@ -62,8 +62,16 @@ def entry_point_plugins() -> tuple[Plugin, ...]:
     return tuple(sorted(found, key=lambda p: p.name))
 
 
+_ENV_READ = False
+
+
 def enabled() -> list[Plugin]:
-    """Every enabled plugin: the installed entry points, then the ones the user named."""
+    """Every enabled plugin: the installed entry points, then the ones the user named (PFNAV_PLUGINS, read
+    once per process, then ``--plugins``)."""
+    global _ENV_READ
+    if not _ENV_READ:
+        _ENV_READ = True
+        enable(names_from_env(), ENV)
     return [*entry_point_plugins(), *_NAMED.values()]
 
 
@@ -94,6 +102,8 @@ def enable(names: list[str], origin: str = "--plugins") -> list[Plugin]:
             _NAMED.pop(plugin.name, None)
             raise
         plugins.append(plugin)
+    if origin == "--plugins" and plugins:  # worker processes started later (dask, spawn) enable them too
+        os.environ[ENV] = ",".join(dict.fromkeys([*names_from_env(), *(p.path or p.module for p in plugins)]))
     from pfnav import registry
 
     registry.plugins_changed()

@@ -164,3 +164,19 @@ def test_a_broken_installed_plugin_is_bad_input_naming_it(tmp_path):
     message = " ".join(done.stderr.split())
     assert "plugin 'mylab' failed to import: RuntimeError: half-written module" in message
     assert "Traceback" not in done.stderr
+
+
+def test_a_process_started_later_gets_the_plugins_given_on_the_command_line(tmp_path):
+    """--plugins exports PFNAV_PLUGINS, so worker processes that do not fork from the CLI (dask, spawn)
+    enable the same plugins when their registry first loads."""
+    module = tmp_path / "lab_terms.py"
+    module.write_text(textwrap.dedent(TERM))
+    code = ("import os, subprocess, sys; from pfnav import plugins; plugins.enable([sys.argv[1]]); "
+            "child = 'from pfnav.registry import registered; print(\"lab_drag\" in registered(\"term\"))'; "
+            "print(os.environ['PFNAV_PLUGINS']); sys.stdout.flush(); subprocess.run([sys.executable, '-c', child])")
+    env = {k: v for k, v in os.environ.items() if k != "PFNAV_PLUGINS"}
+    env["PYTHONPATH"] = str(ROOT)
+    done = subprocess.run([sys.executable, "-c", code, str(module)], env=env, capture_output=True, text=True,
+                          cwd=tmp_path, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == [str(module), "True"]
