@@ -15,8 +15,9 @@ class Obstacle:
         self.name = name
         self.shape = shape
         self.motion = motion
-        self.geometry = geometry if geometry is not None else shape.build()
-        self.path = path if path is not None else motion.build()
+        # a built geometry or path passed as the shape or motion (no spec to build) is used as it is
+        self.geometry = geometry if geometry is not None else shape.build() if hasattr(shape, "build") else shape
+        self.path = path if path is not None else motion.build() if hasattr(motion, "build") else motion
 
     def signed_distance(self, points: np.ndarray, t: float = 0.0) -> np.ndarray:
         return self.geometry.signed_distance(points - self.path.offset(t))
