@@ -389,6 +389,8 @@ def list_components(
         typer.echo(f"{kind}:")
         for name, cls in registered(kind).items():
             typer.echo(f"  {name:<{width}}  {_from_plugin(cls)}{cls.description}")
+            for ablation, what in cls.ablations.items():  # `ablate: [...]` on this component (issue 18)
+                typer.echo(f"  {'':<{width}}    ablate {ablation}: {what}")
 
 
 def _list_metrics() -> None:

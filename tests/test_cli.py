@@ -143,6 +143,8 @@ def test_list_and_schema():
     # a docstring's first paragraph wrapped over lines is listed whole, and long names keep the column
     assert "continuum hanging chain and the N-rod linearisation." in listed.output
     assert "  tentacle_gravity_compensation  Gravity compensation" in listed.output
+    # each component's declared ablations, with what they break
+    assert "ablate coriolis: eq 20 without the Coriolis term" in listed.output
     schema = invoke("schema")
     assert schema.exit_code == 0
     data = json.loads(schema.output)
