@@ -22,6 +22,7 @@ test: $(STAMP) lint
 
 reproduce: $(STAMP)
 	$(BIN)/pfnav reproduce all
+	$(BIN)/pfnav power all
 
 check: $(STAMP)
 	$(BIN)/pfnav check all
