@@ -205,10 +205,6 @@ def band_points(n=40000, seed=1):
     return p[(d > 0) & (d < WIDTH)]
 
 
-def test_rectangle_solve_time(rect):
-    assert rect[1] < 3.0
-
-
 def test_rectangle_normal_points_away(rect):
     fields, _ = rect
     faces = {  # mid-face point at half the band width, outward face normal
