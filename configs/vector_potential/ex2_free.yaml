@@ -11,6 +11,7 @@ figures:
   - type: workspace_path
     id: fig6
     caption: "Figure-6 Robot path in the free space."
+    extent: [-0.5, 6.8, -0.6, 2.6]   # the paper's view of the workspace (the rectangle and the start)
 expect:
   # Both Fig 6 statements hold by construction (issue 19 item 5): the target was chosen so that the free
   # path crosses the rectangle, and a joint PD with kp, kd > 0 on eq 20 (no gravity) converges for any

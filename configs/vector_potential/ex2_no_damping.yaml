@@ -18,6 +18,7 @@ figures:
   - type: workspace_path
     id: fig9
     caption: "Figure-9 PPC+LAC+Clamp Controls"
+    extent: [-0.5, 6.8, -0.6, 2.6]   # the paper's view of the workspace (the rectangle and the start)
     clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:

@@ -15,6 +15,7 @@ figures:
   - type: workspace_path
     id: fig7
     caption: "Figure-7 Obstacle added (PPC only)."
+    extent: [-0.5, 6.8, -0.6, 2.6]   # the paper's view of the workspace (the rectangle and the start)
     clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
 expect:
   - kind: paper

@@ -102,6 +102,51 @@ def outside_legend(ax) -> None:
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, fontsize=8, frameon=False)
 
 
+def _inside(extent, x, y) -> bool:
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    return bool(np.all((x >= extent[0]) & (x <= extent[1]) & (y >= extent[2]) & (y <= extent[3])))
+
+
+def _shape_box(shape: dict) -> tuple[float, float, float, float] | None:
+    """A bounding box of an obstacle shape as written in the config (None if it cannot be told)."""
+    if shape.get("type") == "grown":
+        inner = _shape_box(shape.get("shape", {}))
+        grow = float(shape.get("margin", shape.get("radius", 0.0)) or 0.0)
+        return None if inner is None else (inner[0] - grow, inner[1] + grow, inner[2] - grow, inner[3] + grow)
+    if "radius" in shape and "center" in shape:
+        (cx, cy), r = shape["center"], float(shape["radius"])
+        return cx - r, cx + r, cy - r, cy + r
+    if all(k in shape for k in ("xmin", "xmax", "ymin", "ymax")):
+        return shape["xmin"], shape["xmax"], shape["ymin"], shape["ymax"]
+    points = shape.get("vertices") or shape.get("points") or [p for p in (shape.get("a"), shape.get("b")) if p]
+    if points:
+        xs, ys = zip(*points, strict=True)
+        pad = float(shape.get("thickness", 0.0)) / 2
+        return min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
+    if "center" in shape:
+        cx, cy = shape["center"]
+        half = max(float(shape.get("width", 0.0)), float(shape.get("height", 0.0))) / 2
+        return cx - half, cx + half, cy - half, cy + half
+    return None
+
+
+def scene_extent(config: dict, x, y, margin: float = 0.1) -> tuple[float, float, float, float]:
+    """The box around the path, the target and the obstacles (their start places), widened by ``margin``."""
+    xs, ys = list(np.asarray(x, dtype=float)), list(np.asarray(y, dtype=float))
+    goal = config.get("controller", {}).get("goal") or []
+    if len(goal) == 2:
+        xs.append(goal[0])
+        ys.append(goal[1])
+    for obstacle in config.get("obstacles", []) or []:
+        box = _shape_box(obstacle.get("shape", {}) if isinstance(obstacle, dict) else {})
+        if box is not None:
+            xs += [box[0], box[1]]
+            ys += [box[2], box[3]]
+    low_x, high_x, low_y, high_y = min(xs), max(xs), min(ys), max(ys)
+    pad = margin * max(high_x - low_x, high_y - low_y, 1e-3)
+    return low_x - pad, high_x + pad, low_y - pad, high_y + pad
+
+
 @register("figure", "workspace_path")
 class WorkspacePathSpec(FigureSpec):
     """The task-space path with obstacles, band boundary, start and target; optional joint-torque panel."""
@@ -109,7 +154,9 @@ class WorkspacePathSpec(FigureSpec):
     type: Literal["workspace_path"] = "workspace_path"
     x: str = "x"
     y: str = "y"
-    extent: tuple[float, float, float, float] = Field((-0.5, 6.8, -0.6, 2.6), description="xmin, xmax, ymin, ymax")
+    extent: tuple[float, float, float, float] | None = Field(
+        None, description="xmin, xmax, ymin, ymax; default: the scene's (path, start, target and obstacles, "
+                          "with a 10 % margin)")
     torques: bool = Field(False, description="add a panel with the total generalized forces vs time")
     highlight_term: str | None = Field(None, description="overdraw the samples where this term's control is "
                                        "non-zero (from the recorded u_<term>_<control> columns)")
@@ -131,15 +178,21 @@ class WorkspacePathSpec(FigureSpec):
             draw_clearance(extra.pop(0), config, series, self.x, self.y, self.highlight_term,
                            _plant(config).control_names)
         ax_u = extra.pop(0) if self.torques else None
-        draw_world(ax, config, self.extent)
-        ax.plot(series[self.x], series[self.y], color="C0", lw=1.4, zorder=3, label="gripper path")
+        extent = self.extent or scene_extent(config, series[self.x], series[self.y])
+        draw_world(ax, config, extent)
+        # an arm's task position is an output of its joint states: its gripper; a vehicle's is its state
+        label = "gripper path" if _plant(config).output_names else "path"
+        ax.plot(series[self.x], series[self.y], color="C0", lw=1.4, zorder=3, label=label)
+        if self.extent and not _inside(extent, series[self.x], series[self.y]):
+            ax.text(0.01, 0.01, "the path leaves the plotted extent", transform=ax.transAxes, color="C3",
+                    fontsize=8)
         if self.highlight_term:
             self._highlight(ax, series, _plant(config).control_names)
         ax.plot(series[self.x][0], series[self.y][0], "ko", ms=6, zorder=4, label="start")
         goal = config.get("controller", {}).get("goal") or []
         if len(goal) == 2:
             ax.plot(*goal, "r*", ms=13, zorder=4, label="target")
-        ax.set(xlim=self.extent[:2], ylim=self.extent[2:], xlabel=f"{self.x} [m]", ylabel=f"{self.y} [m]")
+        ax.set(xlim=extent[:2], ylim=extent[2:], xlabel=f"{self.x} [m]", ylabel=f"{self.y} [m]")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
         outside_legend(ax)
