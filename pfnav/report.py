@@ -41,9 +41,12 @@ def summary_line(claims) -> str:
 
 def summary_text(counts: dict) -> str:
     """One line from :func:`~pfnav.analysis.claims.summarise`'s counts."""
-    text = (f"paper statements reproduced {counts['paper_reproduced']}/{counts['paper_stated']} "
-            f"({counts['findings']} not reproduced: findings); checks {counts['checks'] - counts['checks_failed']}"
-            f"/{counts['checks']} ok")
+    checks = f"checks {counts['checks'] - counts['checks_failed']}/{counts['checks']} ok"
+    if not counts["paper_stated"] and not counts["findings"]:  # a user's own configs: no paper to reproduce
+        text = checks
+    else:
+        text = (f"paper statements reproduced {counts['paper_reproduced']}/{counts['paper_stated']} "
+                f"({counts['findings']} not reproduced: findings); {checks}")
     if counts["paper_failed"] or counts["findings_changed"]:
         text += f"; {counts['paper_failed']} paper claims failed, {counts['findings_changed']} findings changed"
     if counts["unaudited"]:

@@ -234,7 +234,7 @@ def test_reproducing_papers_one_at_a_time_reports_all_of_them(tmp_path, write_ya
     assert invoke("reproduce", "other", "--configs", configs, "--out", tmp_path / "out").exit_code == 1
     report = (tmp_path / "out" / "REPORT.md").read_text()
     assert "## demo" in report and "## other" in report
-    assert "All papers: paper statements reproduced 0/0 (0 not reproduced: findings); checks 1/2 ok." in report
+    assert "All papers: checks 1/2 ok." in report  # no paper claim among them: no "0/0" line
     assert report.count("Reproduced 20") == 2  # each section says when it was made
     assert invoke("reproduce", "demo", "--configs", configs, "--out", tmp_path / "out").exit_code == 0
     assert (tmp_path / "out" / "REPORT.md").read_text().count("## demo") == 1  # replaced, not repeated
