@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from pfnav.analysis.fixed_points import read_csv
-from pfnav.runner import run_config
+from pfnav.runner import reevaluate_claims, run_config
 from tests.conftest import CONFIGS
 
 PAPER = CONFIGS / "attractor_dynamics"
@@ -24,7 +24,8 @@ def outcomes(tmp_path_factory):
     out = tmp_path_factory.mktemp("ad")
     runs = [run_config(f, out=out, workers=1, progress=False, draw=False)
             for f in _configs_for("attractor_dynamics", CONFIGS) if not f.name.startswith("fig5_sweep_")]
-    for outcome in runs:  # after all runs: the comparison figure reads three of them
+    for outcome in runs:  # after all runs: the comparison figures and the cross-run claims read others
+        reevaluate_claims(outcome, out)
         outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
     return {o.name.split("/")[-1]: o for o in runs}
 
@@ -38,7 +39,8 @@ def test_every_claim_passes_and_has_a_kind(outcomes):
 
 def test_every_figure_is_drawn(outcomes):
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {"fig1.png", "fig3.png", "fig4.png", "fig5.png", "fig6.png", "fig7.png", "fig2_comparison.png"} <= drawn
+    assert {"fig1.png", "fig3.png", "fig4.png", "fig5.png", "fig6.png", "fig7.png", "fig2_comparison.png",
+            "trap_comparison.png", "gap_nlad.png"} <= drawn
 
 
 def test_bifurcation_csv_columns_and_nlad_thresholds(outcomes):
