@@ -198,8 +198,9 @@ class TentacleMotionSpec(AnalysisSpec):
                                                     plant.length, plant.gravity_direction)[0]
                                       for i, j in ((1, 0), (0, 1))])
             expected = np.linalg.solve(rods_mass_matrix(p0, plant.length, plant.density), q["control"][0] - gravity)
-            out["initial_acceleration_rods"] = float(np.max(np.abs(expected)))
-            out["peak_acceleration_vs_rods"] = float(abs(out["peak_acceleration"] / np.max(np.abs(expected)) - 1))
+            out["initial_acceleration_rods"] = scale = float(np.max(np.abs(expected)))
+            if scale > 0:  # (0: nothing pulls at t = 0, e.g. k1 ablated; not measured)
+                out["peak_acceleration_vs_rods"] = float(abs(out["peak_acceleration"] / scale - 1))
         k1, k2, h = shape.k1, shape.k2, plant.h
         mu_max = float(np.linalg.eigvalsh(rods_mass_matrix(q["target"], plant.length, plant.density)).max())
         low = k1 / k2
