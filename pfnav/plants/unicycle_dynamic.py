@@ -65,7 +65,8 @@ class UnicycleDynamic(PlanarVehicle):
     def disturbances(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """``(N_t(t), N_r(t))``, each ``(B,)``."""
         (at, wt, pt), (ar, wr, pr) = self.Nt, self.Nr
-        return at * np.sin(wt * t + pt), ar * np.sin(wr * t + pr)
+        xp = namespace(t, at, ar)
+        return at * xp.sin(wt * t + pt), ar * xp.sin(wr * t + pr)
 
     ablate: frozenset = frozenset()
 
