@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test reproduce check bench soak lint clean
+.PHONY: install test reproduce check bench soak power-matrix lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -29,6 +29,9 @@ check: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python -m pfnav.bench
+
+power-matrix: $(STAMP)
+	$(BIN)/pytest -m power_matrix tests/papers/test_power_matrix.py
 
 soak: $(STAMP)
 	$(BIN)/python -m pfnav.bench_soak
