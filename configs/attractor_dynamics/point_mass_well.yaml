@@ -19,6 +19,7 @@ sim:
   record_dt: 0.01            # the sampled minimum misses the true one by <= x'' (record_dt/2)^2 / 2 ~ 1e-6 m
   stop_at_goal: false
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - {kind: check, metric: state_min.x, op: approx, value: -0.0432139183, abs: 1.0e-5,
      claim: "Eqs 9-10 with m = 2, kd = 1, xi = 1: the first undershoot is exp(-pi zeta / sqrt(1 - zeta^2)) = 0.04321",
      note: "Closed form of the damped oscillator; RK4 at dt = 0.01 s is exact to ~1e-10 here, the 1e-5 tolerance covers the sampling."}

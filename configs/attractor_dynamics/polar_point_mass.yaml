@@ -19,6 +19,7 @@ controller:
     - {type: khatib_attractive, name: attractive, xi: 1.0}
     - {type: khatib_repulsive, name: repulsive, eta: 0.02, d0: 0.5}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - {kind: check, metric: final_position_gap, op: le, value: 1.0e-4,
      distance_from: {run: attractor_dynamics/polar_heading_robot, metrics: [final_state.x, final_state.y]},
      claim: "Eqs 9-10 and their polar form eqs 26-27 end at the same point (within 0.1 mm after 3 s)",

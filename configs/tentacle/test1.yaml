@@ -16,6 +16,7 @@ figures:
     caption: "Fig. 3. a. Evolution of the generalized coordinates; b. Evolution of their derivatives; c. Evolution of accelerations of the model"
     until: 1.0
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # Tolerances: the initial error is e(0) = -0.503 rad m; the closed loop's slow mode decays as e^-7.9t,
   # so after 2 s e is ~1e-7 of it. 1e-4 rad m (2e-4 of e(0)) and 1e-3 rad m/s leave room for integrator
   # tolerances while excluding anything that has not converged (at t = 1 s |e| is still 2e-4).

@@ -18,6 +18,7 @@ analysis:
   start_detail: 0
 figures: []
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # 1e-3 of the offset: the slow mode leaves ~1e-7 of e(0) = 0.5 rad m after 2 s, i.e. < 1e-4 of the
   # 3.8e-3 rad offset; the integrator's tolerances (rtol 1e-8) are far below it.
   - {kind: check, metric: arm.static_offset_vs_equilibrium, op: le, value: 1.0e-3,

@@ -35,6 +35,7 @@ figures:
     caption: "Fig. 6. a. Evolution of the generalized coordinates; b. Evolution of their derivatives; c. Evolution of accelerations of the model"
     until: 1.0
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # This placement only; test2_sweep*.yaml check the same statements over placements along the free path
   # and N = 4..32, with rates. "Ends near the target": the paper gives test 2 the same target (eq 35 = eq
   # 27) and the same convergence (Fig 5) as test 1, so the threshold is test 1's: every joint within 0.1 mm

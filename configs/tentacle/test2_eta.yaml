@@ -30,6 +30,7 @@ sweep:
 figures:
   - {type: tentacle_sweep, id: fig4_eta, caption: "Not in the paper: test 2 over eta (the decade below the Lyapunov guarantee) and 4 placements on the free path, N = 4"}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - {kind: check, metric: term_peak_control.repulsion, op: gt, value: 0.0, over: all,
      claim: "Every point of the eta sweep is threatened: the repulsion acted (peak repulsive force > 0)",
      note: "the guard of the clearance claim: a placement off the path would pass it trivially"}

@@ -15,6 +15,7 @@ sweep:
 figures:
   - {type: tentacle_sweep, id: fig4_eta_weak, caption: "Not in the paper: test 2 with eta far below the Lyapunov guarantee, 4 placements, N = 4"}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - {kind: check, metric: term_peak_control.repulsion, op: gt, value: 0.0, over: all,
      claim: "Every point is threatened: the repulsion acted", note: "the guard, as test2_eta.yaml"}
   - {kind: finding, metric: arm.obstacle_min_distance, op: gt, value: 0.025, over: rate, max_rate: 0.25, figure: fig4,

@@ -11,6 +11,7 @@ controller:
        points_per_segment: 8, acts_on: tip}
 figures: []
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - {kind: check, metric: arm.obstacle_min_distance, op: lt, value: 0.025,
      claim: "Tip-only repulsion: the arm's middle comes within D/2 = 25 mm of the obstacle (a collision)",
      note: "why the repulsion must act on every point (a reading the paper does not use): a contrast, not a paper statement"}

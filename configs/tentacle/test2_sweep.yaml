@@ -33,6 +33,7 @@ sim:
 figures:
   - {type: tentacle_sweep, id: fig4_sweep, caption: "Not in the paper: test 2 over 4 obstacle placements on the free path (beyond d0 of the target) and N = 4..32"}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # Rates over the 16 points (4 placements x 4 N). The paper's statements hold for every placement, so the
   # passing rate must be 1 (min_rate: 1.0); thresholds as test2.yaml.
   - {kind: check, metric: arm.target_shape_obstacle_distance, op: gt, value: 0.1, over: all,

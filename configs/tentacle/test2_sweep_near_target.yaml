@@ -18,6 +18,7 @@ sweep:
 figures:
   - {type: tentacle_sweep, id: fig4_sweep_near_target, caption: "Not in the paper: test 2 with the obstacle within d0 of the target shape, N = 4..32: the arm stays clear but settles off the target"}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - {kind: check, metric: arm.target_shape_obstacle_distance, op: le, value: 0.1, over: all,
      claim: "Construction: every placement of this sweep lies within d0 = 0.1 m of the target shape",
      note: "the sweep's construction"}

@@ -7,6 +7,7 @@ figures:
     caption: "Figure-3.1: unconstrained system, damping=0.3. A. Time domain response. B. Phase-Plane."
     labels: {x: "x", v: "x'"}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # Analytic overshoot of an underdamped 2nd-order step response: exp(-pi xi / sqrt(1 - xi^2)),
   # xi = 0.3 -> 0.37233; here the response starts at x = 1 and overshoots below 0, so min x = -0.37233.
   - kind: check

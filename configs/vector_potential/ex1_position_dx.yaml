@@ -42,6 +42,7 @@ figures:
 sim:
   t_final: 40.0        # the paper claims X(inf) = 0; at 40 s |x| = 0.0031, 0.0010, 6e-5, 1e-7 (dx = 0.1 .. 0.8)
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     metric: state_min.x
     op: ge

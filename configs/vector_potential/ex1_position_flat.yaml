@@ -15,6 +15,7 @@ figures: []
 sim:
   t_final: 10.0        # the dip happens in the first 5 s; the convergence claims live in ex1_position_dx
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: finding
     metric: state_min.x
     op: ge

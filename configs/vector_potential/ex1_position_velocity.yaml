@@ -22,6 +22,7 @@ figures:
     labels: {x: "x", v: "x'"}
     guides: {x: 0.0, v: -0.2}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     quote: "Figure-3.3 show the response when both the position and speed are constrained not go below X=0 and X'=-0.2."
     metric: state_min.x

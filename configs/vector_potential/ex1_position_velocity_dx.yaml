@@ -17,6 +17,7 @@ figures:
 sim:
   t_final: 40.0        # as Fig 4 (ex1_position_dx): x(t) still decreases at 20 s for dx = 0.1 (8 mm there)
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     quote: "Figure-3.3 show the response when both the position and speed are constrained not go below X=0 and X'=-0.2."
     metric: state_min.v

@@ -19,6 +19,7 @@ figures:
     labels: {x: "x", v: "x'"}
     guides: {v: -0.2}
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     quote: "In Figure-3.2 the response is shown when the speed alone is constrained not to go below v_c=-0.2 at all times."
     metric: state_min.v

@@ -13,6 +13,7 @@ figures:
     caption: "Figure-6 Robot path in the free space."
     extent: [-0.5, 6.8, -0.6, 2.6]   # the paper's view of the workspace (the rectangle and the start)
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # Both Fig 6 statements hold by construction (issue 19 item 5): the target was chosen so that the free
   # path crosses the rectangle, and a joint PD with kp, kd > 0 on eq 20 (no gravity) converges for any
   # target (Lyapunov: V = T + kp |q - q_d|^2 / 2, V' = -kd |q'|^2, LaSalle). So they are checks.

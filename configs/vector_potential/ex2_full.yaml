@@ -52,6 +52,7 @@ figures:
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
     torques: true
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     metric: collided
     op: eq

@@ -22,6 +22,7 @@ figures:
     clearance: true      # distance to the rectangle vs time, with Gamma_delta and Gamma' (bounces, "pushed out")
     highlight_term: lac  # the samples where the LAC acts (u_lac != 0), from the time series
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # Fig 9's verdict includes the 60-target rates (issue 19 item 4): the paper states only "a shaky path" for
   # Fig 9; no penetration and reaching hold at the shipped target but at 34/60 and 47/60 of the targets of
   # ex2_targets_no_damping, so they are findings here (the verdict follows the rate).

@@ -23,6 +23,7 @@ figures:
     caption: "Targets behind the rectangle under the Fig 9 controller (no normal damping), coloured by outcome."
     end_points: true
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   # Measured at dt 0.04 and, to check it, at 0.02: the same three rates.
   - kind: finding
     metric: collided

@@ -22,6 +22,7 @@ figures:
       where each run ended (on the top face)."
     end_points: true
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     metric: collided
     op: eq

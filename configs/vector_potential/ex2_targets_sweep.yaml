@@ -25,6 +25,7 @@ figures:
     id: ex2_targets
     caption: "Targets behind the rectangle under the Fig 8 controller, coloured by outcome."
 expect:
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance (E from the bodies' velocities and heights, independent of the plant's mass matrix; RK4 + quadrature tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of the equations of motion breaks it"}
   - kind: paper
     metric: collided
     op: eq
