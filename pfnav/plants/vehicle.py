@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from pfnav.arrays import namespace
 from pfnav.plants.base import Plant
 
 
@@ -23,4 +24,5 @@ class PlanarVehicle(Plant):
 
     def task_velocity(self, state):
         phi, v = state[:, 2], state[:, 3]
-        return np.stack([v * np.cos(phi), v * np.sin(phi)], axis=1)
+        xp = namespace(state)
+        return xp.stack([v * xp.cos(phi), v * xp.sin(phi)], axis=1)
