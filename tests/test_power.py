@@ -72,7 +72,12 @@ def papers(tmp_path, test_term):
 
 
 def _entries(power):
-    return {e["ablation"]: e for e in power.entries}
+    """The test term's entries (the toy configs' plant, point_mass_1d, declares ablations of its own)."""
+    return {e["ablation"]: e for e in power.entries if e["ablation"].startswith(f"{TYPE}.")}
+
+
+def _mine(names):
+    return [n for n in names if n.startswith(f"{TYPE}.")]
 
 
 def test_kill_matrix_finds_the_killed_ablation_and_the_blind_spot(papers, tmp_path):
@@ -89,11 +94,12 @@ def test_kill_matrix_finds_the_killed_ablation_and_the_blind_spot(papers, tmp_pa
     assert damping["status"] == "killed"
     assert offset["kills"] == {"paper": 0, "check": 0, "finding": 0}
     assert offset["status"] == "blind spot (nothing fails)"
-    assert power.blind_spots == [f"{TYPE}.offset"] == power.uncaught
-    assert power.figures["fig1"] == {"ingredients": [f"{TYPE}.damping", f"{TYPE}.offset"],
-                                     "blind_to": [f"{TYPE}.offset"]}
+    assert _mine(power.blind_spots) == [f"{TYPE}.offset"] == _mine(power.uncaught)
+    figure = power.figures["fig1"]
+    assert _mine(figure["ingredients"]) == [f"{TYPE}.damping", f"{TYPE}.offset"]
+    assert _mine(figure["blind_to"]) == [f"{TYPE}.offset"]
     written = json.loads((tmp_path / "out" / "toy" / "power.json").read_text())
-    assert written["blind_spots"] == [f"{TYPE}.offset"] and written["mode"] == "full"
+    assert _mine(written["blind_spots"]) == [f"{TYPE}.offset"] and written["mode"] == "full"
     # each ablation ran in its own root, with `ablate:` recorded in the resolved spec
     resolved = (tmp_path / "out" / "power" / "toy" / f"{TYPE}.damping" / "toy" / "long" / "config.yaml").read_text()
     assert "- damping" in resolved
@@ -139,7 +145,8 @@ def test_overrides_reach_every_instance_and_defaulted_components(test_term):
         {"type": TYPE, "name": "a", "ablate": ["offset"]}, {"type": "pd_goal"}, {"type": TYPE, "name": "b"}]}}
     spec = validate_spec(raw, "x.yaml")
     config = Config(None, spec, raw, components_of(spec))
-    assert [p for p, _ in config.components] == ["controller.terms[0]", "controller.terms[2]"]
+    assert [p for p, c in config.components if c.type == TYPE] == ["controller.terms[0]", "controller.terms[2]"]
+    assert "plant" in [p for p, _ in config.components]  # point_mass_1d declares ablations too
     overrides = config.overrides(Ablation("term", TYPE, "damping", ""))
     assert overrides == ['controller.terms[0].ablate=["offset", "damping"]', 'controller.terms[2].ablate=["damping"]']
     missing = Config(None, spec, {"name": "x"}, components_of(spec)).overrides(Ablation("term", TYPE, "offset", ""))
