@@ -160,7 +160,8 @@ def test_exit_codes_are_documented():
 
 
 def test_ctrl_c_in_a_single_run_exits_130_and_leaves_nothing_half_written(tmp_path, write_yaml):
-    slow = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 400.0, dt: 0.001, record_dt: 0.1}")
+    # 1e7 steps: a run that lasts seconds even on the compiled engine, so the signal arrives mid-run
+    slow = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 1000.0, dt: 0.0001, record_dt: 1.0}")
     config = write_yaml("exp.yaml", slow)
     out = tmp_path / "out"
     process = subprocess.Popen([sys.executable, "-m", "pfnav.cli", "run", str(config), "--out", str(out)],

@@ -137,7 +137,8 @@ def _wait_until_writing(out: Path, name: str, process: subprocess.Popen, timeout
         time.sleep(0.05)
 
 
-SLOW = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 400.0, dt: 0.001, record_dt: 0.1}")
+# 1e7 steps: a run that lasts seconds even on the compiled engine, so the signal arrives mid-run
+SLOW = SPEC.replace("sim: {t_final: 1.0, dt: 0.01}", "sim: {t_final: 1000.0, dt: 0.0001, record_dt: 1.0}")
 
 
 def test_a_second_run_into_the_same_run_dir_is_refused_while_the_first_lives(tmp_path, write_yaml):

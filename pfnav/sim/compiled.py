@@ -43,6 +43,47 @@ class NotCompilable(Exception):
 
 
 # ---------------------------------------------------------------------------------------------- set-up
+class DeferredSignals:
+    """SIGINT/SIGTERM held while jax imports, compiles or runs, then delivered at a safe point (between
+    blocks, or on leaving): a KeyboardInterrupt raised inside jax's C++ code (its gc callback, a compile)
+    crashed the process (SIGSEGV) or was swallowed, so Ctrl-C did not exit 130. Only Python handlers are
+    deferred: an ignored signal (a sweep worker's SIGINT) or the default action stays as it is."""
+
+    SIGNALS = ("SIGINT", "SIGTERM")
+
+    def __init__(self):
+        self.pending: list = []
+        self.previous: dict = {}
+
+    def __enter__(self):
+        import signal
+        import threading
+
+        if threading.current_thread() is threading.main_thread():
+            for name in self.SIGNALS:
+                number = getattr(signal, name)
+                handler = signal.getsignal(number)
+                if callable(handler):
+                    self.previous[number] = handler
+                    signal.signal(number, lambda signum, frame: self.pending.append((signum, frame)))
+        return self
+
+    def deliver(self) -> None:
+        """Call the held signals' own handlers now (they raise: KeyboardInterrupt, the runner's exit)."""
+        while self.pending:
+            signum, frame = self.pending.pop(0)
+            self.previous[signum](signum, frame)
+
+    def __exit__(self, *exc):
+        import signal
+
+        for number, handler in self.previous.items():
+            signal.signal(number, handler)
+        if exc[0] is None:
+            self.deliver()
+        return False
+
+
 @functools.cache
 def jax_modules():
     """Import jax once, in float64, with the persistent compilation cache (``PFNAV_COMPILE_CACHE``)."""
@@ -386,6 +427,12 @@ def _compiled(key, template, n_keep, planar, plane, stop_at_goal, uniform):
 
 # ------------------------------------------------------------------------------------------- the driver
 def run_batch_compiled(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
+    """:func:`pfnav.sim.simulate.run_batch` for ``sim.integrator == "rk4"`` (signals held: DeferredSignals)."""
+    with DeferredSignals() as signals:
+        return _run_batch_compiled(system, sim, keep, signals)
+
+
+def _run_batch_compiled(system: System, sim, keep: np.ndarray | None, signals: DeferredSignals) -> BatchRun:
     """:func:`pfnav.sim.simulate.run_batch` for ``sim.integrator == "rk4"``, as one compiled program.
 
     The batch is padded to a multiple of ``PAD`` rows (the last point repeated; ``System.padded``): XLA's
@@ -394,9 +441,9 @@ def run_batch_compiled(system: System, sim, keep: np.ndarray | None = None) -> B
     batch = system.initial.shape[0]
     keep = np.arange(batch) if keep is None else np.asarray(keep, dtype=int)
     if batch % PAD and system.padded is not None:
-        run = _run(system.padded(-(-batch // PAD) * PAD), sim, keep)
+        run = _run(system.padded(-(-batch // PAD) * PAD), sim, keep, signals)
         return _cut(run, batch)
-    return _run(system, sim, keep)
+    return _run(system, sim, keep, signals)
 
 
 def _without_padding(system: System) -> System:
@@ -411,7 +458,7 @@ def _cut(run: BatchRun, batch: int) -> BatchRun:
                     {name: values[:batch] for name, values in run.metrics.items()}, run.kept, run.result)
 
 
-def _run(system: System, sim, keep: np.ndarray) -> BatchRun:
+def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None = None) -> BatchRun:
     jax, jnp = jax_modules()
     leaves: list = []
     template = split(_without_padding(system), {}, leaves)
@@ -462,6 +509,8 @@ def _run(system: System, sim, keep: np.ndarray) -> BatchRun:
                 raise NotCompilable(f"{_culprit(exc)} is not written for jax ({type(exc).__name__}: {first[:160]})") \
                     from exc
             raise
+        if signals is not None:
+            signals.deliver()  # a safe point: between two compiled calls
         if len(keep):
             kept_blocks.append(jax.device_get(picked))
         elif not bool(np.any(np.asarray(carry[0][1]))):  # every point stopped: later samples count for none
