@@ -17,3 +17,17 @@ class AnalysisSpec(ComponentSpec):
 
     def execute(self, spec, run_dir: Path) -> dict:  # pragma: no cover - abstract
         raise NotImplementedError
+
+    @staticmethod
+    def simulate_run(spec, run_dir: Path):
+        """The spec's single run, as ``pfnav run`` would make it: ``(system, result, metrics)``, with its
+        ``timeseries.csv`` written into ``run_dir`` (for analyses that add metrics on top of a simulation)."""
+        from pfnav.analysis.metrics import point_metrics
+        from pfnav.output import write_csv
+        from pfnav.sim.simulate import simulate
+        from pfnav.sim.system import build_system
+
+        system = build_system([spec])
+        result = simulate(system, spec.sim)
+        write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
+        return system, result, point_metrics(result, 0)

@@ -59,20 +59,14 @@ class Eq20ReferenceSpec(AnalysisSpec):
     term: str = Field("goal", description="name of the joint-space pd_goal term (the only term of the run)")
 
     def execute(self, spec, run_dir: Path) -> dict:
-        from pfnav.analysis.metrics import point_metrics
         from pfnav.output import write_csv
-        from pfnav.sim.simulate import simulate
-        from pfnav.sim.system import build_system
 
         terms = spec.controller.terms
         if spec.plant.type != "polar_arm" or len(terms) != 1 or terms[0].type != "pd_goal" \
                 or terms[0].space != "joint" or spec.constraints:
             raise ValueError("eq20_reference: needs a polar_arm plant driven by one joint-space pd_goal term "
                              "(Fig 6's free run), nothing else")
-        system = build_system([spec])
-        result = simulate(system, spec.sim)
-        write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
-        metrics = point_metrics(result, 0)
+        system, result, metrics = self.simulate_run(spec, run_dir)
         rows = result.rows(0)
         t, states = result.t[rows], result.states[rows, 0]
         names = system.plant.state_names

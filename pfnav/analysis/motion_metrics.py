@@ -47,15 +47,8 @@ class MotionMetricsSpec(AnalysisSpec):
     min_speed: PositiveFloat = Field(0.01, description="speed [m/s] below which a sample counts as at rest")
 
     def execute(self, spec, run_dir: Path) -> dict:
-        from pfnav.analysis.metrics import point_metrics
-        from pfnav.output import write_csv
-        from pfnav.sim.simulate import simulate
-        from pfnav.sim.system import build_system
 
-        system = build_system([spec])
-        result = simulate(system, spec.sim)
-        write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
-        metrics = point_metrics(result, 0)
+        system, result, metrics = self.simulate_run(spec, run_dir)
         rows = result.rows(0)
         path = system.plant.task_position(result.states[rows, 0])
         if path.shape[1] != 2:

@@ -219,15 +219,9 @@ class SMCReferenceSpec(AnalysisSpec):
     Nt_max: NonNegativeFloat = Field(0.5, description="N_t+ of the bounds (5) [N], for the gain dominance")
 
     def execute(self, spec, run_dir: Path) -> dict:
-        from pfnav.analysis.metrics import point_metrics
         from pfnav.output import write_csv
-        from pfnav.sim.simulate import simulate
-        from pfnav.sim.system import build_system
 
-        system = build_system([spec])
-        result = simulate(system, spec.sim)
-        write_csv(run_dir / "timeseries.csv", result.columns(), result.table(0))
-        metrics = point_metrics(result, 0)
+        system, result, metrics = self.simulate_run(spec, run_dir)
         if self.term not in system.term_names:
             raise ValueError(f"smc_reference: no term named {self.term!r}; terms are {system.term_names}")
         term = system.terms[system.term_names.index(self.term)]
