@@ -516,7 +516,8 @@ def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None 
         elif not bool(np.any(np.asarray(carry[0][1]))):  # every point stopped: later samples count for none
             break
     integ, m = jax.device_get(carry)
-    return _finish(system, sim, stream, integ, m, t_samples, keep, kept_blocks, n_samples, planar)
+    sample0 = (state0, outputs0, task0, terms0, total0, margins0, distances0)
+    return _finish(system, sim, stream, integ, m, t_samples, keep, kept_blocks, n_samples, planar, sample0)
 
 
 def _culprit(exc: Exception) -> str:
@@ -571,7 +572,7 @@ def _initial_metrics(stream, system, state0, task0, terms0, distances0, planar, 
     return {k: (np.array(v) if not isinstance(v, list) else [np.array(x) for x in v]) for k, v in m.items()}
 
 
-def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_blocks, n_samples, planar):
+def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_blocks, n_samples, planar, sample0):
     state, active, final_time, code, mismatch, *_ = (np.asarray(x) for x in integ)
     batch = state.shape[0]
     status, errors = ["ok"] * batch, [""] * batch
@@ -607,11 +608,11 @@ def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_b
     metrics = stream.finish(final_time, status, errors)
     result = None
     if len(keep):
-        result = _result(system, stream, t_samples, keep, kept_blocks, final_time, status, errors, metrics)
+        result = _result(system, t_samples, keep, kept_blocks, final_time, status, errors, metrics, sample0)
     return BatchRun(t_samples, final_time, status, errors, metrics, keep, result)
 
 
-def _result(system, stream, t_samples, keep, kept_blocks, final_time, status, errors, metrics) -> Result:
+def _result(system, t_samples, keep, kept_blocks, final_time, status, errors, metrics, sample0) -> Result:
     """The kept rows' samples: sample 0 from the host, then the blocks (cut at the last sample)."""
     plant = system.plant
     n = len(t_samples) - 1
@@ -620,14 +621,9 @@ def _result(system, stream, t_samples, keep, kept_blocks, final_time, status, er
         later = [pick(block) for block in kept_blocks]
         return np.concatenate([np.asarray(first)[None], *later], axis=0)[: n + 1]
 
-    state0 = np.asarray(system.initial, dtype=float)[keep]
-    with np.errstate(all="ignore"):
-        full0 = np.asarray(system.initial, dtype=float)
-        terms0 = system.control_terms(t_samples[0], full0)
-        task0 = plant.task_position(full0)
-        first = (state0, plant.outputs(full0)[keep], task0[keep], [u[keep] for u in terms0],
-                 system.total(full0, terms0)[keep], [c.margin(full0)[keep] for c in system.constraints],
-                 [o.signed_distance(task0, t_samples[0])[keep] for o in system.obstacles])
+    state0, outputs0, task0, terms0, total0, margins0, distances0 = sample0  # evaluated once, in _run
+    first = (state0[keep], outputs0[keep], task0[keep], [u[keep] for u in terms0], total0[keep],
+             [x[keep] for x in margins0], [x[keep] for x in distances0])
     states = series(first[0], lambda b: b[0])
     outputs = series(first[1], lambda b: b[1])
     task = series(first[2], lambda b: b[2])
