@@ -48,3 +48,7 @@ expect:
   - {kind: check, figure: trap_comparison, metric: collided, op: eq, value: false, over: rate, min_rate: 1.0,
      claim: "The PFM point mass never touches a disc (U_r -> infinity at the grown surface)",
      note: "Eq 4's barrier; measured rim clearance >= 0.080 m."}
+  # The work through RK4's stages (pfnav/analysis/energy.py) makes the balance RK4's own error; measured
+  # max 0.0094 of the tolerance over the 20 starts (with the trapezoid rule on the samples it was 3.4: the
+  # contact-free but fast swings past the discs were not resolved by record_dt).
+  - {kind: check, metric: energy_balance, op: le, value: 1.0, over: all, claim: "work-energy balance on every start (E from the bodies' velocities, independent of the plant's mass matrix; RK4 tolerance)", note: "physics, not the paper (pfnav/analysis/energy.py): a dropped or wrong term of eqs 9-10 (mass, damping) breaks it"}

@@ -21,3 +21,14 @@ expect:
   - {kind: paper, metric: collided, op: eq, value: false,
      quote: "As it is apparent, the robot correctly avoids the obstacles and reaches the goal point.",
      claim: "hard scene at 5 ms: the robot's disc never touches either obstacle"}
+  # The work-energy balance under step refinement (issue 18 item 3). The sign law switches inside a step, so
+  # RK4 is first order here (not the smooth order bound of energy_balance): measured residual 5.2 % of the
+  # energy the run moves at 10 ms, 2.4 % at 5 ms (ratio 0.48; the scenario: 3.9 / 2.0 / 1.0 % at 10 / 5 /
+  # 2.5 ms). A correct plant's residual vanishes with the step; a dropped or wrong term of eqs 2-3 leaves an
+  # O(1) residual that halving the step does not shrink. Threshold 2^-1/2 = 0.71: convergence of order >= 1/2.
+  - kind: check
+    metric: energy_residual
+    op: le
+    value_from: {run: harmonic_smc/hard_scene, factor: 0.7071}
+    note: "physics, not the paper (pfnav/analysis/energy.py): E = m vC^2/2 + J omega^2/2 from the spec; the work through RK4's stages. Order >= 1/2 under halving dt."
+    claim: "work-energy balance of eqs 2-3 converges under step refinement: the residual at 5 ms <= 2^-1/2 x the residual at 10 ms"

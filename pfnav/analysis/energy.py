@@ -8,7 +8,9 @@ power P_loss (viscous damping, the disturbances a plant adds), Lagrange's equati
 E is computed here from each plant's GEOMETRY (the bodies' velocities and heights), never from the plant's
 mass matrix, Coriolis or gravity code, so a dropped or misprinted term of the equations of motion shows up
 as a residual R(t) = E(t) - E(0) - int (q' . u - P_loss) dt. The integral is the trapezoid rule over the
-recorded samples (``sim.record_dt``), so the balance needs nothing but the samples a run records.
+recorded samples (``sim.record_dt``) on ``solve_ivp`` runs; on RK4 runs both engines integrate it through
+RK4's own stages (the power at each stage, weighted as the state's), so it is as accurate as the state and
+needs no quadrature of the samples.
 
 Metrics (:meth:`EnergyBalance.columns`):
 - ``energy_scale`` [J]: the energy the run moves, max(max_t kinetic, max_t V - min_t V, int |q' . u| dt,
@@ -26,14 +28,16 @@ Metrics (:meth:`EnergyBalance.columns`):
                                                  (p = 2); it assumes the samples resolve P (Limits);
     round-off:  1e-12 (1 + samples).
   omega is the fastest rate the run exercises, from the samples: max over the states of
-  sqrt(max |x''| / (range(x) / 2)) (omega of x = A cos omega t), x'' from second differences.
+  sqrt(max |x''| / (range(x) / 2)) (omega of x = A cos omega t), x'' from second differences; for a point
+  that stopped before its third sample, pi / record_dt (the fastest rate the sampling could hide).
 - ``energy_balance`` = energy_residual / energy_tolerance: the `check` (:func:`energy_check`) is <= 1.
 
-Limits (measured): the samples must resolve the power P = q' . u - P_loss. A control that switches between
-samples (harmonic_smc's sign law: residual 8 % of the scenario's 55 J, balance 2.5; with a 0.1 boundary
-layer 0.7 %, balance 0.2) or a transient faster than ``record_dt`` (the tentacle's first 2 ms at ~8000 /s:
-residual 5.6 %, balance 0.99) makes the quadrature, not the physics, dominate. An integrator that
-accumulates the work through its own stages (``work=`` in :meth:`EnergyBalance.update`) removes the limit.
+Limits (measured): on ``solve_ivp`` runs the samples must resolve the power P = q' . u - P_loss (a transient
+faster than ``record_dt`` makes the quadrature, not the physics, dominate). On RK4 runs the work comes from
+the stages (``work=`` in :meth:`EnergyBalance.update`), so the residual is RK4's own error; the order bound
+below assumes a smooth right-hand side. A control that switches inside a step (harmonic_smc's sign law)
+makes RK4 first order: the scenario's residual is 3.9 % / 2.0 % / 1.0 % of its 55 J at dt 10 / 5 / 2.5 ms,
+so such runs are checked by that convergence under step refinement, not by the order bound.
 Frozen rows (a point stopped early) end the work at the point's final time (:meth:`EnergyBalance.stop`).
 
 The energies, by plant (q, u as the plant defines them):
@@ -156,24 +160,26 @@ class TentacleEnergy(EnergyModel):
         self.lever = self.h * (np.tril(np.ones((n, n)), -1) + 0.5 * np.eye(n))
 
     def _directions(self, state):
-        n = self.n
+        n, xp = self.n, namespace(state)
         theta, q, theta_dot, q_dot = state[:, :n], state[:, n:2 * n], state[:, 2 * n:3 * n], state[:, 3 * n:]
-        st, ct, sq, cq = np.sin(theta), np.cos(theta), np.sin(q), np.cos(q)
-        u = np.stack([st * cq, ct * cq, sq], axis=-1)
-        u_dot = np.stack([ct * cq * theta_dot - st * sq * q_dot,
+        st, ct, sq, cq = xp.sin(theta), xp.cos(theta), xp.sin(q), xp.cos(q)
+        u = xp.stack([st * cq, ct * cq, sq], axis=-1)
+        u_dot = xp.stack([ct * cq * theta_dot - st * sq * q_dot,
                           -st * cq * theta_dot - ct * sq * q_dot,
                           cq * q_dot], axis=-1)
         return u, u_dot
 
     def kinetic(self, state):
         _, u_dot = self._directions(state)
-        v_centre = np.einsum("kj,bjd->bkd", self.lever, u_dot)
-        return 0.5 * self.m * np.sum(v_centre**2, axis=(1, 2)) + 0.5 * self.inertia * np.sum(u_dot**2, axis=(1, 2))
+        xp = namespace(u_dot)
+        v_centre = xp.einsum("kj,bjd->bkd", self.lever, u_dot)
+        return 0.5 * self.m * xp.sum(v_centre**2, axis=(1, 2)) + 0.5 * self.inertia * xp.sum(u_dot**2, axis=(1, 2))
 
     def potential(self, state):
         u, _ = self._directions(state)
-        centres = np.einsum("kj,bjd->bkd", self.lever, u)
-        return -self.m * self.g * np.sum(centres @ self.down, axis=1)
+        xp = namespace(u)
+        centres = xp.einsum("kj,bjd->bkd", self.lever, u)
+        return -self.m * self.g * xp.sum(centres @ self.down, axis=1)
 
     def velocity(self, state):
         return state[:, 2 * self.n:]
@@ -298,6 +304,8 @@ class EnergyBalance:
         rate_sq = np.where(moving, self.state_curvature / max(spacing, 1e-300) ** 2 / np.where(moving, half_range, 1.0),
                            0.0)
         omega = np.sqrt(np.max(rate_sq, axis=1)) if rate_sq.shape[1] else np.zeros(len(scale))
+        # fewer than three samples show no curvature: the fastest rate they could hide is Nyquist's
+        omega = np.where(self.last_row < 2, np.pi / max(spacing, 1e-300), omega)
         sim = self.sim
         if sim.integrator == "rk4":
             integrator = RK4_CONSTANT * (omega * duration) * (omega * sim.dt) ** 4

@@ -191,8 +191,9 @@ class MetricStream:
             return None
         return self.last_row >= i
 
-    def update(self, i, state, outputs, task, terms, total, margins, distances) -> None:
-        """Sample ``i`` (in order, 0, 1, ...) of the whole batch."""
+    def update(self, i, state, outputs, task, terms, total, margins, distances, work=None) -> None:
+        """Sample ``i`` (in order, 0, 1, ...) of the whole batch; ``work`` (B,): the work integral the
+        integrator accumulated through its stages (:class:`~pfnav.analysis.energy.EnergyBalance`), if any."""
         assert i == self.i + 1
         self.i = i
         within = self._within(i)
@@ -225,7 +226,7 @@ class MetricStream:
             _running(np.minimum, low, x, within)
         self._events(i, task, term_norms, distances, within)
         if self.energy is not None:
-            self.energy.update(i, state, total, within)
+            self.energy.update(i, state, total, within, work=work)
         if self.planar:
             self._jitter(i, task)
         else:

@@ -266,24 +266,30 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
 
         @jax.jit  # traced once for every stage that calls it: half the tracing and lowering
         def derivative(t, x):
-            return system.derivative(t, x)
+            """(x', q' . u - P_loss): the power only for a plant with an energy model (else 0)."""
+            if energy is None:
+                return system.derivative(t, x), jnp.zeros(x.shape[0])
+            control = system.control(t, x)
+            power = energy.control_power(x, control) - energy.loss_power(t, x)
+            return plant.derivative(t, x, control), power
 
-        def rk4(t, x, h, k1):
-            k2 = derivative(t + h / 2, x + h / 2 * k1)
-            k3 = derivative(t + h / 2, x + h / 2 * k2)
-            k4 = derivative(t + h, x + h * k3)
-            return x + h / 6 * (k1 + 2.0 * (k2 + k3) + k4)
+        def rk4(t, x, h, k1, p1):
+            """One RK4 step of the state and of the work integral (the same stages: EnergyBalance)."""
+            k2, p2 = derivative(t + h / 2, x + h / 2 * k1)
+            k3, p3 = derivative(t + h / 2, x + h / 2 * k2)
+            k4, p4 = derivative(t + h, x + h * k3)
+            return x + h / 6 * (k1 + 2.0 * (k2 + k3) + k4), h / 6 * (p1 + 2.0 * (p2 + p3) + p4)
 
         def row_max_abs(values):
             return jnp.max(jnp.abs(values), axis=1)
 
         def one_step(s, c):
-            state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min = c
+            state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min, work = c
             t = (s - 1) * dt
             valid = s <= n_steps
             live = active & valid
-            k1 = derivative(t, state)
-            proposed = rk4(t, state, dt, k1)
+            k1, p1 = derivative(t, state)
+            proposed, increment = rk4(t, state, dt, k1, p1)
             finite = jnp.all(jnp.isfinite(proposed), axis=1)
             failed = live & ~finite
             final_time = jnp.where(failed, t, final_time)
@@ -291,7 +297,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             live = live & finite
 
             def doubled(_):
-                one = rk4(t - dt, two_back, 2 * dt, two_back_rate)
+                one, _ = rk4(t - dt, two_back, 2 * dt, two_back_rate, jnp.zeros(state.shape[0]))
                 return row_max_abs(proposed - one) / jnp.maximum(1.0, row_max_abs(proposed))
 
             check = (s % DOUBLING_EVERY == 0) & valid
@@ -304,6 +310,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             two_back = jnp.where(valid, state, two_back)
             two_back_rate = jnp.where(valid, k1, two_back_rate)
             state = jnp.where(live[:, None], proposed, state)
+            work = jnp.where(live, work + increment, work)
             active = jnp.where(valid, live, active)
             if stop_at_goal:
                 error = norm(plant.task_position(state) - system.goal)
@@ -315,7 +322,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
                 between = valid & (s % every != 0)
                 step_min = [jnp.where(between, jnp.minimum(low, x), low)
                             for low, x in zip(step_min, boundaries(s * dt, state), strict=True)]
-            return state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min
+            return state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min, work
 
         def boundaries(t, x):
             task = plant.task_position(x)
@@ -338,12 +345,12 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             terms, total, outputs, task, margins, distances = observe(t_i, state)
             m, kept = _update(m, i, (t_i, t_1, t_2, t_3), n_samples, final_time, state, terms, total, outputs,
                               task, margins, distances, integ[7])
-            integ = (*integ[:7], [jnp.full_like(low, jnp.inf) for low in integ[7]])
+            integ = (*integ[:7], [jnp.full_like(low, jnp.inf) for low in integ[7]], integ[8])
             if "energy" in m:  # the work-energy balance: EnergyBalance.update, traced
                 balance = object.__new__(EnergyBalance)
                 balance.__dict__.update(m["energy"], model=energy, final_time=final_time)
                 within = (t_1 < final_time - 1e-12) & (i < n_samples)
-                balance.update(i, state, total, within, times=(t_i, t_1, t_2))
+                balance.update(i, state, total, within, work=integ[8], times=(t_i, t_1, t_2))
                 m = {**m, "energy": {k: getattr(balance, k) for k in m["energy"]}}
             picked = (state[keep], outputs[keep], task[keep], [u[keep] for u in terms], total[keep],
                       [x[keep] for x in margins], [x[keep] for x in distances]) if n_keep else ()
@@ -480,14 +487,15 @@ def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None 
         outputs0, task0 = plant.outputs(state0), plant.task_position(state0)
         margins0 = [c.margin(state0) for c in system.constraints]
         distances0 = [o.signed_distance(task0, t_samples[0]) for o in system.obstacles]
-    stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, _names(system),
-                          energy=energy_balance(plant, sim, t_samples, batch))
-    stream.update(0, state0, outputs0, task0, terms0, total0, margins0, distances0)
+        stream = MetricStream(t_samples, batch, system.goal, system.goal_tolerance, _names(system),
+                              energy=energy_balance(plant, sim, t_samples, batch))
+        stream.update(0, state0, outputs0, task0, terms0, total0, margins0, distances0)
     m = _initial_metrics(stream, system, state0, task0, terms0, distances0, planar, plane)
     if stream.energy is not None:
         m["energy"] = {k: getattr(stream.energy, k) for k in EnergyBalance.CARRY if k != "final_time"}
     integ = (state0, np.ones(batch, bool), np.full(batch, np.inf), np.zeros(batch, np.int32), np.zeros(batch),
-             state0, np.zeros_like(state0), [np.full(batch, np.inf) for _ in (*system.constraints, *system.obstacles)])
+             state0, np.zeros_like(state0), [np.full(batch, np.inf) for _ in (*system.constraints, *system.obstacles)],
+             np.zeros(batch))
     carry = (integ, m)  # numpy arrays go into the program as they are (jnp.asarray would compile a copy each)
     settings = (float(sim.dt), int(every), int(n_steps), int(n_samples), float(sim.goal_speed_tolerance),
                 np.asarray(keep, dtype=np.int64))

@@ -135,7 +135,7 @@ def run_numpy(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
                           energy=energy_balance(plant, sim, t_samples, batch))
     store = _Samples(system, len(t_samples), keep, batch) if len(keep) else None
 
-    def sample(i: int, x: np.ndarray) -> np.ndarray:
+    def sample(i: int, x: np.ndarray, work: np.ndarray | None = None) -> np.ndarray:
         """Evaluate every logged quantity at sample ``i``; returns the total control (RK4's first stage)."""
         time = t_samples[i]
         terms = system.control_terms(time, x)
@@ -143,7 +143,7 @@ def run_numpy(system: System, sim, keep: np.ndarray | None = None) -> BatchRun:
         outputs, task = plant.outputs(x), plant.task_position(x)
         margins = [c.margin(x) for c in system.constraints]
         distances = [o.signed_distance(task, time) for o in system.obstacles]
-        stream.update(i, x, outputs, task, terms, total, margins, distances)
+        stream.update(i, x, outputs, task, terms, total, margins, distances, work)
         if store is not None:
             store.put(i, x, outputs, task, terms, total, margins, distances)
         return total
@@ -181,10 +181,19 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
     total = sample(0, state)
     last_sample = 0
     two_back = two_back_rate = None  # the state two steps before `proposed` and its rate (step doubling)
+    power = _stage_power(system, stream)
+    work = np.zeros(state.shape[0]) if power is not None else None
     for step in range(1, n_steps + 1):
         t = (step - 1) * sim.dt
-        k1 = system.plant.derivative(t, state, total) if total is not None else system.derivative(t, state)
-        proposed = rk4_step(system.derivative, t, state, sim.dt, k1)
+        if power is None:
+            k1 = system.plant.derivative(t, state, total) if total is not None else system.derivative(t, state)
+            proposed = rk4_step(system.derivative, t, state, sim.dt, k1)
+        else:  # the work integral through RK4's own stages (EnergyBalance: no quadrature of the samples)
+            control = total if total is not None else system.control(t, state)
+            k1, p1 = system.plant.derivative(t, state, control), power.at(t, state, control)
+            proposed = rk4_step(power.recording, t, state, sim.dt, k1)
+            p2, p3, p4 = power.take()
+            increment = (p1 + 2.0 * (p2 + p3) + p4) * (sim.dt / 6)
         if not np.isfinite(proposed).all():
             finite = np.all(np.isfinite(proposed), axis=1)
             stopped = active & ~finite
@@ -211,6 +220,8 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
                 stream.stop(unresolved, final_time)
         two_back, two_back_rate = state, k1
         state = proposed if all_active else np.where(active[:, None], proposed, state)
+        if work is not None:
+            work = work + increment if all_active else np.where(active, work + increment, work)
         if sim.stop_at_goal:
             arrived = active & _at_goal(system, state, sim.goal_speed_tolerance)
             if arrived.any():
@@ -221,7 +232,7 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
         total = None
         if step % every == 0:
             last_sample = step // every
-            total = sample(last_sample, state)
+            total = sample(last_sample, state, work)
         elif stream.margin_min or stream.distance_min:  # boundaries between samples: exact min_clearance
             task = system.plant.task_position(state)
             stream.between([c.margin(state) for c in system.constraints],
@@ -229,8 +240,32 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
         if not all_active and not active.any():  # every point is frozen: remaining samples hold final states
             end = len(t_samples) - 1 if storing else int(stream.last_row.max())
             for i in range(last_sample + 1, end + 1):
-                sample(i, state)
+                sample(i, state, work)
             break
+
+
+class _StagePower:
+    """The power q' . u - P_loss at RK4's stages, so that the work integral is integrated by the same RK4
+    step as the state (``recording`` is the system's derivative, recording the power of each call)."""
+
+    def __init__(self, system, model):
+        self.system, self.model, self.powers = system, model, []
+
+    def at(self, t, state, control):
+        return self.model.control_power(state, control) - self.model.loss_power(t, state)
+
+    def recording(self, t, state):
+        control = self.system.control(t, state)
+        self.powers.append(self.at(t, state, control))
+        return self.system.plant.derivative(t, state, control)
+
+    def take(self):
+        powers, self.powers = self.powers, []
+        return powers
+
+
+def _stage_power(system, stream) -> _StagePower | None:
+    return None if stream.energy is None else _StagePower(system, stream.energy.model)
 
 
 def simulate(system: System, sim) -> Result:
