@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test reproduce check bench soak power-matrix lint clean
+.PHONY: install test test-all reproduce check bench soak power-matrix lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -19,6 +19,9 @@ lint: $(STAMP)
 
 test: $(STAMP) lint
 	$(BIN)/pytest
+
+test-all: $(STAMP) lint
+	$(BIN)/pytest -m 'not power_matrix'
 
 reproduce: $(STAMP)
 	$(BIN)/pfnav reproduce all

@@ -177,7 +177,7 @@ def main() -> None:
 
     # one untimed start-up writes pfnav's bytecode cache, so that no timed run pays the compilation
     subprocess.run([*pfnav_command(), "validate", str(configs[10_000])], capture_output=True, env=cli_environment())
-    from pfnav.bench_engine import chunk_throughput_rows, new_user_rows
+    from pfnav.bench_engine import chunk_throughput_rows, monte_carlo_rows, new_user_rows
 
     rows += new_user_rows(root, run_cli)
     rows += chunk_throughput_rows(10_000, fused_rk4, widths, EX1)
@@ -252,6 +252,7 @@ def main() -> None:
                   f"{heavy2['cpu'] / heavy1['cpu']:.2f}"),
                  ("speed-up 2 vs 1 worker (target >= 1.7)", f"**{heavy1['wall'] / heavy2['wall']:.2f}x**")]
 
+    rows += monte_carlo_rows(run_cli)
     big = run_cli(configs[100_000], root / "big")
     count, size = files_in(root / "big" / "bench/ex1")
     rows += [("**Memory: Ex1, 100,000 points, no time series, default settings**", ""),

@@ -136,3 +136,23 @@ def chunk_throughput_rows(n: int, fused_rk4, widths, ex1_text: str) -> list[tupl
         ("compiled throughput / numpy engine's", f"**{numpy_cpu / compiled_cpu:.2f}**"),
         ("max abs difference of min x: compiled vs fused; compiled vs numpy engine", f"{agreement:.1e}; {parity:.1e}"),
     ]
+
+
+def monte_carlo_rows(run_cli) -> list[tuple[str, str]]:
+    """The harmonic_smc Monte Carlo (configs/harmonic_smc/monte_carlo.yaml) as a whole ``pfnav run``: CPU
+    seconds of every process per scene, against the 2.2 s per scene of one batch per scene (issue 17)."""
+    import tempfile
+
+    from pfnav.spec.load import load_raw
+
+    config = Path(__file__).resolve().parents[1] / "configs/harmonic_smc/monte_carlo.yaml"
+    if not config.exists():
+        return []
+    scenes = int(load_raw(config, [])[0]["sweep"]["random"]["n"])
+    with tempfile.TemporaryDirectory(prefix="pfnav-bench-mc-") as out:
+        run = run_cli(config, Path(out), "--workers", "1")
+    per_scene = run["cpu"] / scenes
+    return [(f"**harmonic_smc Monte Carlo: {scenes} scenes, whole `pfnav run --workers 1` process**", ""),
+            ("wall (CPU, all processes)", f"{run['wall']:.2f} s ({run['cpu']:.2f} s; exit {run['code']})"),
+            ("CPU seconds per scene (one batch per scene before: 2.2 s)", f"{per_scene:.3f} s"),
+            ("fewer CPU seconds per scene than one batch per scene (target >= 10)", f"**{2.2 / per_scene:.0f}x**")]

@@ -264,14 +264,15 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
         energy = energy_model(plant)
         dt, every, n_steps, n_samples, speed_tolerance, keep = settings
 
+        def rate(t, x, control):
+            """(x', q' . u - P_loss) under ``control``: the power only for a plant with an energy model."""
+            if energy is None:
+                return plant.derivative(t, x, control), jnp.zeros(x.shape[0])
+            return plant.derivative(t, x, control), energy.control_power(x, control) - energy.loss_power(t, x)
+
         @jax.jit  # traced once for every stage that calls it: half the tracing and lowering
         def derivative(t, x):
-            """(x', q' . u - P_loss): the power only for a plant with an energy model (else 0)."""
-            if energy is None:
-                return system.derivative(t, x), jnp.zeros(x.shape[0])
-            control = system.control(t, x)
-            power = energy.control_power(x, control) - energy.loss_power(t, x)
-            return plant.derivative(t, x, control), power
+            return rate(t, x, system.control(t, x))
 
         def rk4(t, x, h, k1, p1):
             """One RK4 step of the state and of the work integral (the same stages: EnergyBalance)."""
@@ -283,12 +284,13 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
         def row_max_abs(values):
             return jnp.max(jnp.abs(values), axis=1)
 
-        def one_step(s, c):
+        def one_step(s, c, first_stage=None):
+            """Step ``s`` (from t = (s - 1) dt); ``first_stage``: RK4's k1 and power if known (a sample's)."""
             state, active, final_time, code, mismatch_at, two_back, two_back_rate, step_min, work = c
             t = (s - 1) * dt
             valid = s <= n_steps
             live = active & valid
-            k1, p1 = derivative(t, state)
+            k1, p1 = derivative(t, state) if first_stage is None else first_stage
             proposed, increment = rk4(t, state, dt, k1, p1)
             finite = jnp.all(jnp.isfinite(proposed), axis=1)
             failed = live & ~finite
@@ -337,12 +339,15 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             return terms, total, outputs, task, margins, distances
 
         def sample(c, time_row):
-            integ, m = c
+            integ, m, first_stage = c
             i, t_i, t_1, t_2, t_3 = time_row
             first = (i - 1) * every + 1
-            integ = lax.fori_loop(first, first + every, one_step, integ)
+            # the interval's first step starts from the last sample, whose control is known (as numpy's)
+            integ = one_step(first, integ, first_stage)
+            integ = lax.fori_loop(first + 1, first + every, one_step, integ)
             state, final_time = integ[0], integ[2]
             terms, total, outputs, task, margins, distances = observe(t_i, state)
+            first_stage = rate((first + every - 1) * dt, state, total)
             m, kept = _update(m, i, (t_i, t_1, t_2, t_3), n_samples, final_time, state, terms, total, outputs,
                               task, margins, distances, integ[7])
             integ = (*integ[:7], [jnp.full_like(low, jnp.inf) for low in integ[7]], integ[8])
@@ -354,7 +359,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
                 m = {**m, "energy": {k: getattr(balance, k) for k in m["energy"]}}
             picked = (state[keep], outputs[keep], task[keep], [u[keep] for u in terms], total[keep],
                       [x[keep] for x in margins], [x[keep] for x in distances]) if n_keep else ()
-            return (integ, m), picked
+            return (integ, m, first_stage), picked
 
         return lax.scan(sample, carry, times)
 
@@ -496,7 +501,12 @@ def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None 
     integ = (state0, np.ones(batch, bool), np.full(batch, np.inf), np.zeros(batch, np.int32), np.zeros(batch),
              state0, np.zeros_like(state0), [np.full(batch, np.inf) for _ in (*system.constraints, *system.obstacles)],
              np.zeros(batch))
-    carry = (integ, m)  # numpy arrays go into the program as they are (jnp.asarray would compile a copy each)
+    with np.errstate(all="ignore"):  # RK4's first stage of step 1: the control of sample 0
+        energy = stream.energy.model if stream.energy is not None else None
+        power0 = (energy.control_power(state0, total0) - energy.loss_power(0.0, state0)) if energy is not None \
+            else np.zeros(batch)
+        first_stage = (np.asarray(plant.derivative(0.0, state0, total0), dtype=float), np.asarray(power0, dtype=float))
+    carry = (integ, m, first_stage)  # numpy arrays go into the program as they are (no compiled copies)
     settings = (float(sim.dt), int(every), int(n_steps), int(n_samples), float(sim.goal_speed_tolerance),
                 np.asarray(keep, dtype=np.int64))
     n_intervals = -(-n_steps // every)  # sample intervals, the last maybe partial (steps past the last sample)
@@ -523,7 +533,7 @@ def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None 
             kept_blocks.append(jax.device_get(picked))
         elif not bool(np.any(np.asarray(carry[0][1]))):  # every point stopped: later samples count for none
             break
-    integ, m = jax.device_get(carry)
+    integ, m, _ = jax.device_get(carry)
     sample0 = (state0, outputs0, task0, terms0, total0, margins0, distances0)
     return _finish(system, sim, stream, integ, m, t_samples, keep, kept_blocks, n_samples, planar, sample0)
 

@@ -22,25 +22,20 @@ def outcomes(tmp_path_factory):
     from pfnav.figures.base import draw_figures
 
     out = tmp_path_factory.mktemp("ad")
+    # the runs the tests below read (every config's claims: `pfnav check attractor_dynamics`, CI's second step)
+    wanted = ("fig5_nlad", "fig7_nlad_approach", "fig2_nlad", "fig2_pfm_linear", "fig2_pfm_sine")
     runs = [run_config(f, out=out, workers=1, progress=False, draw=False)
-            for f in _configs_for("attractor_dynamics", CONFIGS) if not f.name.startswith("fig5_sweep_")]
+            for f in _configs_for("attractor_dynamics", CONFIGS) if f.stem in wanted]
     for outcome in runs:  # after all runs: the comparison figures and the cross-run claims read others
         reevaluate_claims(outcome, out)
         outcome.figures = draw_figures(outcome.spec, outcome.run_dir, out)
     return {o.name.split("/")[-1]: o for o in runs}
 
 
-def test_every_claim_passes_and_has_a_kind(outcomes):
-    failed = [(name, c.claim, c.measured, c.expected) for name, o in outcomes.items() for c in o.failed_claims]
-    assert not failed
-    assert all(o.claims for o in outcomes.values()), "every attractor_dynamics config states claims"
-    assert all(c.kind in ("paper", "check", "finding") for o in outcomes.values() for c in o.claims)
-
-
-def test_every_figure_is_drawn(outcomes):
+def test_the_runs_claims_pass_and_their_figures_are_drawn(outcomes):
+    assert not [(name, c.claim, c.measured) for name, o in outcomes.items() for c in o.failed_claims]
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {"fig1.png", "fig3.png", "fig4.png", "fig5.png", "fig6.png", "fig7.png", "fig2_comparison.png",
-            "trap_comparison.png", "gap_nlad.png"} <= drawn
+    assert {"fig2_comparison.png", "fig5.png", "fig7.png"} <= drawn
 
 
 def test_bifurcation_csv_columns_and_nlad_thresholds(outcomes):

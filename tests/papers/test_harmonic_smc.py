@@ -1,4 +1,5 @@
-"""harmonic_smc: every config's claims hold on freshly computed data, figures are drawn, configs agree.
+"""harmonic_smc: the scenario's and the Monte Carlo's outputs (reference CSV, sweep columns, figures 4-8), and
+the configs agree. Every config's claims are `pfnav check harmonic_smc` (CI runs `pfnav check all`).
 
 The Monte-Carlo sweeps (1000 batched scenes, with the avoiding and the blind robot) run their first 6 scenes
 here (same seed, same draws) so that their claims, sweep.csv columns and integration step are exercised;
@@ -52,7 +53,8 @@ def outcomes(tmp_path_factory):
     from tests.conftest import CONFIGS
 
     out = tmp_path_factory.mktemp("hsmc")
-    files = _configs_for("harmonic_smc", CONFIGS)
+    # the runs the tests below read (every config's claims: `pfnav check harmonic_smc`, CI's second step)
+    files = [f for f in _configs_for("harmonic_smc", CONFIGS) if f.stem in ("scenario", "monte_carlo")]
     # The configs are independent: two at a time (this machine has 2 cores), sweeps on one worker each.
     with ProcessPoolExecutor(2) as pool:
         runs = list(pool.map(functools.partial(_run, out=out), files))
@@ -64,17 +66,10 @@ def outcomes(tmp_path_factory):
     return {o.name.split("/")[-1]: o for o in runs}
 
 
-def test_every_claim_passes_and_has_a_kind(outcomes):
-    failed = [(name, c.claim, c.measured, c.expected) for name, o in outcomes.items() for c in o.failed_claims]
-    assert not failed
-    assert all(o.claims for o in outcomes.values()), "every harmonic_smc config states claims"
-    assert all(c.kind in ("paper", "check", "finding") for o in outcomes.values() for c in o.claims)
-
-
-def test_every_figure_is_drawn(outcomes):
-    drawn = {p.name for o in outcomes.values() for p in o.figures}
-    assert {f"fig{k}.png" for k in range(4, 9)} | {"theorems.png", "threat_no_field.png", "hard_scene.png",
-                                                   "hard_scene_radii.png"} <= drawn
+def test_the_scenario_claims_pass_and_its_figures_are_drawn(outcomes):
+    scenario = outcomes["scenario"]
+    assert scenario.claims and not scenario.failed_claims
+    assert {f"fig{k}.png" for k in range(4, 9)} <= {p.name for p in scenario.figures}
 
 
 def test_reference_csv_is_what_the_law_computed(outcomes):

@@ -16,28 +16,19 @@ from tests.conftest import CONFIGS
 @pytest.fixture(scope="module")
 def outcomes(tmp_path_factory):
     from pfnav.cli import _configs_for
-    from pfnav.spec.load import load_spec
     from tests.conftest import CONFIGS
 
     out = tmp_path_factory.mktemp("tentacle")
-    configs = [f for f in _configs_for("tentacle", CONFIGS) if load_spec(f, []).sweep is None]
+    # the runs the tests below read (every config's claims: `pfnav check tentacle`, CI's second step)
+    configs = [f for f in _configs_for("tentacle", CONFIGS) if f.stem in ("test1", "test2")]
     runs = [run_config(f, out=out, workers=1, progress=False) for f in configs]
     return {o.name.split("/")[-1]: o for o in runs}
 
 
-def test_every_claim_passes(outcomes):
-    failed = [(name, c.claim, c.measured, c.expected) for name, o in outcomes.items() for c in o.failed_claims]
-    assert not failed
-    assert all(o.claims for o in outcomes.values()), "every tentacle config states claims"
-    expected = {"test1", "test2", "test1_constant_target", "convergence", "hanging_chain", "passive_energy"}
-    assert expected <= set(outcomes)
-    assert all(c.kind in ("paper", "check", "finding") for o in outcomes.values() for c in o.claims)
-
-
-def test_every_figure_is_drawn(outcomes):
+def test_the_runs_claims_pass_and_their_figures_are_drawn(outcomes):
+    assert not [(name, c.claim, c.measured) for name, o in outcomes.items() for c in o.failed_claims]
     drawn = {p.name for o in outcomes.values() for p in o.figures}
-    extra = {"convergence.png", "hanging_chain.png", "passive_energy.png"}
-    assert {f"fig{k}.png" for k in range(1, 7)} | extra <= drawn
+    assert {f"fig{k}.png" for k in range(1, 7)} <= drawn
 
 
 def test_whole_arm_error_is_eq_32_from_the_logged_states(outcomes):
@@ -141,6 +132,7 @@ def test_the_analytic_jacobian_leaves_the_motion_unchanged(monkeypatch):
     np.testing.assert_allclose(exact.task_position, numeric.task_position, atol=1e-7)
 
 
+@pytest.mark.slow  # 5-9 min of LSODA at N = 32 on this machine: `make test-all`
 def test_the_passive_checks_hold_at_n_32(tmp_path):
     """The held-out runs: hanging_chain and passive_energy with --set plant.segments=32."""
     for name in ("hanging_chain", "passive_energy"):

@@ -10,7 +10,7 @@ import yaml
 from pfnav.runner import reevaluate_claims, run_config
 
 # ex2_full and ex2_ppc are cross-run references (Fig 9 reads Fig 8, Fig 10 reads Fig 7): re-checked at the end.
-EX2 = ["ex2_free", "ex2_ppc", "ex2_full", "ex2_no_damping", "ex2_no_clamp"]
+EX2 = ["ex2_ppc", "ex2_full", "ex2_no_damping", "ex2_no_clamp"]  # the runs the tests below read
 
 
 @pytest.fixture(scope="module")
@@ -25,13 +25,10 @@ def outcomes(tmp_path_factory):
     return done
 
 
-@pytest.mark.parametrize("name", EX2)
-def test_example2_claims(outcomes, name):
-    outcome = outcomes[name]
-    assert outcome.claims, "every Example 2 config states at least one claim"
-    assert all(c.kind for c in outcome.claims), "every claim has a kind"
-    failed = [(c.claim, c.measured, c.expected) for c in outcome.failed_claims]
-    assert not failed
+def test_the_runs_claims_pass(outcomes):
+    """(Every config's claims: `pfnav check vector_potential`, CI's second step.)"""
+    assert all(o.claims for o in outcomes.values())
+    assert not [(name, c.claim, c.measured) for name, o in outcomes.items() for c in o.failed_claims]
 
 
 def test_figures_differ_as_the_paper_says(outcomes):
@@ -47,7 +44,7 @@ def test_ex2_configs_share_band_and_gains(configs):
     """The band and the gains are repeated in each file (lists are replaced by `extends`): keep them equal,
     and the band's model of u_g equal to the goal term."""
     seen: dict[str, dict] = {}
-    for name in EX2[1:]:
+    for name in EX2:
         terms = yaml.safe_load((configs / f"vector_potential/{name}.yaml").read_text())["controller"]["terms"]
         for term in terms:
             reference = seen.setdefault(term["type"], term)
