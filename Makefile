@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test test-all reproduce check bench soak power-matrix lint clean
+.PHONY: install test test-all reproduce check bench bench-ci soak power-matrix lint clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -32,6 +32,9 @@ check: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python -m pfnav.bench
+
+bench-ci: $(STAMP)
+	$(BIN)/python -m pfnav.bench_ci
 
 power-matrix: $(STAMP)
 	$(BIN)/pytest -m power_matrix tests/papers/test_power_matrix.py
