@@ -37,6 +37,9 @@ METRICS: dict[str, str] = {
     "path_length": "task units; the summed distance between consecutive samples of the task position",
     "path_jitter": "task units / s^2; RMS over the samples of the path's normal (centripetal) acceleration "
                    "(0 on a straight line; see path_jitter())",
+    "motion_jitter": "task units / s^2; path_jitter over the samples where the task point moves (speed >= "
+                     "MOTION_MIN_SPEED = 0.01 task units/s): the time at rest does not dilute it, so it does not "
+                     "depend on the horizon (0 for a path that never moves)",
     "heading_variation": "rad; total turning of a planar path, moves slower than 1 mm/s ignored; null off the plane",
     "peak_control": "control units; the largest |u| (the total control) at a sample",
     "term_peak_control.<term>": "control units; the largest |u_<term>| at a sample",
@@ -98,6 +101,7 @@ def path_jitter(t: np.ndarray, path: np.ndarray) -> float | None:
 
 
 HEADING_MIN_SPEED = 1e-3  # m/s: heading_variation ignores slower motion (a path at rest has no heading)
+MOTION_MIN_SPEED = 0.01  # task units/s: motion_jitter's samples at rest (motion_metrics' default min_speed)
 BOUNCE_DEADBAND = 1e-3  # m/s: obstacle_bounces ignores distance rates below this (settling, noise)
 
 
@@ -174,6 +178,7 @@ class MetricStream:
         self.last_outside = np.full(batch, -1)
         self.band = None
         self.normal_sq_sum = np.zeros(batch)
+        self.motion_sq_sum, self.motion_count = np.zeros(batch), np.zeros(batch)  # motion_jitter
         self.heading_sum = np.zeros(batch)  # heading_variation
         self.v_first = None  # the last first-order velocity
         self.distance_last = [None for _ in self.distance_names]
@@ -294,6 +299,14 @@ class MetricStream:
         a_mid = _interior(v[0], v[1], v_end, t[j - 2], t[j - 1], t[j])
         a_end = (v_end - v[1]) / (t[j] - t[j - 1])
         _add(self.normal_sq_sum, _normal_sq(a_mid, v[1]) + _normal_sq(a_end, v_end), ending)
+        for a_j, v_j in ((a_mid, v[1]), (a_end, v_end)):
+            self._motion(a_j, v_j, ending)
+
+    def _motion(self, a: np.ndarray, v: np.ndarray, within: np.ndarray) -> None:
+        """motion_jitter's sums: a_n^2 and the count of the samples that move."""
+        moving = _norm(v) >= MOTION_MIN_SPEED
+        _add(self.motion_sq_sum, np.where(moving, _normal_sq(a, v), 0.0), within)
+        _add(self.motion_count, moving.astype(float), within)
 
     def _jitter(self, j: int, p: np.ndarray) -> None:
         """Normal accelerations a_n of the path, one sample behind (see :func:`path_jitter`)."""
@@ -311,6 +324,7 @@ class MetricStream:
             else:
                 a = _interior(self.v_older, v[0], v[1], t[j - 3], t[j - 2], t[j - 1])  # a_{j-2}
             _add(self.normal_sq_sum, _normal_sq(a, v[0]), self.last_row >= j)
+            self._motion(a, v[0], self.last_row >= j)
             ending = self.last_row == j
             if ending.any():
                 self._end_terms(j, p, self.p[-1], ending)
@@ -339,6 +353,8 @@ class MetricStream:
             else np.zeros(self.batch),
             "path_length": self.path_length,
             "path_jitter": np.where(rows >= 3, np.sqrt(self.normal_sq_sum / rows), np.nan),  # 0 on a line
+            "motion_jitter": np.where(rows >= 3, np.sqrt(self.motion_sq_sum / np.maximum(self.motion_count, 1.0)),
+                                      np.nan),
             "heading_variation": np.where(rows >= 3, self.heading_sum, np.nan) if self.plane else nan,
             "peak_control": self.peak,
         }

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from pfnav.analysis.energy import EnergyBalance, energy_balance, energy_model
-from pfnav.analysis.metrics import BOUNCE_DEADBAND, HEADING_MIN_SPEED, MetricStream
+from pfnav.analysis.metrics import BOUNCE_DEADBAND, HEADING_MIN_SPEED, MOTION_MIN_SPEED, MetricStream
 from pfnav.sim.result import Result
 from pfnav.sim.simulate import DOUBLING_EVERY, DOUBLING_LIMIT, BatchRun, record_times
 from pfnav.sim.system import System
@@ -258,6 +258,11 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
         normal = a - jnp.sum(a * unit, axis=1, keepdims=True) * unit
         return jnp.where(moving[:, 0], jnp.sum(normal * normal, axis=1), 0.0)
 
+    def motion(a, v):
+        """motion_jitter's a_n^2 and count at a sample (MetricStream._motion)."""
+        moving = norm(v) >= MOTION_MIN_SPEED
+        return jnp.where(moving, normal_sq(a, v), 0.0), moving.astype(float)
+
     def block(leaves, carry, times, settings):
         system: System = rebuild(template, leaves)
         plant = system.plant
@@ -414,11 +419,17 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             a = jnp.where(i == 2, (vb - va) / (t_1 - t_2), interior(m["v_older"], va, vb, t_3, t_2, t_1))
             regular = within & (i >= 2)
             m["normal_sq_sum"] = m["normal_sq_sum"] + jnp.where(regular, normal_sq(a, va), 0.0)
+            sq, count = motion(a, va)
+            m["motion_sq_sum"] = m["motion_sq_sum"] + jnp.where(regular, sq, 0.0)
+            m["motion_count"] = m["motion_count"] + jnp.where(regular, count, 0.0)
             v_end = (task - p1) / (t_i - t_1)  # the end terms, were row i the point's last (added at finish)
             a_mid = interior(va, vb, v_end, t_2, t_1, t_i)
             a_end = (v_end - vb) / (t_i - t_1)
             end = normal_sq(a_mid, vb) + normal_sq(a_end, v_end)
             m["pending_end"] = jnp.where(regular, end, m["pending_end"])
+            (sq_mid, count_mid), (sq_end, count_end) = motion(a_mid, vb), motion(a_end, v_end)
+            m["pending_motion_sq"] = jnp.where(regular, sq_mid + sq_end, m["pending_motion_sq"])
+            m["pending_motion_count"] = jnp.where(regular, count_mid + count_end, m["pending_motion_count"])
             m["v_older"] = jnp.where(i >= 2, va, m["v_older"])
             m["vb"] = v_prev
             m["p2"] = p1
@@ -585,6 +596,8 @@ def _initial_metrics(stream, system, state0, task0, terms0, distances0, planar, 
     if plane:
         m["heading_sum"], m["v_first"] = stream.heading_sum, zeros.copy()
     if planar:
+        m.update(motion_sq_sum=stream.motion_sq_sum, motion_count=stream.motion_count,
+                 pending_motion_sq=np.zeros(batch), pending_motion_count=np.zeros(batch))
         m.update(normal_sq_sum=stream.normal_sq_sum, pending_end=np.zeros(batch), p2=zeros.copy(),
                  vb=zeros.copy(), v_older=zeros.copy())
     return {k: (np.array(v) if not isinstance(v, list) else [np.array(x) for x in v]) for k, v in m.items()}
@@ -622,7 +635,10 @@ def _finish(system, sim, stream: MetricStream, integ, m, t_samples, keep, kept_b
             setattr(stream.energy, name, value)
         stream.energy.final_time = np.where(stopped, final_time, np.inf)
     if planar:
-        stream.normal_sq_sum = m["normal_sq_sum"] + np.where(stream.last_row >= 2, m["pending_end"], 0.0)
+        ends = stream.last_row >= 2
+        stream.normal_sq_sum = m["normal_sq_sum"] + np.where(ends, m["pending_end"], 0.0)
+        stream.motion_sq_sum = m["motion_sq_sum"] + np.where(ends, m["pending_motion_sq"], 0.0)
+        stream.motion_count = m["motion_count"] + np.where(ends, m["pending_motion_count"], 0.0)
     metrics = stream.finish(final_time, status, errors)
     result = None
     if len(keep):

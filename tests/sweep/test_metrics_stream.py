@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 
-from pfnav.analysis.metrics import SETTLING_BAND, path_jitter, point_metrics, settling_time
+from pfnav.analysis.metrics import MOTION_MIN_SPEED, SETTLING_BAND, path_jitter, point_metrics, settling_time
+from pfnav.analysis.motion_metrics import motion_shake
 from pfnav.sim.simulate import run_batch
 from pfnav.sim.system import build_system
 from pfnav.spec.model import validate_spec
@@ -33,6 +34,7 @@ def reference_metrics(result, b):
         "collided": bool(any(np.any(d < 0) for d in distances)),
         "path_length": float(np.sum(np.linalg.norm(np.diff(task, axis=0), axis=1))),
         "path_jitter": path_jitter(t, task),
+        "motion_jitter": motion_shake(t, task, MOTION_MIN_SPEED)["jitter"] if len(t) >= 3 else None,
         "peak_control": float(np.max(np.linalg.norm(result.total_control[rows, b], axis=1))),
         "settling_time": settling_time(t, error, SETTLING_BAND * error[0]) if ok else None,
     }
