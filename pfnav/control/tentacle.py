@@ -29,6 +29,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, PositiveInt
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, TermSpec, World
 from pfnav.registry import register
 
@@ -94,7 +95,8 @@ class GravityCompensation(Term):
         return eq12_gradient(state[:, :n], state[:, n : 2 * n], lambda th, q: self._unit(th, q, i, j), *self._model)
 
     def __call__(self, t, state):
-        return self.sign * np.concatenate([self._gradient(state, 1, 0), self._gradient(state, 0, 1)], axis=1)
+        xp = namespace(state)
+        return self.sign * xp.concatenate([self._gradient(state, 1, 0), self._gradient(state, 0, 1)], axis=1)
 
     def state_jacobian(self, t, state):
         """d(term)/d(state), (B, 2N, 4N), for the implicit solver's Jacobian: per segment the 2 x 2 block
@@ -207,11 +209,12 @@ class TentacleRepulsionSpec(TermSpec):
 def repulsive_force(points: np.ndarray, obstacle: np.ndarray, eta: float, d0: float, power: int = 2) -> np.ndarray:
     """-grad of 1/2 eta (1/d - 1/d0)^2 (0 beyond d0) at ``points`` (..., 3); ``power`` = 0: without the
     gradient's 1/d^2 (ablation gradient_factor)."""
+    xp = namespace(points, obstacle)
     offset = points - obstacle
-    d = np.linalg.norm(offset, axis=-1, keepdims=True)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        magnitude = np.where(d <= d0, eta * (1 / d - 1 / d0) / d**power, 0.0)
-        return np.where(d > 0, magnitude * offset / d, 0.0)
+    square = xp.sum(offset * offset, axis=-1, keepdims=True)
+    inside = (square > 0) & (xp.sqrt(square) <= d0)  # d = 0: no direction, no force
+    d = xp.sqrt(xp.where(inside, square, d0 * d0))  # d0 where unused: finite, and so are its derivatives
+    return xp.where(inside, eta * (1 / d - 1 / d0) / d**power * offset / d, 0.0)
 
 
 def repulsive_force_gradient(points: np.ndarray, obstacle: np.ndarray, eta: float, d0: float,
@@ -236,9 +239,8 @@ class Repulsion(Term):
 
     def __call__(self, t, state):
         points = self.plant.points(state, self.s)
-        keep = (np.linalg.norm(points - self.obstacle, axis=-1) <= self.d0).any(axis=0)  # the rest feel nothing
-        force = repulsive_force(points[:, keep], self.obstacle, self.eta, self.d0, self.power)
-        return self.weight * np.einsum("bpdm,bpd->bm", self.plant.point_jacobians(state, self.s[keep]), force)
+        force = repulsive_force(points, self.obstacle, self.eta, self.d0, self.power)  # 0 beyond d0
+        return self.weight * namespace(state).einsum("bpdm,bpd->bm", self.plant.point_jacobians(state, self.s), force)
 
     def state_jacobian(self, t, state):
         """d/dp of weight * sum_i J_i^T f_i = weight * sum_i [(dJ_i^T/dp) f_i + J_i^T (df/dr)_i J_i] (B, 2N, 4N)."""

@@ -62,6 +62,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field, PositiveFloat, PositiveInt, model_validator
 
+from pfnav.arrays import is_jax, namespace
 from pfnav.plants.base import Plant, PlantSpec
 from pfnav.registry import register
 
@@ -124,18 +125,20 @@ class TentacleArmSpec(PlantSpec):
 
 def unit_derivative(theta: np.ndarray, q: np.ndarray, i: int, j: int) -> np.ndarray:
     """u_ij = d^i/dtheta^i d^j/dq^j u(theta, q), (..., 3): each derivative shifts sin/cos by pi/2."""
-    st, ct = np.sin(theta + i * np.pi / 2), np.cos(theta + i * np.pi / 2)
-    cq = np.cos(q + j * np.pi / 2)
-    z = np.sin(q + j * np.pi / 2) if i == 0 else np.zeros_like(q)
-    return np.stack([st * cq, ct * cq, z], axis=-1)
+    xp = namespace(theta, q)
+    st, ct = xp.sin(theta + i * np.pi / 2), xp.cos(theta + i * np.pi / 2)
+    cq = xp.cos(q + j * np.pi / 2)
+    z = xp.sin(q + j * np.pi / 2) if i == 0 else xp.zeros_like(q)
+    return xp.stack([st * cq, ct * cq, z], axis=-1)
 
 
 def directions(theta: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """u, a = du/dtheta, b = du/dq, each (..., 3), for absolute angles of any shape."""
-    st, ct, sq, cq = np.sin(theta), np.cos(theta), np.sin(q), np.cos(q)
-    u = np.stack([st * cq, ct * cq, sq], axis=-1)
-    a = np.stack([ct * cq, -st * cq, np.zeros_like(q)], axis=-1)
-    b = np.stack([-st * sq, -ct * sq, cq], axis=-1)
+    xp = namespace(theta, q)
+    st, ct, sq, cq = xp.sin(theta), xp.cos(theta), xp.sin(q), xp.cos(q)
+    u = xp.stack([st * cq, ct * cq, sq], axis=-1)
+    a = xp.stack([ct * cq, -st * cq, xp.zeros_like(q)], axis=-1)
+    b = xp.stack([-st * sq, -ct * sq, cq], axis=-1)
     return u, a, b
 
 
@@ -182,8 +185,9 @@ class TentacleArm(Plant):
     # --- geometry -------------------------------------------------------------------------------------
     def weights(self, s: np.ndarray) -> np.ndarray:
         """w_k(s) = clip(s - k h, 0, h): the length of segment k below arc length s, shape (P, N)."""
-        s = np.asarray(s, dtype=float)[:, None]
-        return np.clip(s - np.arange(self.segments)[None, :] * self.h, 0.0, self.h)
+        xp = namespace(s)
+        s = xp.asarray(s, dtype=float)[:, None]
+        return xp.clip(s - np.arange(self.segments)[None, :] * self.h, 0.0, self.h)
 
     def split(self, state: np.ndarray):
         n = self.segments
@@ -193,7 +197,7 @@ class TentacleArm(Plant):
         """Positions r(s) (B, P, 3) of the arm points at arc lengths ``s`` (P,)."""
         theta, q = self.split(state)[:2]
         u = directions(theta, q)[0] @ self.frame.T
-        return np.einsum("pk,bkd->bpd", self.weights(s), u)
+        return namespace(state, s).einsum("pk,bkd->bpd", self.weights(s), u)
 
     def joints(self, state: np.ndarray) -> np.ndarray:
         """The segment end points r(0), r(h), ..., r(l): (B, N + 1, 3)."""
@@ -204,38 +208,42 @@ class TentacleArm(Plant):
         theta, q = self.split(state)[:2]
         _, a, b = (v @ self.frame.T for v in directions(theta, q))
         w = self.weights(s)
-        return np.concatenate([np.einsum("pk,bkd->bpdk", w, a), np.einsum("pk,bkd->bpdk", w, b)], axis=3)
+        xp = namespace(state, s)
+        return xp.concatenate([xp.einsum("pk,bkd->bpdk", w, a), xp.einsum("pk,bkd->bpdk", w, b)], axis=3)
 
     # --- dynamics -------------------------------------------------------------------------------------
     def mass_matrix(self, state: np.ndarray) -> np.ndarray:
         theta, q = self.split(state)[:2]
         _, a, b = directions(theta, q)
-        v = np.concatenate([a, b], axis=1)  # (B, 2N, 3)
-        mass = self.C2 * np.einsum("bjd,bld->bjl", v, v)
+        xp = namespace(state)
+        v = xp.concatenate([a, b], axis=1)  # (B, 2N, 3)
+        mass = self.C2 * xp.einsum("bjd,bld->bjl", v, v)
         if "inertia_coupling" in self.ablate:
-            return np.einsum("bjj->bj", mass)[:, :, None] * np.eye(mass.shape[1])
+            return xp.einsum("bjj->bj", mass)[:, :, None] * np.eye(mass.shape[1])
         return mass
 
     def velocity_terms(self, state: np.ndarray) -> np.ndarray:
         """c(p, p') = dM/dt p' - 1/2 d(p'^T M p')/dp (see the module docstring)."""
         theta, q, dtheta, dq = self.split(state)
         u, a, b = directions(theta, q)
-        st, ct, sq, cq = np.sin(theta), np.cos(theta), np.sin(q), np.cos(q)
-        d_tt = -np.stack([st * cq, ct * cq, np.zeros_like(q)], axis=-1)
-        d_tq = np.stack([-ct * sq, st * sq, np.zeros_like(q)], axis=-1)
+        xp = namespace(state)
+        st, ct, sq, cq = xp.sin(theta), xp.cos(theta), xp.sin(q), xp.cos(q)
+        d_tt = -xp.stack([st * cq, ct * cq, xp.zeros_like(q)], axis=-1)
+        d_tq = xp.stack([-ct * sq, st * sq, xp.zeros_like(q)], axis=-1)
         centrifugal = d_tt * (dtheta**2)[..., None] - u * (dq**2)[..., None]
         coriolis = 2 * d_tq * (dtheta * dq)[..., None]
         alpha = (0.0 * centrifugal if "centrifugal" in self.ablate else centrifugal) + (
             0.0 * coriolis if "coriolis" in self.ablate else coriolis)  # an array even with both dropped
-        c_alpha = np.einsum("kl,bld->bkd", self.C, alpha)
-        return np.concatenate([np.einsum("bkd,bkd->bk", a, c_alpha), np.einsum("bkd,bkd->bk", b, c_alpha)], axis=1)
+        c_alpha = xp.einsum("kl,bld->bkd", self.C, alpha)
+        return xp.concatenate([xp.einsum("bkd,bkd->bk", a, c_alpha), xp.einsum("bkd,bkd->bk", b, c_alpha)], axis=1)
 
     def gravity_torque(self, state: np.ndarray) -> np.ndarray:
         """dE_pot/dp (eq 12): -m g (l - s_k) g^ . (a_k, b_k); for g^ = -z: 0 and m g (l - s_k) cos q_k."""
         theta, q = self.split(state)[:2]
         _, a, b = directions(theta, q)
         lever = -self.gravity_lever
-        return np.concatenate([lever * (a @ self.gravity_angles), lever * (b @ self.gravity_angles)], axis=1)
+        return namespace(state).concatenate([lever * (a @ self.gravity_angles), lever * (b @ self.gravity_angles)],
+                                            axis=1)
 
     def gravity_torque_jacobian(self, state: np.ndarray) -> np.ndarray:
         """d(gravity_torque)/dp, (B, 2N, 2N): block diagonal, the 2 x 2 block of segment k from u_20, u_11, u_02."""
@@ -252,23 +260,24 @@ class TentacleArm(Plant):
     def kinetic_energy(self, state: np.ndarray) -> np.ndarray:
         n = self.segments
         velocity = state[:, 2 * n :]
-        return 0.5 * np.einsum("bj,bjl,bl->b", velocity, self.mass_matrix(state), velocity)
+        return 0.5 * namespace(state).einsum("bj,bjl,bl->b", velocity, self.mass_matrix(state), velocity)
 
     def accelerations(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
         """M^-1 (u - c - g); NaN for a point with a segment at the vertical (|cos q_k| < VERTICAL_COS), where
         theta_k is undefined and M singular: the integrator then reports the point failed instead of
         shrinking its steps toward the singularity (a stall), and a warning names the reason."""
+        xp = namespace(state, control)
         rhs = control - self.velocity_terms(state) - self.gravity_torque(state)
-        vertical = np.min(np.abs(np.cos(self.split(state)[1])), axis=1) < VERTICAL_COS
-        if np.any(vertical) and not self._warned:
+        vertical = xp.min(xp.abs(xp.cos(self.split(state)[1])), axis=1) < VERTICAL_COS
+        if not is_jax(vertical) and np.any(vertical) and not self._warned:  # traced: the run fails, unnamed
             self._warned = True
             warnings.warn(VERTICAL_WARNING, RuntimeWarning, stacklevel=2)
-        mass = np.where(vertical[:, None, None], np.eye(rhs.shape[1]), self.mass_matrix(state))
-        return np.where(vertical[:, None], np.nan, np.linalg.solve(mass, rhs[..., None])[..., 0])
+        mass = xp.where(vertical[:, None, None], np.eye(rhs.shape[1]), self.mass_matrix(state))
+        return xp.where(vertical[:, None], np.nan, xp.linalg.solve(mass, rhs[..., None])[..., 0])
 
     def derivative(self, t, state, control):
         n = self.segments
-        return np.concatenate([state[:, 2 * n :], self.accelerations(state, control)], axis=1)
+        return namespace(state, control).concatenate([state[:, 2 * n :], self.accelerations(state, control)], axis=1)
 
     def derivative_jacobian(self, t, state, control, control_jacobian) -> np.ndarray:
         """d derivative / d state (B, 4N, 4N) when the control depends on the state with
@@ -323,7 +332,7 @@ class TentacleArm(Plant):
 
     def task_velocity(self, state):
         n = self.segments
-        return np.einsum("bdm,bm->bd", self.jacobian(state), state[:, 2 * n :])
+        return namespace(state).einsum("bdm,bm->bd", self.jacobian(state), state[:, 2 * n :])
 
     def outputs(self, state):
         return self.task_position(state)

@@ -24,10 +24,9 @@ def spec_from_yaml(text: str):
 # Components whose numerics are not yet written against pfnav.arrays: they must fail to trace (so that this
 # list is kept true), and systems using them run on the numpy engine with one note.
 NOT_YET_COMPILED = {
-    "plant": {"heading_robot", "tentacle_arm"},
+    "plant": {"heading_robot"},
     "term": {"harmonic_clamp", "harmonic_lac", "harmonic_ppc", "harmonic_smc", "heading_noise", "nlad_heading",
-             "nlad_velocity", "normal_damping", "pfm_heading", "pfm_speed", "tentacle_gravity_compensation",
-             "tentacle_repulsion"},
+             "nlad_velocity", "normal_damping", "pfm_heading", "pfm_speed"},
     "constraint": set(),
     "shape": set(),
     "motion": set(),
