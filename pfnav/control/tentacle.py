@@ -240,7 +240,7 @@ class Repulsion(Term):
     def __call__(self, t, state):
         points = self.plant.points(state, self.s)
         force = repulsive_force(points, self.obstacle, self.eta, self.d0, self.power)  # 0 beyond d0
-        return self.weight * namespace(state).einsum("bpdm,bpd->bm", self.plant.point_jacobians(state, self.s), force)
+        return self.weight * self.plant.generalized_force(state, self.s, force)
 
     def state_jacobian(self, t, state):
         """d/dp of weight * sum_i J_i^T f_i = weight * sum_i [(dJ_i^T/dp) f_i + J_i^T (df/dr)_i J_i] (B, 2N, 4N)."""

@@ -211,6 +211,15 @@ class TentacleArm(Plant):
         xp = namespace(state, s)
         return xp.concatenate([xp.einsum("pk,bkd->bpdk", w, a), xp.einsum("pk,bkd->bpdk", w, b)], axis=3)
 
+    def generalized_force(self, state: np.ndarray, s: np.ndarray, force: np.ndarray) -> np.ndarray:
+        """sum_i J(s_i)^T f_i (B, 2N) for forces ``force`` (B, P, 3) at arc lengths ``s`` (P,), without forming
+        the Jacobians: theta_k gets a_k . F_k and q_k gets b_k . F_k, F_k = sum_i w_k(s_i) f_i."""
+        theta, q = self.split(state)[:2]
+        _, a, b = (v @ self.frame.T for v in directions(theta, q))
+        xp = namespace(state, s, force)
+        pulled = xp.einsum("pk,bpd->bkd", self.weights(s), force)
+        return xp.concatenate([xp.sum(a * pulled, axis=2), xp.sum(b * pulled, axis=2)], axis=1)
+
     # --- dynamics -------------------------------------------------------------------------------------
     def mass_matrix(self, state: np.ndarray) -> np.ndarray:
         theta, q = self.split(state)[:2]

@@ -217,3 +217,13 @@ def test_a_passive_drop_under_the_papers_gravity_is_refused_with_the_reason(tmp_
                       "analysis: {type: tentacle_motion}\nsim: {integrator: solve_ivp, method: LSODA, t_final: 0.1}\n")
     with pytest.raises(SpecError, match="cos q = 0"):
         run_config(config, [], out=tmp_path / "out", force=True, workers=1, progress=False, draw=False)
+
+
+@pytest.mark.parametrize("ablate", [[], ["mirrored_theta"], ["mirrored_q"]])
+def test_generalized_force_is_the_jacobian_transpose_of_point_forces(ablate):
+    """generalized_force (the repulsion's sum_i J(s_i)^T f_i without forming J) against the point Jacobians."""
+    arm = TentacleArmSpec(segments=6, ablate=ablate).build()
+    state, s = _state(6), np.linspace(0.01, 0.8, 11)
+    force = RNG.normal(size=(3, 11, 3))
+    want = np.einsum("bpdm,bpd->bm", arm.point_jacobians(state, s), force)
+    np.testing.assert_allclose(arm.generalized_force(state, s, force), want, rtol=1e-13, atol=1e-15)
