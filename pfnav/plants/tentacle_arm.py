@@ -27,7 +27,7 @@ which is the Christoffel form dM/dt p' - 1/2 d(p'^T M p')/dp; with J_i' p' = sum
 the DOF of segment k gets  c = a_k . (C alpha)_k  (theta_k)  and  b_k . (C alpha)_k  (q_k): the squared
 rates are the centrifugal terms, the product th' q' the Coriolis term. Gravity:
 dV/dtheta_k = 0, dV/dq_k = rho g h cos q_k (l - s_k)  (the density rho g cos q(s) (l - s) of eq 12).
-    M(p) p'' = u - c(p, p') - g(p),  solved with numpy.linalg.solve over the batch.
+    M(p) p'' = u - c(p, p') - g(p),  solved with xp.linalg.solve over the batch (numpy, or jax.numpy under jit).
 M is symmetric positive definite except where a segment is vertical (cos q_k = 0: theta_k is then
 undefined, the usual singularity of the (theta, q) parametrisation), never approached in the paper's tests.
 Gravity along a unit direction g^ (default (0, 0, -1), eq 12): dV/dtheta_k = -m g (l - s_k) g^ . a_k,
@@ -51,7 +51,10 @@ central differences.
 
 Verified in tests/components/test_tentacle_arm.py: energy conservation (u = 0), M against finite-difference
 Jacobians, c against finite differences of M, g against finite differences of V, the analytic Jacobian
-against finite differences, convergence in N.
+against finite differences, convergence in N; in tests/sim/test_compiled_tentacle.py the analytic Jacobian
+(plant and terms) against jax.jacfwd of the whole derivative, to rounding. It is kept rather than replaced by
+jacfwd because jacfwd measured slower: its compile (5-10 s a structure) and, at N = 32, its batched 64 x 64
+solves under vmap (~50 ms a Jacobian against 8 ms).
 """
 
 from __future__ import annotations
