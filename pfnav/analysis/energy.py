@@ -153,15 +153,17 @@ class TentacleEnergy(EnergyModel):
         # D^2/16 only under the plant's `rotary_inertia` ablation, which models it)
         thick = "rotary_inertia" in getattr(plant, "ablate", ())
         self.inertia = self.m * (self.h**2 / 12 + (float(plant.diameter) ** 2 / 16 if thick else 0.0))
-        down = np.asarray(plant.gravity_direction, dtype=float)
-        self.down = down / np.linalg.norm(down)
+        xp = namespace(plant.gravity_direction)  # an argument of the compiled program there
+        down = xp.asarray(plant.gravity_direction, dtype=float)
+        self.down = down / xp.linalg.norm(down)
         self.g = float(plant.gravity)
         # centre of rod k = h * sum_{j<k} u_j + h/2 u_k: a lower-triangular lever matrix
         self.lever = self.h * (np.tril(np.ones((n, n)), -1) + 0.5 * np.eye(n))
 
     def _directions(self, state):
-        n, xp = self.n, namespace(state)
+        n = self.n
         theta, q, theta_dot, q_dot = state[:, :n], state[:, n:2 * n], state[:, 2 * n:3 * n], state[:, 3 * n:]
+        xp = namespace(state)
         st, ct, sq, cq = xp.sin(theta), xp.cos(theta), xp.sin(q), xp.cos(q)
         u = xp.stack([st * cq, ct * cq, sq], axis=-1)
         u_dot = xp.stack([ct * cq * theta_dot - st * sq * q_dot,
@@ -171,15 +173,14 @@ class TentacleEnergy(EnergyModel):
 
     def kinetic(self, state):
         _, u_dot = self._directions(state)
-        xp = namespace(u_dot)
+        xp = namespace(state)
         v_centre = xp.einsum("kj,bjd->bkd", self.lever, u_dot)
         return 0.5 * self.m * xp.sum(v_centre**2, axis=(1, 2)) + 0.5 * self.inertia * xp.sum(u_dot**2, axis=(1, 2))
 
     def potential(self, state):
         u, _ = self._directions(state)
-        xp = namespace(u)
-        centres = xp.einsum("kj,bjd->bkd", self.lever, u)
-        return -self.m * self.g * xp.sum(centres @ self.down, axis=1)
+        centres = namespace(state).einsum("kj,bjd->bkd", self.lever, u)
+        return -self.m * self.g * namespace(state).sum(centres @ self.down, axis=1)
 
     def velocity(self, state):
         return state[:, 2 * self.n:]
