@@ -22,6 +22,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, PositiveFloat, model_validator
 
+from pfnav.arrays import namespace
 from pfnav.control.base import TermSpec
 from pfnav.control.partition import Partition, goal_static_force, partition, path_clear
 from pfnav.fields.boundary import BoundaryLoop, boundary_loop
@@ -69,7 +70,9 @@ class BandSpec(BaseModel):
 @dataclass
 class BandContext:
     """One obstacle's solved fields, its boundary loop and per-point partition, and the plant, evaluated for
-    a batch of states."""
+    a batch of states. The per-step methods are written against the array namespace (:mod:`pfnav.arrays`):
+    numpy eagerly, jax.numpy inside the compiled engine. ``goal_configuration`` is the goal in the joint
+    space of a joint-space u_g model (``(B, m)``, computed once at build time)."""
 
     fields: BandFields
     plant: object
@@ -78,39 +81,48 @@ class BandContext:
     parts: Partition | None = None
     goal: np.ndarray | None = None
     u_g: GoalModelSpec | None = None
+    goal_configuration: np.ndarray | None = None
 
-    def sample(self, position: np.ndarray) -> np.ndarray:
+    def sample(self, position):
         """Each row's nearest boundary sample ``(B,)``."""
         return self.loop.index(self.shape, position)
 
-    def tangent(self, position: np.ndarray, qn: np.ndarray) -> np.ndarray:
+    def _per_sample(self, table, position):
+        """``table[b, sample(position[b])]`` for a per-point table ``(B, K)``."""
+        xp = namespace(position)
+        return xp.take_along_axis(xp.asarray(table), self.sample(position)[:, None], axis=1)[:, 0]
+
+    def tangent(self, position, qn):
         """The LAC's unit vector: Q_n turned by +90 deg (counter-clockwise) or -90 deg per the partition."""
-        sign = self.parts.direction[np.arange(len(position)), self.sample(position)]
-        return sign[:, None] * np.stack([-qn[:, 1], qn[:, 0]], axis=1)
+        xp = namespace(position, qn)
+        sign = self._per_sample(self.parts.direction, position)
+        return sign[:, None] * xp.stack([-qn[:, 1], qn[:, 0]], axis=1)
 
-    def clamp_weight(self, position: np.ndarray) -> np.ndarray:
-        return self.parts.clamp[np.arange(len(position)), self.sample(position)]
+    def clamp_weight(self, position):
+        return self._per_sample(self.parts.clamp, position)
 
-    def goal_force(self, state: np.ndarray) -> np.ndarray:
+    def goal_force(self, state):
         """u_g's stiffness force in the task space, -kp (x - x_d) or J^-T (-kp (q - q_d)), ``(B, d)``."""
+        xp = namespace(state)
         plant, kp = self.plant, self.u_g.kp
         if self.u_g.space == "task":
             return -kp * (plant.task_position(state) - self.goal)
         m = plant.n_controls
-        error = state[:, :m] - plant.configuration_from_task(self.goal)
-        jacobian_t = np.swapaxes(plant.jacobian(state), 1, 2)
-        return np.linalg.solve(jacobian_t, -kp * error[..., None])[..., 0]
+        error = state[:, :m] - self.goal_configuration
+        jacobian_t = xp.swapaxes(plant.jacobian(state), 1, 2)
+        return xp.linalg.solve(jacobian_t, -kp * error[..., None])[..., 0]
 
-    def kinematics(self, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def kinematics(self, state):
         return self.plant.task_position(state), self.plant.task_velocity(state)
 
-    def normal(self, position: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def normal(self, position):
         """``(V2n = V1n / C, outward unit normal Q_n, inside band)``, zero off the band."""
+        xp = namespace(position)
         v1n, q, inside = self.fields.normal.evaluate(position)
-        v2n = np.where(inside, v1n / self.fields.C, 0.0)
-        return v2n, np.where(inside[:, None], q, 0.0), inside
+        v2n = xp.where(inside, v1n / self.fields.C, 0.0)
+        return v2n, xp.where(inside[:, None], q, 0.0), inside
 
-    def to_generalized(self, state: np.ndarray, force: np.ndarray) -> np.ndarray:
+    def to_generalized(self, state, force):
         return self.plant.to_generalized(state, force)
 
 
@@ -147,7 +159,10 @@ def band_context(band: BandSpec, world, needs: str = "") -> BandContext:
         if shared not in world.shared:
             world.shared[shared] = band_partition(band, loop, world.plant, shape, goal)
         parts = world.shared[shared]
-    return BandContext(fields, world.plant, shape, loop, parts, goal, band.u_g)
+    goal_configuration = None
+    if band.u_g is not None and band.u_g.space == "joint":
+        goal_configuration = world.plant.configuration_from_task(goal)
+    return BandContext(fields, world.plant, shape, loop, parts, goal, band.u_g, goal_configuration)
 
 
 _LOOPS: dict = {}
@@ -183,10 +198,10 @@ def band_partition(band: BandSpec, loop: BoundaryLoop, plant, shape, goal: np.nd
                      np.broadcast_to(trapping.astype(float), (B, K)), rows + r, rows + n, rows + n)
 
 
-def alpha_1(a0: np.ndarray, a1: np.ndarray, normal_speed: np.ndarray) -> np.ndarray:
+def alpha_1(a0, a1, normal_speed):
     """Eq 4's PPC gain alpha_1 = alpha_1'' + alpha_1'(q'_n): a constant a0 (holds the robot against u_g at
     rest) plus a1 |q'_n| (the normal-speed term, Example 1's eq 18 form (k/dx)|x'|)."""
-    return a0 + a1 * np.abs(normal_speed)
+    return a0 + a1 * namespace(normal_speed).abs(normal_speed)
 
 
 class BandTermSpec(TermSpec):

@@ -26,6 +26,7 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.band import BandTermSpec, band_context
 from pfnav.control.base import Term, World
 from pfnav.control.harmonic_ppc import static_gain
@@ -55,18 +56,21 @@ class HarmonicClampSpec(BandTermSpec):
 def clamped_strength(v2n: np.ndarray) -> np.ndarray:
     """V2n_c for a clamp all the way round: 1 on Gamma, -1 on Gamma' (v = 1/2), 0 on Gamma_delta, affine in
     v = V1n / C on each side of Gamma' (so harmonic)."""
-    return np.where(v2n >= 0.5, 4.0 * v2n - 3.0, -2.0 * v2n)
+    return namespace(v2n).where(v2n >= 0.5, 4.0 * v2n - 3.0, -2.0 * v2n)
 
 
 class HarmonicClamp(Term):
     def __init__(self, name, context, a0, dominate, sign=1.0, everywhere=False):
         self.name, self.context, self.a0, self.dominate = name, context, a0, dominate
         self.sign, self.everywhere = sign, everywhere  # ablations (HarmonicClampSpec.ablations)
+        self.dominates = bool(np.any(np.asarray(dominate) > 0))  # static: u_g's force is needed
 
     def __call__(self, t, state):
+        xp = namespace(state)
         position = self.context.plant.task_position(state)
         v2n, qn, inside = self.context.normal(position)
         weight = 1.0 if self.everywhere else self.context.clamp_weight(position)
-        difference = np.where(inside, clamped_strength(v2n) - v2n, 0.0) * weight
-        force = (self.sign * static_gain(self.context, self.a0, self.dominate, state, qn) * difference)[:, None] * qn
+        difference = xp.where(inside, clamped_strength(v2n) - v2n, 0.0) * weight
+        gain = static_gain(self.context, self.a0, self.dominate, state, qn, self.dominates)
+        force = (self.sign * gain * difference)[:, None] * qn
         return self.context.to_generalized(state, force)

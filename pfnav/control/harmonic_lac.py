@@ -34,6 +34,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.band import BandTermSpec, band_context
 from pfnav.control.base import Term, World
 from pfnav.fields.harmonic import lac_strength
@@ -69,32 +70,36 @@ class HarmonicLACSpec(BandTermSpec):
                            sign=-1.0 if self.ablated("reversed") else 1.0, u_g_scale=scale)
 
 
-def lac_profile(v1n: np.ndarray, C: float, profile: str, ramp: float = 0.2) -> np.ndarray:
+def lac_profile(v1n, C: float, profile: str, ramp: float = 0.2):
     """V2t of eq 9 under the chosen reading (see the module docstring)."""
+    xp = namespace(v1n)
     if profile == "eq9":
         return lac_strength(v1n, C)
     if profile == "flat":  # the flat_strength ablation
-        return np.ones_like(np.asarray(v1n, dtype=float))
+        return xp.ones_like(xp.asarray(v1n, dtype=float))
     if profile == "plateau":
-        return np.clip((np.asarray(v1n) / C - 0.5) / (0.5 * ramp), 0.0, 1.0)
-    return np.clip(2.0 * np.asarray(v1n) / C - 1.0, 0.0, 1.0)
+        return xp.clip((xp.asarray(v1n) / C - 0.5) / (0.5 * ramp), 0.0, 1.0)
+    return xp.clip(2.0 * xp.asarray(v1n) / C - 1.0, 0.0, 1.0)
 
 
 class HarmonicLAC(Term):
     def __init__(self, name, context, gain, dominate, profile, ramp, sign=1.0, u_g_scale=0.0):
         self.name, self.context, self.gain, self.dominate = name, context, gain, dominate
         self.profile, self.ramp, self.sign, self.u_g_scale = profile, ramp, sign, u_g_scale
+        # static (decided at build time, not on array values under jit): alpha_2 depends on u_g's force
+        self.uses_goal = bool(np.any(np.asarray(dominate) > 0) or np.any(np.asarray(u_g_scale) > 0))
 
     def __call__(self, t, state):
+        xp = namespace(state)
         context = self.context
         position = context.plant.task_position(state)
         v1n, qn, inside = context.fields.normal.evaluate(position)
         qt = self.sign * context.tangent(position, qn)
-        strength = np.where(inside, lac_profile(v1n, context.fields.C, self.profile, self.ramp), 0.0)
+        strength = xp.where(inside, lac_profile(v1n, context.fields.C, self.profile, self.ramp), 0.0)
         alpha_2 = self.gain
-        if np.any(self.dominate > 0) or np.any(self.u_g_scale > 0):
+        if self.uses_goal:
             pull = context.goal_force(state)
-            adverse = np.maximum(0.0, -np.sum(qt * pull, axis=1))
-            alpha_2 = alpha_2 + self.dominate * adverse + self.u_g_scale * np.linalg.norm(pull, axis=1)
+            adverse = xp.maximum(0.0, -xp.sum(qt * pull, axis=1))
+            alpha_2 = alpha_2 + self.dominate * adverse + self.u_g_scale * xp.linalg.norm(pull, axis=1)
         force = (alpha_2 * strength)[:, None] * qt
         return context.to_generalized(state, force)

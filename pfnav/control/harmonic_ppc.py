@@ -22,6 +22,7 @@ from typing import Literal
 import numpy as np
 from pydantic import NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.band import BandTermSpec, alpha_1, band_context
 from pfnav.control.base import Term, World
 from pfnav.registry import register
@@ -56,11 +57,16 @@ class HarmonicPPCSpec(BandTermSpec):
                            barrier=self.barrier if self.static_profile == "barrier" else None)
 
 
-def static_gain(context, a0, dominate, state, qn) -> np.ndarray:
-    """alpha_1'' = a0 + dominate |Q_n . f_g| (the PPC's and the clamp's static gain)."""
-    if not np.any(dominate > 0):
+def static_gain(context, a0, dominate, state, qn, dominates: bool | None = None):
+    """alpha_1'' = a0 + dominate |Q_n . f_g| (the PPC's and the clamp's static gain). ``dominates`` (whether
+    any dominate > 0, decided at build time so that the compiled engine need not look at array values)
+    defaults to that test on ``dominate``."""
+    if dominates is None:
+        dominates = bool(np.any(np.asarray(dominate) > 0))
+    if not dominates:
         return a0
-    return a0 + dominate * np.abs(np.sum(qn * context.goal_force(state), axis=1))
+    xp = namespace(state, qn)
+    return a0 + dominate * xp.abs(xp.sum(qn * context.goal_force(state), axis=1))
 
 
 class HarmonicPPC(Term):
@@ -68,15 +74,17 @@ class HarmonicPPC(Term):
         self.name, self.context, self.a0, self.a1, self.dominate = name, context, a0, a1, dominate
         self.flat, self.sign = flat, sign  # ablations (HarmonicPPCSpec.ablations)
         self.barrier = barrier  # None: the linear profile
+        self.dominates = bool(np.any(np.asarray(dominate) > 0))  # static: u_g's force is needed
 
     def __call__(self, t, state):
+        xp = namespace(state)
         position, velocity = self.context.kinematics(state)
         v2n, qn, inside = self.context.normal(position)
         if self.flat:
-            v2n = np.where(inside, 1.0, 0.0)
+            v2n = xp.where(inside, 1.0, 0.0)
         elif self.barrier is not None:
             v2n = v2n / (1.0 + self.barrier - v2n)
-        normal_speed = np.sum(velocity * qn, axis=1)
-        a0 = static_gain(self.context, self.a0, self.dominate, state, qn)
+        normal_speed = xp.sum(velocity * qn, axis=1)
+        a0 = static_gain(self.context, self.a0, self.dominate, state, qn, self.dominates)
         force = (self.sign * alpha_1(a0, self.a1, normal_speed) * v2n)[:, None] * qn
         return self.context.to_generalized(state, force)

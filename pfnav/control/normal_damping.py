@@ -12,9 +12,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-import numpy as np
 from pydantic import NonNegativeFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.band import BandTermSpec, band_context
 from pfnav.control.base import Term, World
 from pfnav.registry import register
@@ -43,10 +43,11 @@ class NormalDamping(Term):
         self.name, self.context, self.gain, self.flat = name, context, gain, flat
 
     def __call__(self, t, state):
+        xp = namespace(state)
         position, velocity = self.context.kinematics(state)
         v2n, qn, inside = self.context.normal(position)
         if self.flat:
-            v2n = np.where(inside, 1.0, 0.0)
-        normal_speed = np.sum(velocity * qn, axis=1)
+            v2n = xp.where(inside, 1.0, 0.0)
+        normal_speed = xp.sum(velocity * qn, axis=1)
         force = -(self.gain * v2n * normal_speed)[:, None] * qn
         return self.context.to_generalized(state, force)

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pfnav.arrays import namespace
+
 _BISECTIONS = 60
 
 
@@ -45,17 +47,22 @@ class BoundaryLoop:
     def size(self) -> int:
         return len(self.s)
 
-    def coordinate(self, shape, q: np.ndarray) -> np.ndarray:
-        """The arc coordinate in [0, length) of the foot of each point ``q (N, 2)`` on the loop."""
-        q = np.asarray(q, dtype=float)
-        foot = q - (shape.signed_distance(q) - self.level)[:, None] * shape.normal(q)
-        angle = np.mod(np.arctan2(foot[:, 1] - self.center[1], foot[:, 0] - self.center[0]) - self._angles[0],
+    def coordinate(self, shape, q):
+        """The arc coordinate in [0, length) of the foot of each point ``q (N, 2)`` on the loop (numpy or,
+        inside the compiled engine, jax.numpy: :mod:`pfnav.arrays`). ``shape`` is a shape spec or its
+        geometry."""
+        xp = namespace(q)
+        q = xp.asarray(q, dtype=float)
+        geometry = getattr(shape, "geometry", shape)  # a spec's numerics (its own methods are numpy-only)
+        foot = q - (geometry.signed_distance(q) - self.level)[:, None] * geometry.normal(q)
+        angle = xp.mod(xp.arctan2(foot[:, 1] - self.center[1], foot[:, 0] - self.center[0]) - self._angles[0],
                        2 * np.pi) + self._angles[0]
-        return np.mod(np.interp(angle, self._angles, self._angle_s), self.length)
+        return xp.mod(xp.interp(angle, self._angles, self._angle_s), self.length)
 
-    def index(self, shape, q: np.ndarray) -> np.ndarray:
+    def index(self, shape, q):
         """The nearest sample's index for each point ``q (N, 2)``."""
-        return np.rint(self.coordinate(shape, q) / (self.length / self.size)).astype(int) % self.size
+        xp = namespace(q)
+        return xp.rint(self.coordinate(shape, q) / (self.length / self.size)).astype(int) % self.size
 
     def nearest(self, point) -> int:
         """The index of the sample nearest to ``point`` (2,)."""

@@ -25,11 +25,14 @@ on the trapping part of Gamma') needs a solve: see ``pfnav.fields.flowlines.stre
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from pfnav.arrays import namespace
 
 if TYPE_CHECKING:  # scipy is imported where it is used: `pfnav run` starts without it
     from scipy.interpolate import RegularGridInterpolator
@@ -251,10 +254,15 @@ class GriddedField:
     ``evaluate(points (B, 2)) -> (values (B,), unit_vectors (B, 2), inside_band (B,))``: ``values`` is V,
     ``unit_vectors`` is ``direction * grad V / |grad V|``, both zero where the field is not defined (beyond
     the two ghost rings around the band or off the grid) or, for the vectors, where grad V = 0;
-    ``inside_band`` is ``0 < sdf < band_width`` (sdf interpolated from the grid) where defined. The
-    interpolation of (V, grad V, sdf) is ``scipy.interpolate.RegularGridInterpolator(method="linear")``
-    (:meth:`interpolator`), built lazily once and dropped when pickling (rebuilt on first use after), as is
-    the one-entry memo of :meth:`evaluate`."""
+    ``inside_band`` is ``0 < sdf < band_width`` (sdf interpolated from the grid) where defined.
+
+    The interpolation of (V, grad V, sdf) is written against the array namespace (:mod:`pfnav.arrays`: numpy
+    eagerly, jax.numpy inside the compiled engine) and does what
+    ``scipy.interpolate.RegularGridInterpolator(method="linear", fill_value=nan)`` does, operation for
+    operation (:meth:`interpolator` is that scipy object, kept as the reference the tests compare with).
+    ``table`` (nx, ny, 4) and ``axes`` (the node coordinates) are built once and rebuilt after unpickling.
+    The numpy path keeps a one-entry memo of :meth:`evaluate` (outside the instance, so that the compiled
+    engine, which passes every array attribute into its program, does not see it)."""
 
     grid: Grid
     values: np.ndarray
@@ -263,54 +271,77 @@ class GriddedField:
     band_width: float
     direction: float = 1.0
     name: str = ""
-    _rgi: RegularGridInterpolator | None = field(default=None, init=False, repr=False, compare=False)
-    _last: tuple | None = field(default=None, init=False, repr=False, compare=False)
+    table: np.ndarray = field(init=False, repr=False, compare=False)
+    axes: tuple = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        table = np.concatenate([self.values[..., None], self.gradient, self.phi[..., None]], axis=-1)
+        object.__setattr__(self, "table", table)
+        object.__setattr__(self, "axes", (self.grid.x, self.grid.y))
 
     def __getstate__(self):
-        return {k: v for k, v in self.__dict__.items() if k not in ("_rgi", "_last")}
+        return {k: v for k, v in self.__dict__.items() if k not in ("table", "axes")}
 
     def __setstate__(self, state):
         self.__dict__.update(state)
-        object.__setattr__(self, "_rgi", None)
-        object.__setattr__(self, "_last", None)
+        self.__post_init__()
 
     def interpolator(self) -> RegularGridInterpolator:
-        """The interpolant of ``(V, dV/dx, dV/dy, sdf)``, NaN outside the grid (built once)."""
+        """scipy's interpolant of ``(V, dV/dx, dV/dy, sdf)``, NaN outside the grid: the reference that
+        :meth:`_interpolate` reproduces (tests/fields/test_harmonic.py)."""
         from scipy.interpolate import RegularGridInterpolator
 
-        if self._rgi is None:
-            table = np.concatenate([self.values[..., None], self.gradient, self.phi[..., None]], axis=-1)
-            rgi = RegularGridInterpolator(
-                (self.grid.x, self.grid.y), table, method="linear", bounds_error=False, fill_value=np.nan
-            )
-            object.__setattr__(self, "_rgi", rgi)
-        return self._rgi
+        return RegularGridInterpolator(self.axes, self.table, method="linear", bounds_error=False,
+                                       fill_value=np.nan)
 
-    def _interpolate(self, p: np.ndarray) -> np.ndarray:
-        return self.interpolator()(p)
+    def _interpolate(self, points):
+        """Bilinear interpolation of ``table`` at ``points (N, 2)``, NaN off the grid: the cell is the
+        interval ``axis[i] <= x < axis[i + 1]`` (the last one closed), the weights and the order of the four
+        products and sums are those of scipy's ``RegularGridInterpolator._evaluate_linear``."""
+        xp = namespace(points)
+        table = self.table
+        index, fraction = [], []
+        for axis, coordinate in zip(self.axes, (points[:, 0], points[:, 1]), strict=True):
+            i = xp.clip(xp.searchsorted(axis, coordinate, side="right") - 1, 0, axis.shape[0] - 2)
+            index.append(i)
+            fraction.append((coordinate - axis[i]) / (axis[i + 1] - axis[i]))
+        (i, j), (tx, ty) = index, fraction
+        out = table[i, j] * ((1 - tx) * (1 - ty))[:, None]
+        out = out + table[i, j + 1] * ((1 - tx) * ty)[:, None]
+        out = out + table[i + 1, j] * (tx * (1 - ty))[:, None]
+        out = out + table[i + 1, j + 1] * (tx * ty)[:, None]
+        (x, y), (ax, ay) = (points[:, 0], points[:, 1]), self.axes
+        outside = (x < ax[0]) | (x > ax[-1]) | (y < ay[0]) | (y > ay[-1])
+        return xp.where(outside[:, None], xp.nan, out)
 
-    def evaluate(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """See the class docstring. The last call's result is kept: several control terms evaluate the same
-        field at the same points in one step, and get the same (read-only) arrays back."""
+    def evaluate(self, points):
+        """See the class docstring. Eagerly the last call's result is kept: several control terms evaluate
+        the same field at the same points in one step, and get the same (read-only) arrays back."""
+        xp = namespace(points)
+        if xp is not np:
+            return self._evaluate(points.reshape(-1, 2))
         points = np.asarray(points, dtype=float).reshape(-1, 2)
-        last = self._last
+        last = _LAST.get(self)
         if last is not None and last[0].shape == points.shape and np.array_equal(last[0], points):
             return last[1]
         result = self._evaluate(points)
         for array in result:
             array.setflags(write=False)
-        object.__setattr__(self, "_last", (points.copy(), result))
+        _LAST[self] = (points.copy(), result)
         return result
 
-    def _evaluate(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _evaluate(self, points):
         out = self._interpolate(points)
+        xp = namespace(out)
         v, g, phi = out[:, 0], out[:, 1:3], out[:, 3]
-        defined = np.isfinite(v) & np.isfinite(g).all(axis=-1)
-        norm = np.hypot(g[:, 0], g[:, 1])
+        defined = xp.isfinite(v) & xp.all(xp.isfinite(g), axis=-1)
+        norm = xp.hypot(g[:, 0], g[:, 1])
         ok = defined & (norm > 0)
-        unit = np.zeros_like(g)
-        unit[ok] = (self.direction / norm[ok])[:, None] * g[ok]
-        return np.where(defined, v, 0.0), unit, defined & (phi > 0) & (phi < self.band_width)
+        unit = xp.where(ok[:, None], (self.direction / xp.where(ok, norm, 1.0))[:, None] * g, 0.0)
+        return xp.where(defined, v, 0.0), unit, defined & (phi > 0) & (phi < self.band_width)
+
+
+_LAST: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # GriddedField -> (points, evaluate's result)
 
 
 def field_from_solution(band: Band, u, arm, val, direction: float, name: str) -> GriddedField:
@@ -326,6 +357,7 @@ def normal_field(band: Band, C: float = 1.0) -> GriddedField:
     return field_from_solution(band, u, arm, val, -1.0, "V1n")
 
 
-def lac_strength(v1n: np.ndarray, C: float = 1.0) -> np.ndarray:
+def lac_strength(v1n, C: float = 1.0):
     """Eq 9, V2t = min(1, 2 V1n / C) exactly (see the module docstring)."""
-    return np.minimum(1.0, 2.0 * np.asarray(v1n) / C)
+    xp = namespace(v1n)
+    return xp.minimum(1.0, 2.0 * xp.asarray(v1n) / C)

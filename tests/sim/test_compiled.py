@@ -25,9 +25,8 @@ def spec_from_yaml(text: str):
 # list is kept true), and systems using them run on the numpy engine with one note.
 NOT_YET_COMPILED = {
     "plant": {"heading_robot", "tentacle_arm"},
-    "term": {"harmonic_clamp", "harmonic_lac", "harmonic_ppc", "harmonic_smc", "heading_noise", "nlad_heading",
-             "nlad_velocity", "normal_damping", "pfm_heading", "pfm_speed", "tentacle_gravity_compensation",
-             "tentacle_repulsion"},
+    "term": {"harmonic_smc", "heading_noise", "nlad_heading", "nlad_velocity", "pfm_heading", "pfm_speed",
+             "tentacle_gravity_compensation", "tentacle_repulsion"},
     "constraint": set(),
     "shape": set(),
     "motion": set(),
