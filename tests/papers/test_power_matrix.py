@@ -19,8 +19,10 @@ PAPERS = sorted(p.name for p in CONFIGS.iterdir() if p.is_dir())
 # fails when one of them becomes caught, so that this list stays true, and for any other uncaught ablation.
 KNOWN_BLIND = {
     "vector_potential": {
-        "normal_damping.band_doubled": "the damping's band width: no claim sees the shape of u_d's support",
-        "normal_damping.flat_strength": "u_d's strength profile inside the band: no claim sees it",
+        # blind for good: the paper leaves u_d's V(q) and support open and its one damping statement (Fig 9) is
+        # one-sided; both only add damping (configs/vector_potential/README.md, with the numbers)
+        "normal_damping.band_doubled": "u_d acting out to 2 delta: more damping, which no paper statement bounds",
+        "normal_damping.flat_strength": "u_d's V(q) = b (an open choice of the paper's eq): more damping",
         # killed only by configs the quick subset does not run (see the module docstring)
         "harmonic_clamp.band_doubled": "quick subset only", "harmonic_lac.band_doubled": "quick subset only",
         "harmonic_lac.flat_strength": "quick subset only", "harmonic_lac.no_dominance": "quick subset only",

@@ -147,3 +147,20 @@ def test_motion_shake_is_the_centripetal_acceleration_and_ignores_rest():
     assert short["jitter"] == pytest.approx(v**2 / R, rel=1e-3)
     assert long["jitter"] == pytest.approx(short["jitter"], rel=1e-3)
     assert long["normal_impulse"] == pytest.approx(v**2 / R * 20.0, rel=2e-3)
+
+
+def test_damping_ablations_only_add_damping(configs):
+    """Why no claim can kill normal_damping's band_doubled and flat_strength (configs/vector_potential/README.md):
+    both make u_d = -V (q'^T Q) Q stronger wherever it acted and widen (band_doubled) or keep its support, and
+    the paper's one statement about it (Fig 9: without it the path is shakier) is one-sided in its strength."""
+    term = {"type": "normal_damping", "gain": 2.0}
+    for x, y in [(3.0, 1.25), (3.0, 1.32), (3.0, 1.45), (0.5, 1.0), (2.0, 0.6)]:  # 5, 12, 25, 10, 20 cm out
+        state = _state_at(x, y, vx=0.1, vy=-0.2)
+        plain = np.linalg.norm(_task_force(configs, term, state))
+        assert plain > 1e-3
+        for ablation in ("band_doubled", "flat_strength"):
+            ablated = np.linalg.norm(_task_force(configs, {**term, "ablate": [ablation]}, state))
+            assert ablated >= plain - 1e-3, (x, y, ablation, ablated, plain)  # 1e-3: the two grids' interpolation
+    state = _state_at(3.0, 1.6, vy=-0.2)  # 0.4 m out: beyond delta, inside 2 delta
+    assert np.allclose(_task_force(configs, term, state), 0.0)
+    assert np.linalg.norm(_task_force(configs, {**term, "ablate": ["band_doubled"]}, state)) > 0.1
