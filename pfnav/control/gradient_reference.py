@@ -10,22 +10,25 @@ from __future__ import annotations
 
 import numpy as np
 
+from pfnav.arrays import namespace
+
 
 def wrap_angle(angle):
     """Angle in [-pi, pi)."""
-    return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
+    return (namespace(angle).asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
 
 def desired_heading(E: np.ndarray) -> np.ndarray:
     """phi_d of eq 7 from E ``(..., 2)``."""
-    return wrap_angle(np.arctan2(E[..., 1], E[..., 0]))
+    return wrap_angle(namespace(E).arctan2(E[..., 1], E[..., 0]))
 
 
 def speed_profiles(t, zeta, a0: float, v0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The three profiles of eq 8 (Fig 5): ``(a0 t, v0, sqrt(2 a0 zeta))`` broadcast to zeta's shape."""
-    zeta = np.asarray(zeta, dtype=float)
-    return (np.broadcast_to(a0 * np.asarray(t, dtype=float), zeta.shape), np.full(zeta.shape, float(v0)),
-            np.sqrt(2 * a0 * np.maximum(zeta, 0.0)))
+    xp = namespace(t, zeta)
+    zeta = xp.asarray(zeta, dtype=float)
+    return (xp.broadcast_to(a0 * xp.asarray(t, dtype=float), zeta.shape), xp.full(zeta.shape, float(v0)),
+            xp.sqrt(2 * a0 * xp.maximum(zeta, 0.0)))
 
 
 def desired_speed(t, zeta, a0: float, v0: float) -> np.ndarray:

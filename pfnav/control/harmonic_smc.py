@@ -39,6 +39,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, TermSpec
 from pfnav.control.gradient_reference import desired_heading, speed_profiles, wrap_angle
 from pfnav.fields.harmonic_dipole import DipoleLaw, time_varying_field
@@ -144,12 +145,15 @@ class HarmonicSMC(Term):
 
     def obstacle_centres(self, t: float) -> np.ndarray:
         """Centres of the field's obstacles at t, ``(B, n, 2)`` (``B`` = 1 where no obstacle varies by point)."""
-        return np.stack(np.broadcast_arrays(*[np.atleast_2d(o.centre(t)) for o in self.obstacles]), axis=-2)
+        centres = [o.centre(t) for o in self.obstacles]
+        xp = namespace(t, *centres)
+        return xp.stack(xp.broadcast_arrays(*[xp.atleast_2d(c) for c in centres]), axis=-2)
 
     def obstacle_states(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Centres and velocities of the field's obstacles at t: ``(B, n, 2)`` each."""
-        velocities = np.stack(np.broadcast_arrays(*[np.atleast_2d(o.velocity(t)) for o in self.obstacles]),
-                              axis=-2)
+        velocities = [o.velocity(t) for o in self.obstacles]
+        xp = namespace(t, *velocities)
+        velocities = xp.stack(xp.broadcast_arrays(*[xp.atleast_2d(v) for v in velocities]), axis=-2)
         return self.obstacle_centres(t), velocities
 
     def field(self, times, position, robot_velocity, branch=None):
@@ -157,10 +161,11 @@ class HarmonicSMC(Term):
         ``(K, B, n)`` and the branch it was evaluated on (the radius branches and the nearest obstacle, from
         the first time unless ``branch`` is given)."""
         s = self.spec
+        xp = namespace(position, robot_velocity, *times)
         if not self.obstacles:
             to_goal = position - self.goal
-            return -to_goal / np.sum(to_goal**2, axis=-1, keepdims=True), {}, None
-        centres = np.stack([self.obstacle_centres(t) for t in times])  # (K, B, n, 2)
+            return -to_goal / xp.sum(to_goal**2, axis=-1, keepdims=True), {}, None
+        centres = xp.stack([self.obstacle_centres(t) for t in times])  # (K, B, n, 2)
         velocities = self.obstacle_states(times[0])[1][None]  # (1, B, n, 2)
         E, info = time_varying_field(position[:, :, None], robot_velocity[:, :, None], self.goal[None, :, None],
                                      centres, velocities, self.law, branch="first" if branch is None else branch[:2])
@@ -172,22 +177,23 @@ class HarmonicSMC(Term):
     def evaluate(self, t: float, state: np.ndarray) -> dict:
         """Everything the law computes at (t, state): references, sliding variables, controls, field data."""
         s = self.spec
+        xp = namespace(t, state)
         eps = s.fd_step
         position = self.plant.task_position(state)
         velocity = self.plant.task_velocity(state)
         # One pass over (t, t - eps, t + eps), every branch taken from t.
-        stacked = np.stack([position, position - eps * velocity, position + eps * velocity])
-        E, info, branch = self.field((t, t - eps, t + eps), stacked, np.broadcast_to(velocity, stacked.shape))
+        stacked = xp.stack([position, position - eps * velocity, position + eps * velocity])
+        E, info, branch = self.field((t, t - eps, t + eps), stacked, xp.broadcast_to(velocity, stacked.shape))
         phi_d, before, after = desired_heading(E)
         phi_d_rate = wrap_angle(after - before) / (2 * eps)
         phi = state[:, self.index["phi"]]
         omega = state[:, self.index["omega"]]
         v = state[:, self.index["vC"]]
-        zeta = np.linalg.norm(position - self.goal, axis=1)
+        zeta = xp.linalg.norm(position - self.goal, axis=1)
         ramp, cruise, approach = speed_profiles(t, zeta, s.a0, s.v0)
-        vd = np.minimum(np.minimum(np.inf if s.ablated("no_ramp") else ramp, cruise),
+        vd = xp.minimum(xp.minimum(np.inf if s.ablated("no_ramp") else ramp, cruise),
                         np.inf if s.ablated("no_approach") else approach)  # eq 8
-        terminal = np.zeros(zeta.shape, dtype=bool)
+        terminal = xp.zeros(zeta.shape, dtype=bool)
         if s.terminal:
             terminal = zeta < s.terminal_radius
             phi_d, phi_d_rate, vd = self._terminal_reference(terminal, zeta, position, velocity, phi, phi_d,
@@ -210,33 +216,34 @@ class HarmonicSMC(Term):
         if branch is not None:  # the radius branch of each obstacle: 0 R~ = R, 1 grown, 2 saturated at Rbar
             approaching, grown = info["approaching"][0], info["grown"][0]
             for j, name in enumerate(self.obstacle_names):
-                out[f"branch_{name}"] = np.where(grown[:, j], 1.0, np.where(approaching[:, j], 2.0, 0.0))
+                out[f"branch_{name}"] = xp.where(grown[:, j], 1.0, xp.where(approaching[:, j], 2.0, 0.0))
         return out
 
     def _terminal_reference(self, terminal, zeta, position, velocity, phi, phi_d, phi_d_rate, vd):
         """The terminal mode's (phi_d, phi_d', vd) where ``terminal`` (see the module docstring)."""
         s = self.spec
+        xp = namespace(position, phi)
         to_goal = self.goal - position
-        goal_direction = np.arctan2(to_goal[:, 1], to_goal[:, 0])
-        along = to_goal[:, 0] * np.cos(phi) + to_goal[:, 1] * np.sin(phi)  # e: distance to the goal along phi
+        goal_direction = xp.arctan2(to_goal[:, 1], to_goal[:, 0])
+        along = to_goal[:, 0] * xp.cos(phi) + to_goal[:, 1] * xp.sin(phi)  # e: distance to the goal along phi
         forward = along >= 0
-        line = np.where(forward, goal_direction, wrap_angle(goal_direction + np.pi))
+        line = xp.where(forward, goal_direction, wrap_angle(goal_direction + np.pi))
         with np.errstate(all="ignore"):  # d/dt atan2(p_G - p) = ((p_G - p) x (-p')) / zeta^2
             line_rate = (to_goal[:, 1] * velocity[:, 0] - to_goal[:, 0] * velocity[:, 1]) / zeta**2
         hold = zeta < s.hold_radius
-        line = np.where(hold, phi, line)
-        line_rate = np.where(hold, 0.0, line_rate)
-        braking = np.sign(along) * np.sqrt(2 * s.terminal_accel * np.abs(along))
-        return (np.where(terminal, line, phi_d), np.where(terminal, line_rate, phi_d_rate),
-                np.where(terminal, braking, vd))
+        line = xp.where(hold, phi, line)
+        line_rate = xp.where(hold, 0.0, line_rate)
+        braking = xp.sign(along) * xp.sqrt(2 * s.terminal_accel * xp.abs(along))
+        return (xp.where(terminal, line, phi_d), xp.where(terminal, line_rate, phi_d_rate),
+                xp.where(terminal, braking, vd))
 
     def _switch(self, s: np.ndarray) -> np.ndarray:
+        xp = namespace(s)
         width = self.spec.boundary_layer
-        return np.sign(s) if width == 0 else np.clip(s / width, -1.0, 1.0)
+        return xp.sign(s) if width == 0 else xp.clip(s / width, -1.0, 1.0)
 
     def __call__(self, t: float, state: np.ndarray) -> np.ndarray:
         out = self.evaluate(t, state)
-        control = np.zeros((state.shape[0], self.plant.n_controls))
-        control[:, self.plant.control_names.index("tau_t")] = out["tau_t"]
-        control[:, self.plant.control_names.index("tau_r")] = out["tau_r"]
-        return control
+        xp = namespace(state, out["tau_t"])
+        torques, zero = {"tau_t": out["tau_t"], "tau_r": out["tau_r"]}, xp.zeros(state.shape[0])
+        return xp.stack([torques.get(name, zero) for name in self.plant.control_names], axis=1)

@@ -15,6 +15,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, TermSpec, World
 from pfnav.registry import register
 
@@ -55,10 +56,13 @@ class HeadingNoise(Term):
         n = int(np.ceil(horizon / spec.hold)) + 2
         self.samples = np.sqrt(strength / spec.hold)[:, None] * noise_samples(world.seed, indices, n)
 
-    def value(self, t: float) -> np.ndarray:
-        k = min(int(np.floor(t / self.hold + 1e-9)), self.samples.shape[1] - 1)
-        return self.samples[:, k]
+    def value(self, t) -> np.ndarray:
+        """The held sample of each point at t, (B,); t may be a tracer (the index is computed with xp)."""
+        xp = namespace(t, self.samples)
+        k = xp.clip(xp.floor(t / self.hold + 1e-9), 0, self.samples.shape[1] - 1).astype(int)
+        return xp.take(self.samples, k, axis=1)
 
     def __call__(self, t, state):
+        xp = namespace(t, state, self.samples)
         rate = self.value(t)
-        return np.stack([rate, np.zeros_like(rate)], axis=1)
+        return xp.stack([rate, xp.zeros_like(rate)], axis=1)

@@ -21,6 +21,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, TermSpec, World
 from pfnav.heading.fields import nlad_terms
 from pfnav.heading.sensors import SensorRingSpec, cone_readings
@@ -38,7 +39,7 @@ def _heading_robot():
 def target_direction(plant, state: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """psi_t: direction of the goal seen from the robot (world frame), (B,)."""
     offset = goal - plant.task_position(state)
-    return np.arctan2(offset[:, 1], offset[:, 0])
+    return namespace(offset).arctan2(offset[:, 1], offset[:, 0])
 
 
 @register("term", "nlad_heading")
@@ -99,7 +100,8 @@ class NLADHeading(Term):
         if self.relative_target:
             psi_t = psi_t - self.plant.heading(state)
         rate = nlad_terms(self.plant.heading(state), psi_t, psi_i, d_i, self.params).total
-        return np.stack([rate, np.zeros_like(rate)], axis=1)
+        xp = namespace(rate)
+        return xp.stack([rate, xp.zeros_like(rate)], axis=1)
 
 
 @register("term", "nlad_velocity")
@@ -149,15 +151,17 @@ class NLADVelocity(Term):
         """(V_tar, V_obs, w), each (B,)."""
         position = self.plant.task_position(state)
         d_i = self.readings(t, state)
-        d_min = d_i.min(axis=1) if d_i.shape[1] else np.full(len(state), np.inf)
-        d_target = np.linalg.norm(self.goal - position, axis=1)
-        v_tar = np.minimum(self.psi_dot_max * d_target, self.v_max)
-        v_obs = np.minimum(self.psi_dot_max * d_min, self.v_max)
-        return v_tar, v_obs, np.exp(-d_min / self.beta2)
+        xp = namespace(d_i, position)
+        d_min = xp.min(d_i, axis=1) if d_i.shape[1] else xp.full(state.shape[0], xp.inf)
+        d_target = xp.linalg.norm(self.goal - position, axis=1)
+        v_tar = xp.minimum(self.psi_dot_max * d_target, self.v_max)
+        v_obs = xp.minimum(self.psi_dot_max * d_min, self.v_max)
+        return v_tar, v_obs, xp.exp(-d_min / self.beta2)
 
     def __call__(self, t, state):
         v = self.plant.speed(state)
         v_tar, v_obs, w = self.desired(t, state)
         rate = (-self.target_sign * self.c1 * (1 - w) * (v - v_tar)
                 - self.obstacle_sign * self.c2 * w * (v - v_obs))
-        return np.stack([np.zeros_like(rate), rate], axis=1)
+        xp = namespace(rate)
+        return xp.stack([xp.zeros_like(rate), rate], axis=1)

@@ -17,6 +17,7 @@ from typing import ClassVar, Literal
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat
 
+from pfnav.arrays import namespace
 from pfnav.control.base import Term, TermSpec, World
 from pfnav.control.khatib import attractive_force, repulsive_force
 from pfnav.heading.fields import wrap_angle
@@ -51,7 +52,8 @@ class _KhatibForce(Term):
         position = self.plant.task_position(state)
         f = attractive_force(position, self.goal, self.xi)
         f = f + repulsive_force(position, self.obstacles, t, self.eta, self.d0, self.min_distance, self.robot_radius)
-        return np.hypot(f[:, 0], f[:, 1]), np.arctan2(f[:, 1], f[:, 0])
+        xp = namespace(f)
+        return xp.hypot(f[:, 0], f[:, 1]), xp.arctan2(f[:, 1], f[:, 0])
 
 
 @register("term", "pfm_heading")
@@ -83,18 +85,19 @@ class PFMHeading(_KhatibForce):
 
     def __call__(self, t, state):
         magnitude, psi_f = self.force(t, state)
+        xp = namespace(magnitude, state)
         if self.arctan:
-            psi_f = np.arctan(np.tan(psi_f))  # = arctan(f2/f1)
+            psi_f = xp.arctan(xp.tan(psi_f))  # = arctan(f2/f1)
         if self.unit_magnitude:
-            magnitude = np.ones_like(magnitude)
+            magnitude = xp.ones_like(magnitude)
         delta = self.plant.heading(state) - psi_f
         if self.law == "linear":
             rate = -self.k * (delta if self.unwrapped else wrap_angle(delta))
         elif self.law == "sine":
-            rate = -self.k * magnitude * np.sin(delta)
+            rate = -self.k * magnitude * xp.sin(delta)
         else:  # eq 26: k = 1/v
-            rate = -magnitude * np.sin(delta) / self.plant.speed(state)
-        return np.stack([rate, np.zeros_like(rate)], axis=1)
+            rate = -magnitude * xp.sin(delta) / self.plant.speed(state)
+        return xp.stack([rate, xp.zeros_like(rate)], axis=1)
 
 
 @register("term", "pfm_speed")
@@ -128,12 +131,13 @@ class PFMSpeed(_KhatibForce):
 
     def __call__(self, t, state):
         magnitude, psi_f = self.force(t, state)
+        xp = namespace(magnitude, state)
         v = self.plant.speed(state)
-        along = np.cos(self.plant.heading(state) - psi_f) if self.projection else 1.0
+        along = xp.cos(self.plant.heading(state) - psi_f) if self.projection else 1.0
         rate = magnitude * along - self.kd * v
         if self.min_speed is not None:
             # braking at most exponential toward min_speed: the exact solution never crosses it, and RK4's
             # map of v' = -v/tau stays positive for dt/tau < 2.78; with tau = 5 ms the limit only acts
             # within a few mm/s of min_speed (340 m/s^2 at 1.7 m/s), so eq 27 is otherwise unchanged
-            rate = np.maximum(rate, -(v - self.min_speed) / self.brake_time)
-        return np.stack([np.zeros_like(rate), rate], axis=1)
+            rate = xp.maximum(rate, -(v - self.min_speed) / self.brake_time)
+        return xp.stack([xp.zeros_like(rate), rate], axis=1)

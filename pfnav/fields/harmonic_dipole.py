@@ -28,6 +28,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from pfnav.arrays import is_jax, namespace
+
 
 def _dot(a, b):
     return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]
@@ -38,10 +40,11 @@ def collision_cone(position, robot_velocity, centre, obstacle_velocity):
 
     V_r < 0: the two approach each other. Eq 16 (with constant velocities a collision is coming iff
     V_theta^2 <= R^2 V_r^2 / (r^2 - R^2)) is :func:`in_collision_cone`."""
-    rel = np.asarray(centre) - position
-    r = np.sqrt(_dot(rel, rel))
-    e = rel / np.maximum(r, 1e-300)[..., None]
-    w = np.asarray(obstacle_velocity) - robot_velocity
+    xp = namespace(position, robot_velocity, centre, obstacle_velocity)
+    rel = xp.asarray(centre) - position
+    r = xp.sqrt(_dot(rel, rel))
+    e = rel / xp.maximum(r, 1e-300)[..., None]
+    w = xp.asarray(obstacle_velocity) - robot_velocity
     return r, _dot(w, e), e[..., 0] * w[..., 1] - e[..., 1] * w[..., 0]
 
 
@@ -80,10 +83,12 @@ def security_radius(r, v_r, v_theta, law: DipoleLaw, branch=None):
     index 0 of the leading axis, used along all of it.
 
     beta = 0 (heading straight at each other) makes h/(r beta) infinite, so R~ = Rbar."""
-    speed = np.hypot(v_theta, v_r)
-    beta = np.divide(np.abs(v_theta), speed, out=np.ones_like(speed), where=speed > 0)
+    xp = namespace(r, v_r, v_theta)
+    speed = xp.hypot(v_theta, v_r)
+    moving = speed > 0
+    beta = xp.where(moving, xp.abs(v_theta) / xp.where(moving, speed, 1.0), 1.0)
     if law.no_beta:
-        beta = np.ones_like(beta)
+        beta = xp.ones_like(beta)
     with np.errstate(divide="ignore"):
         raised = law.R + law.h / (r * beta)
     if branch is None or isinstance(branch, str):
@@ -91,10 +96,10 @@ def security_radius(r, v_r, v_theta, law: DipoleLaw, branch=None):
         approaching = closing & (speed >= law.speed_floor)
         grown = approaching & (raised < law.R_max)
         if branch == "first":
-            approaching, grown = (np.broadcast_to(b[:1], r.shape) for b in (approaching, grown))
+            approaching, grown = (xp.broadcast_to(b[:1], r.shape) for b in (approaching, grown))
     else:
-        approaching, grown = (np.broadcast_to(b, r.shape) for b in branch)
-    radius = np.where(grown, raised, np.where(approaching, law.R_max, law.R))
+        approaching, grown = (xp.broadcast_to(b, r.shape) for b in branch)
+    radius = xp.where(grown, raised, xp.where(approaching, law.R_max, law.R))
     return radius, beta, approaching, grown
 
 
@@ -109,7 +114,8 @@ def dipole_field(position, goal, centre, radius, D, obstacle_sign: float = 1.0):
 
 def radius_gradient_term(r, radius, D, beta, h):
     """E2(r) of eq 26: the radial part of -grad U from R~ = R + h/(r beta) depending on r (> 0 for r < R~)."""
-    return h * (D * np.log(radius / r) + radius + D) / (r**2 * beta * (radius + D) ** 2)
+    xp = namespace(r, radius, D, beta)
+    return h * (D * xp.log(radius / r) + radius + D) / (r**2 * beta * (radius + D) ** 2)
 
 
 def time_varying_field(position, robot_velocity, goal, centre, obstacle_velocity, law: DipoleLaw, branch=None):
@@ -119,20 +125,22 @@ def time_varying_field(position, robot_velocity, goal, centre, obstacle_velocity
     d = r - R~ (the distance used by the multi-obstacle algorithm), and the radius branch (approaching,
     grown; see :func:`security_radius`, which ``branch`` is passed to)."""
     r, v_r, v_theta = collision_cone(position, robot_velocity, centre, obstacle_velocity)
+    xp = namespace(r, goal)
     if law.collision_cone:
         radius, beta, approaching, grown = security_radius(r, v_r, v_theta, law, branch)
     else:
-        radius, beta = np.full_like(r, law.R), np.ones_like(r)
+        radius, beta = xp.full_like(r, law.R), xp.ones_like(r)
         approaching = grown = np.zeros(r.shape, dtype=bool)
-    diff = np.asarray(centre) - goal
-    D = np.sqrt(_dot(diff, diff)) * np.ones_like(r)
-    strength = np.full_like(r, law.R) if law.rho1_fixed else radius
+    diff = xp.asarray(centre) - goal
+    D = xp.sqrt(_dot(diff, diff)) * xp.ones_like(r)
+    strength = xp.full_like(r, law.R) if law.rho1_fixed else radius
     E = dipole_field(position, goal, centre, strength, D, -1.0 if law.obstacle_sign else 1.0)
-    if law.radius_gradient and np.any(grown):
+    # eagerly E2 is skipped where no radius has grown (the same E); traced, it is always added (masked)
+    if law.radius_gradient and (is_jax(grown) or np.any(grown)):
         with np.errstate(all="ignore"):
-            e2 = np.where(grown, radius_gradient_term(r, radius, D, beta, law.h), 0.0)
+            e2 = xp.where(grown, radius_gradient_term(r, radius, D, beta, law.h), 0.0)
         if law.e2_sign:
             e2 = -e2
-        E = E + (e2 / np.maximum(r, 1e-300))[..., None] * (position - centre)
+        E = E + (e2 / xp.maximum(r, 1e-300))[..., None] * (position - centre)
     return E, {"r": r, "V_r": v_r, "V_theta": v_theta, "beta": beta, "radius": radius, "d": r - radius,
                "approaching": approaching, "grown": grown}

@@ -13,29 +13,33 @@ from __future__ import annotations
 
 import numpy as np
 
+from pfnav.arrays import namespace
+
 
 def nearest_obstacle(d: np.ndarray) -> np.ndarray:
     """Index ``(...)`` of the obstacle with the smallest d (the first of equals)."""
-    return np.argmin(d, axis=-1)
+    return namespace(d).argmin(d, axis=-1)
 
 
 def blend_weights(d: np.ndarray, tolerance: float, nearest: np.ndarray | None = None) -> np.ndarray:
     """mu ``(..., n)`` from the security-circle distances d ``(..., n)``; the nearest has mu = 1."""
+    xp = namespace(d, nearest)
     if nearest is None:
-        reference = np.min(d, axis=-1, keepdims=True)
+        reference = xp.min(d, axis=-1, keepdims=True)
     else:
-        chosen = np.arange(d.shape[-1]) == np.asarray(nearest)[..., None]  # one-hot (..., n)
-        reference = np.sum(np.where(chosen, d, 0.0), axis=-1, keepdims=True)
+        chosen = xp.arange(d.shape[-1]) == xp.asarray(nearest)[..., None]  # one-hot (..., n)
+        reference = xp.sum(xp.where(chosen, d, 0.0), axis=-1, keepdims=True)
     delta = d - reference
     if tolerance <= 0:
         if nearest is None:
             return (delta <= 0).astype(float)
-        return np.broadcast_to(chosen, d.shape).astype(float)
-    return np.where(delta > tolerance, 0.0, 1.0 - delta / tolerance)
+        return xp.broadcast_to(chosen, d.shape).astype(float)
+    return xp.where(delta > tolerance, 0.0, 1.0 - delta / tolerance)
 
 
 def blend(fields: np.ndarray, d: np.ndarray, tolerance: float,
           nearest: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """``(E_chosen (..., 2), mu (..., n))`` from per-obstacle fields ``(..., n, 2)``."""
+    xp = namespace(fields, d)
     mu = blend_weights(d, tolerance, nearest)
-    return np.sum(mu[..., None] * fields, axis=-2) / np.sum(mu, axis=-1)[..., None], mu
+    return xp.sum(mu[..., None] * fields, axis=-2) / xp.sum(mu, axis=-1)[..., None], mu

@@ -36,6 +36,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from pfnav.arrays import namespace
+
 TWO_PI = 2.0 * np.pi
 IMAGES = TWO_PI * np.arange(-2, 3)  # 2 pi k, |k| <= 2: the periodic images of eq 18
 
@@ -50,12 +52,13 @@ class HeadingTerms(NamedTuple):
 
 def wrap_angle(x):
     """Wrap angles to (-pi, pi]."""
-    return np.pi - np.mod(np.pi - np.asarray(x, dtype=float), TWO_PI)
+    xp = namespace(x)
+    return np.pi - xp.mod(np.pi - xp.asarray(x, dtype=float), TWO_PI)
 
 
 def _align(a, ndim: int, trailing: int = 0) -> np.ndarray:
     """Reshape ``a`` batch-first so that it broadcasts against an array with ``ndim`` axes (+ trailing)."""
-    a = np.asarray(a, dtype=float)
+    a = namespace(a).asarray(a, dtype=float)
     nb = a.ndim - trailing
     if a.ndim == 0 or nb >= ndim:
         return a
@@ -83,12 +86,14 @@ class NLADParams:
 
 def nlad_lambda(d, beta1: float, beta2: float):
     """Eq 19: lambda_i = beta1 exp(-d_i / beta2); 0 for d_i = inf (nothing detected)."""
-    return beta1 * np.exp(-np.asarray(d, dtype=float) / beta2)
+    xp = namespace(d, beta1, beta2)
+    return beta1 * xp.exp(-xp.asarray(d, dtype=float) / beta2)
 
 
 def nlad_sigma(d, dtheta: float, robot_radius: float):
     """Eq 20: sigma_i = atan(tan(dtheta/2) + R / (R + d_i))."""
-    return np.arctan(np.tan(dtheta / 2.0) + robot_radius / (robot_radius + np.asarray(d, dtype=float)))
+    xp = namespace(d)
+    return xp.arctan(np.tan(dtheta / 2.0) + robot_radius / (robot_radius + xp.asarray(d, dtype=float)))
 
 
 def forcelet(phi, psi, lam, sigma, periodic: str = "images"):
@@ -99,13 +104,14 @@ def forcelet(phi, psi, lam, sigma, periodic: str = "images"):
     lambda sigma^2 exp(-x^2 / (2 sigma^2)) of section 3.2. "principal" keeps eq 18 literally on
     (-pi, pi] and has a jump at psi + pi. All arguments broadcast (numpy rules).
     """
-    delta = wrap_angle(np.asarray(phi, dtype=float) - psi)
-    two_s2 = 2.0 * np.asarray(sigma, dtype=float) ** 2
+    xp = namespace(phi, psi, lam, sigma)
+    delta = wrap_angle(xp.asarray(phi, dtype=float) - psi)
+    two_s2 = 2.0 * xp.asarray(sigma, dtype=float) ** 2
     if periodic == "principal":
-        shape = delta * np.exp(-(delta**2) / two_s2)
+        shape = delta * xp.exp(-(delta**2) / two_s2)
     elif periodic == "images":
         x = delta[..., None] + IMAGES  # trailing axis: the images k = -2..2
-        shape = np.sum(x * np.exp(-(x**2) / two_s2[..., None]), axis=-1)
+        shape = xp.sum(x * xp.exp(-(x**2) / two_s2[..., None]), axis=-1)
     else:
         raise ValueError(f"periodic must be 'images' or 'principal', not {periodic!r}")
     return lam * shape
@@ -113,7 +119,8 @@ def forcelet(phi, psi, lam, sigma, periodic: str = "images"):
 
 def nlad_target(phi, psi_t, lambda_t: float):
     """Eq 22: f_tar = -lambda_t sin(phi - psi_t)."""
-    return -lambda_t * np.sin(np.asarray(phi, dtype=float) - psi_t)
+    xp = namespace(phi, psi_t, lambda_t)
+    return -lambda_t * xp.sin(xp.asarray(phi, dtype=float) - psi_t)
 
 
 def nlad_terms(phi, psi_t, psi_obs, d_obs, p: NLADParams) -> HeadingTerms:
@@ -122,14 +129,15 @@ def nlad_terms(phi, psi_t, psi_obs, d_obs, p: NLADParams) -> HeadingTerms:
     ``psi_obs`` and ``d_obs``: virtual-obstacle directions and readings with a trailing sensor axis (n,);
     ``d_obs = inf`` switches a sensor off. ``psi_t``: target direction (batch array or scalar).
     """
-    phi = np.asarray(phi, dtype=float)
+    xp = namespace(phi, psi_t, psi_obs, d_obs, p.beta1, p.beta2, p.lambda_t)
+    phi = xp.asarray(phi, dtype=float)
     target = nlad_target(phi, _align(psi_t, phi.ndim), p.lambda_t)
     psi_i = _align(psi_obs, phi.ndim, trailing=1)
     d_i = _align(d_obs, phi.ndim, trailing=1)
-    lam = nlad_lambda(d_i, p.beta1, p.beta2) if p.distance_decay else np.where(np.isfinite(d_i), p.beta1, 0.0)
-    sig = nlad_sigma(np.where(np.isfinite(d_i), d_i, 0.0), p.dtheta, p.robot_radius)
+    lam = nlad_lambda(d_i, p.beta1, p.beta2) if p.distance_decay else xp.where(xp.isfinite(d_i), p.beta1, 0.0)
+    sig = nlad_sigma(xp.where(xp.isfinite(d_i), d_i, 0.0), p.dtheta, p.robot_radius)
     if not p.sigma_robot_term:
-        sig = np.full_like(sig, p.dtheta / 2.0)
+        sig = xp.full_like(sig, p.dtheta / 2.0)
     obstacle = p.obstacle_sign * forcelet(phi[..., None], psi_i, lam, sig, p.periodic).sum(axis=-1)
     return HeadingTerms(target, obstacle, target + obstacle)
 

@@ -33,6 +33,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, NonNegativeFloat, PositiveFloat, PositiveInt
 
+from pfnav.arrays import namespace
 from pfnav.heading.fields import NLADParams, wrap_angle
 
 
@@ -91,52 +92,65 @@ class SensorRingSpec(BaseModel):
 
 def _circle_reading(p, axis, half, center, radius):
     """(ray length, ray angle) from centres p (B,1,2) to a disc, cone axes ``axis`` (B,n), half-angle half."""
+    xp = namespace(p, axis, center, radius)
     w = center - p
-    dist = np.hypot(w[..., 0], w[..., 1])
-    alpha = np.arctan2(w[..., 1], w[..., 0])
+    dist = xp.hypot(w[..., 0], w[..., 1])
+    alpha = xp.arctan2(w[..., 1], w[..., 0])
     delta = wrap_angle(alpha - axis)
-    off = np.where(np.abs(delta) <= half, 0.0, delta - np.sign(delta) * half)  # centre vs closest ray
-    disc = radius**2 - (dist * np.sin(off)) ** 2
-    hit = (disc >= 0.0) & (np.cos(off) > 0.0)
-    ray = np.where(hit, dist * np.cos(off) - np.sqrt(np.maximum(disc, 0.0)), np.inf)
-    return np.where(dist <= radius, 0.0, ray), alpha - off
+    off = xp.where(xp.abs(delta) <= half, 0.0, delta - xp.sign(delta) * half)  # centre vs closest ray
+    disc = radius**2 - (dist * xp.sin(off)) ** 2
+    hit = (disc >= 0.0) & (xp.cos(off) > 0.0)
+    ray = xp.where(hit, dist * xp.cos(off) - xp.sqrt(xp.maximum(disc, 0.0)), xp.inf)
+    return xp.where(dist <= radius, 0.0, ray), alpha - off
 
 
 def _traced_reading(p, axis, half, obstacle, t, ring: SensorRingSpec, limit: float):
-    """(minimum over n_rays sphere-traced rays of each cone, its ray angle); p (B,1,2), axis (B,n)."""
+    """(minimum over n_rays sphere-traced rays of each cone, its ray angle); p (B,1,2), axis (B,n).
+
+    The ray points are laid out rays first, batch last ``(n, r, B, 2)`` for the signed distance, so that a
+    geometry with per-point parameters (``(B, 2)`` centre) pairs each point's rays with its own obstacle."""
+    xp = namespace(p, axis)
     offsets = np.linspace(-half, half, ring.n_rays) if ring.n_rays > 1 else np.zeros(1)
     angles = axis[..., None] + offsets  # (B, n, r)
-    u = np.stack([np.cos(angles), np.sin(angles)], axis=-1)
-    origin = np.broadcast_to(p[..., None, :], u.shape)
-    s = np.zeros(angles.shape)
+    u = xp.stack([xp.cos(angles), xp.sin(angles)], axis=-1)
+    origin = p[..., None, :]  # (B, 1, 1, 2)
+
+    def distance(s):
+        points = xp.moveaxis(origin + s[..., None] * u, 0, -2)  # (n, r, B, 2)
+        return xp.moveaxis(obstacle.signed_distance(points, t), -1, 0)  # (B, n, r)
+
+    s = xp.zeros(angles.shape)
     tol = 1e-6
     for _ in range(ring.trace_steps):
-        sd = obstacle.signed_distance((origin + s[..., None] * u).reshape(-1, 2), t).reshape(s.shape)
-        s = np.where(sd > tol, np.minimum(s + sd, limit), s)
-    sd = obstacle.signed_distance((origin + s[..., None] * u).reshape(-1, 2), t).reshape(s.shape)
-    length = np.where(sd <= 1e-3, s, np.inf)
-    best = np.argmin(length, axis=-1)[..., None]
-    return np.take_along_axis(length, best, -1)[..., 0], np.take_along_axis(angles, best, -1)[..., 0]
+        sd = distance(s)
+        s = xp.where(sd > tol, xp.minimum(s + sd, limit), s)
+    length = xp.where(distance(s) <= 1e-3, s, xp.inf)
+    best = xp.argmin(length, axis=-1)[..., None]
+    return xp.take_along_axis(length, best, -1)[..., 0], xp.take_along_axis(angles, best, -1)[..., 0]
 
 
 def cone_readings(position: np.ndarray, phi: np.ndarray, obstacles, t: float,
                   ring: SensorRingSpec) -> tuple[np.ndarray, np.ndarray]:
-    """(psi (B, n), d (B, n)): virtual-obstacle directions (world frame) and readings (m, inf = nothing)."""
-    from pfnav.obstacles.shapes import CircleSpec
+    """(psi (B, n), d (B, n)): virtual-obstacle directions (world frame) and readings (m, inf = nothing).
 
-    axis = np.asarray(phi, dtype=float)[:, None] + ring.angles  # (B, n)
-    p = np.asarray(position, dtype=float)[:, None, :]
+    Each obstacle is read with its built geometry and path (per-point parameters where a sweep draws them)."""
+    from pfnav.obstacles.shapes import Disc
+
+    xp = namespace(position, phi)
+    axis = xp.asarray(phi, dtype=float)[:, None] + ring.angles  # (B, n)
+    p = xp.asarray(position, dtype=float)[:, None, :]
     half = ring.dtheta / 2.0
     limit = min(ring.max_range + ring.robot_radius, 1e3)
-    ray, direction = np.full(axis.shape, np.inf), axis.copy()
+    ray, direction = xp.full(axis.shape, xp.inf), axis
     for obstacle in obstacles:
-        if isinstance(obstacle.shape, CircleSpec):
-            center = np.asarray(obstacle.shape.center) + obstacle.motion.offset(t)
-            length, angle = _circle_reading(p, axis, half, center, obstacle.shape.radius)
+        if isinstance(obstacle.geometry, Disc):  # exact; centre (B, 2) or (2,), radius (B,) or ()
+            centre = obstacle.centre(t)[..., None, :]
+            radius = namespace(obstacle.geometry.radius).asarray(obstacle.geometry.radius)[..., None]
+            length, angle = _circle_reading(p, axis, half, centre, radius)
         else:
             length, angle = _traced_reading(p, axis, half, obstacle, t, ring, limit)
         closer = length < ray
-        ray, direction = np.where(closer, length, ray), np.where(closer, angle, direction)
-    reading = np.maximum(ray - ring.robot_radius, 0.0)
+        ray, direction = xp.where(closer, length, ray), xp.where(closer, angle, direction)
+    reading = xp.maximum(ray - ring.robot_radius, 0.0)
     psi = direction if ring.virtual_direction == "bearing" else axis
-    return psi, np.where(reading <= ring.max_range, reading, np.inf)
+    return psi, xp.where(reading <= ring.max_range, reading, xp.inf)

@@ -9,8 +9,7 @@ from __future__ import annotations
 
 from typing import ClassVar, Literal
 
-import numpy as np
-
+from pfnav.arrays import namespace
 from pfnav.plants.base import PlantSpec
 from pfnav.plants.vehicle import PlanarVehicle
 from pfnav.registry import register
@@ -40,14 +39,16 @@ class HeadingRobot(PlanarVehicle):
         self.turn = -1.0 if clockwise else 1.0
 
     def derivative(self, t, state, control):
+        xp = namespace(state, control)
         phi, v = state[:, 2], state[:, 3]
-        return np.stack([v * np.cos(phi), self.turn * v * np.sin(phi), control[:, 0], control[:, 1]], axis=1)
+        return xp.stack([v * xp.cos(phi), self.turn * v * xp.sin(phi), control[:, 0], control[:, 1]], axis=1)
 
     def jacobian(self, state):
         """d(x', y') / d(phi, v): the velocity Jacobian (heading terms do not use ``to_generalized``)."""
+        xp = namespace(state)
         phi, v = state[:, 2], state[:, 3]
-        c, s = np.cos(phi), np.sin(phi)
-        return np.stack([np.stack([-v * s, c], axis=1), np.stack([v * c, s], axis=1)], axis=1)
+        c, s = xp.cos(phi), xp.sin(phi)
+        return xp.stack([xp.stack([-v * s, c], axis=1), xp.stack([v * c, s], axis=1)], axis=1)
 
     def configuration_from_task(self, position):
         raise NotImplementedError("heading_robot has no inverse kinematics: use heading terms, not joint PD")

@@ -24,9 +24,8 @@ def spec_from_yaml(text: str):
 # Components whose numerics are not yet written against pfnav.arrays: they must fail to trace (so that this
 # list is kept true), and systems using them run on the numpy engine with one note.
 NOT_YET_COMPILED = {
-    "plant": {"heading_robot", "tentacle_arm"},
-    "term": {"harmonic_clamp", "harmonic_lac", "harmonic_ppc", "harmonic_smc", "heading_noise", "nlad_heading",
-             "nlad_velocity", "normal_damping", "pfm_heading", "pfm_speed", "tentacle_gravity_compensation",
+    "plant": {"tentacle_arm"},
+    "term": {"harmonic_clamp", "harmonic_lac", "harmonic_ppc", "normal_damping", "tentacle_gravity_compensation",
              "tentacle_repulsion"},
     "constraint": set(),
     "shape": set(),
