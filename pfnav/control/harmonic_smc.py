@@ -34,7 +34,7 @@ centre, a polygon's vertex mean) and their velocities, as in the paper (x_O, y_O
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat, PositiveFloat, model_validator
@@ -104,6 +104,10 @@ class HarmonicSMCSpec(TermSpec):
             raise ValueError(f"harmonic_smc: hold_radius ({self.hold_radius}) must be below terminal_radius "
                              f"({self.terminal_radius})")
         return self
+
+    # The component tests' world has a disc at the origin: a goal there too cancels the dipole (D = 0, rho1 = 1,
+    # E = 0 up to rounding, phi_d of eq 7 undefined), so the example's goal is away from it.
+    example_goal: ClassVar[tuple[float, float]] = (-1.0, -1.0)
 
     @classmethod
     def example_plant(cls):

@@ -50,7 +50,9 @@ def _world_for(spec):
 
     plant = plant_spec.build([plant_spec] * BATCH)
     obstacles = [Obstacle("disc", CircleSpec(center=(0.0, 0.0), radius=0.3), StaticSpec())]
-    return World(plant=plant, goal=np.zeros((BATCH, len(plant.task_names))), obstacles=obstacles)
+    # a spec may place the goal away from the disc (default: at its centre, the origin)
+    goal = np.asarray(getattr(spec, "example_goal", (0.0,) * len(plant.task_names)), dtype=float)
+    return World(plant=plant, goal=np.tile(goal, (BATCH, 1)), obstacles=obstacles)
 
 
 @pytest.mark.parametrize("cls", _params("term"))
