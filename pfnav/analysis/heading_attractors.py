@@ -70,6 +70,17 @@ def tracking_metrics(t, offsets, settle_time: float, angle_deg: float) -> dict:
             "excursion_intervals": [[a, b + dt] for a, b in runs]}
 
 
+def _in_every_row(state: np.ndarray, system) -> np.ndarray:
+    """One logged state as a batch (every row): a term's obstacles are per point, so row b of its answer is
+    batch row b's own reading of that state."""
+    return np.repeat(state[None], system.initial.shape[0], axis=0)
+
+
+def _row_of(values: tuple, b: int) -> tuple:
+    """Row ``b`` (kept as a batch of one) of each array of a term's answer."""
+    return tuple(v[b : b + 1] for v in values) if isinstance(values, tuple) else values[b : b + 1]
+
+
 def _worst(per_realisation: list[dict]) -> dict:
     """The tracking metrics of the worst realisation, field by field (largest offset, latest time)."""
     worst = dict(per_realisation[0])
@@ -144,7 +155,7 @@ class HeadingAttractorsSpec(AnalysisSpec):
         term = system.terms[system.term_names.index(self.term)]
         rows = result.rows(b)
         t, states = result.t[rows], result.states[rows, b]
-        readings = [term.readings(tk, states[k:k + 1]) for k, tk in enumerate(t)]
+        readings = [_row_of(term.readings(tk, _in_every_row(states[k], system)), b) for k, tk in enumerate(t)]
         psi_i = np.concatenate([r[0] for r in readings])
         d_i = np.concatenate([r[1] for r in readings])
         psi_t = target_direction(system.plant, states, system.goal[b : b + 1])
@@ -171,8 +182,9 @@ class HeadingAttractorsSpec(AnalysisSpec):
         velocity = system.terms[system.term_names.index(self.velocity_term)]
         rows = result.rows(b)
         t, states = result.t[rows], result.states[rows, b]
-        desired = [velocity.desired(tk, states[k:k + 1]) for k, tk in enumerate(t)]
-        readings = np.array([np.min(velocity.readings(tk, states[k:k + 1])) for k, tk in enumerate(t)])
+        desired = [_row_of(velocity.desired(tk, _in_every_row(states[k], system)), b) for k, tk in enumerate(t)]
+        readings = np.array([np.min(_row_of(velocity.readings(tk, _in_every_row(states[k], system)), b))
+                             for k, tk in enumerate(t)])
         k = int(np.argmin(readings))
         v = float(system.plant.speed(states[k:k + 1])[0])
         v_tar, v_obs, w = (float(x[0]) for x in desired[k])
