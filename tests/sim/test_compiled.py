@@ -24,8 +24,8 @@ def spec_from_yaml(text: str):
 # Components whose numerics are not yet written against pfnav.arrays: they must fail to trace (so that this
 # list is kept true), and systems using them run on the numpy engine with one note.
 NOT_YET_COMPILED = {
-    "plant": {"heading_robot"},
-    "term": {"harmonic_smc", "heading_noise", "nlad_heading", "nlad_velocity", "pfm_heading", "pfm_speed"},
+    "plant": set(),
+    "term": set(),
     "constraint": set(),
     "shape": set(),
     "motion": set(),
