@@ -61,15 +61,15 @@ expect:
     quote: "It smoothly deflects the motion away from the obstacles in a manner that prevents collision"
     figure: fig8
   # The 2 cm margin is not the paper's (it says "prevents collision", claimed above), and over the 60 targets
-  # of ex2_targets_sweep it holds at 34/60 only: the verdict follows the rate (issue 19 item 2), a finding.
+  # of ex2_targets_sweep it holds at 26/60 only: the verdict follows the rate (issue 19 item 2), a finding.
   - kind: finding
     metric: min_clearance
     op: ge
     value: 0.02
-    claim: "Fig 8: >= 2 cm clearance at the shipped target (4.4 cm), but at only 34/60 targets (ex2_targets_sweep)"
+    claim: "Fig 8: >= 2 cm clearance at the shipped target (4.4 cm), but at only 26/60 targets (ex2_targets_sweep)"
     quote: "the LAC yanked the arm from the local equilibrium zone and drove it around the obstacle"
     note: "A margin chosen for 'prevents collision' (the paper gives none). Measured 4.4 cm here; over 60
-      seeded targets 34/60 keep >= 2 cm (smallest 3 mm, none touches): see ex2_targets_sweep.yaml."
+      seeded targets 26/60 keep >= 2 cm over every integration step (smallest 3 mm, none touches): see ex2_targets_sweep.yaml."
     figure: fig8
   - kind: paper
     metric: term_active_time.lac

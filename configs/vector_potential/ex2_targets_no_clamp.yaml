@@ -13,7 +13,7 @@ sweep:
   save_timeseries: false
 sim:
   # dt 0.04 (the single runs use 0.02): checked on the Fig 8 sweep, the same reached / collided verdict at
-  # all 60 targets, clearances within 7.6 mm (2 cm clearance: 34/60 at 0.04, 33/60 at 0.02); 2.5x faster.
+  # all 60 targets, clearances within 7.6 mm (2 cm clearance, on the samples then: 34/60 at 0.04, 33/60 at 0.02); 2.5x faster.
   dt: 0.04
   record_dt: 0.1
   batch_size: 30

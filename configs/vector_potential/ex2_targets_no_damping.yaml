@@ -15,7 +15,7 @@ sweep:
   save_timeseries: false
 sim:
   dt: 0.04             # as ex2_targets_sweep.yaml (the check of dt 0.04 against 0.02 is described there)
-  record_dt: 0.1       # path_jitter from 0.1 s samples here and in ex2_targets_sweep alike
+  record_dt: 0.1       # motion_jitter from 0.1 s samples here and in ex2_targets_sweep alike
   batch_size: 30
 figures:
   - type: workspace_targets
@@ -57,16 +57,20 @@ expect:
       top face's band at 100 s (23-39 sign changes of the normal velocity, moving at 0.08-0.55 m/s;
       targets x = 2.7-3.5, where the way round changes side)."
     figure: ex2_targets_no_damping
+  # Shakiness over the motion only (motion_jitter: the normal acceleration's RMS over the samples that move
+  # >= 1 cm/s), so the time at rest after arrival does not dilute it and the ratio does not depend on the
+  # horizon (issue 19 item 4); path_jitter, the RMS over the whole run, gave 32/60.
   - kind: finding
-    metric: path_jitter
+    metric: motion_jitter
     op: gt
     value_from: {run: vector_potential/ex2_targets_sweep, factor: 1.25, paired: true}
     over: rate
     min_rate: 0.4
     max_rate: 0.7
-    claim: "(sweep) the path is shakier (jitter > 1.25x) than Fig 8's at the same target at only part of them"
+    claim: "(sweep) the path is shakier (motion jitter > 1.25x) than Fig 8's at the same target at only part of them"
     quote: "In Figure-9 the damping along the normal is removed. This results in a shaky path."
-    note: "Measured (seed 3): 32/60 targets (shipped target: 1.42x). Where the arm goes through the
-      rectangle the path is a smooth straight fall (no shake at all), and the joint PD's kd = 3 damps the
-      normal motion about as much as the normal damping does (ex2_no_damping.yaml)."
+    note: "Measured (seed 3): 26/60 targets (ratio median 1.18, range 0.69-1.58); 24 of the 34 that keep
+      out of the rectangle. Where the arm goes through the rectangle the path is a smooth straight fall
+      (no shake at all), and the joint PD's kd = 3 damps the normal motion about as much as the normal
+      damping does (ex2_no_damping.yaml)."
     figure: ex2_targets_no_damping

@@ -16,7 +16,7 @@ sweep:
   save_timeseries: false
 sim:
   # dt 0.04 (the single runs use 0.02): checked on the Fig 8 sweep, the same reached / collided verdict at
-  # all 60 targets, clearances within 7.6 mm (2 cm clearance: 34/60 at 0.04, 33/60 at 0.02); 2.5x faster.
+  # all 60 targets, clearances within 7.6 mm (2 cm clearance, on the samples then: 34/60 at 0.04, 33/60 at 0.02); 2.5x faster.
   dt: 0.04
   record_dt: 0.1       # metrics only (no time series saved)
   batch_size: 30       # two batches: one per worker on 2 cores
@@ -53,11 +53,12 @@ expect:
     max_rate: 0.7
     claim: "(sweep) Fig 8's >= 2 cm clearance (shipped target: 4.4 cm) holds for only part of the targets"
     quote: "the LAC yanked the arm from the local equilibrium zone and drove it around the obstacle"
-    note: "Measured (seed 3): 34/60 targets keep >= 2 cm, the smallest clearance is 3.0 mm (none touches).
+    note: "Measured (seed 3): 26/60 targets keep >= 2 cm over every integration step (34/60 when only the
+      0.1 s samples counted, before MetricStream.between), the smallest clearance is 3.0 mm (none touches).
       The closest approaches are at the convex corner where the arm leaves Gamma_o (the bottom-left one
       for targets going round the left end): u_g and the LAC both pull the arm round it, e.g. target
       (3.25, -0.03): 1.8 mm at (0.598, 0.807), t = 15.4 s, moving down the left face at 0.5 m/s. The
-      normal damping gain (not given by the paper) moves the rate but does not make it 60/60: 34/60 at
+      normal damping gain (not given by the paper) moves the rate but does not make it 60/60 (on the 0.1 s samples): 34/60 at
       b = 2 (shipped), 36/60 at b = 4, 47/60 at b = 8 (reached 57, 56, 57 of 60; 0 penetrations each
       time). The PD's push into the left face near that corner is 1.05 N for (3.25, -0.03) (radially
       kp (r_d - r) = 0.5 (3.25 - 1.0)), as large as the PPC's static gain a0; a static gain that dominates it (harmonic_ppc and harmonic_clamp

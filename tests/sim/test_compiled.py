@@ -21,7 +21,8 @@ def spec_from_yaml(text: str):
 
     return validate_spec(yaml.safe_load(text), "test spec")
 
-# Components whose numerics are not yet written against pfnav.arrays: they must fail to trace (so that this
+# Components whose numerics are not yet written against pfnav.arrays (none now: every registered component
+# traces): they must fail to trace (so that this
 # list is kept true), and systems using them run on the numpy engine with one note.
 NOT_YET_COMPILED = {
     "plant": set(),
