@@ -6,9 +6,7 @@ here (same seed, same draws) so that their claims, sweep.csv columns and integra
 `pfnav check harmonic_smc` runs all 1000."""
 
 import csv
-import functools
 import json
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -55,9 +53,8 @@ def outcomes(tmp_path_factory):
     out = tmp_path_factory.mktemp("hsmc")
     # the runs the tests below read (every config's claims: `pfnav check harmonic_smc`, CI's second step)
     files = [f for f in _configs_for("harmonic_smc", CONFIGS) if f.stem in ("scenario", "monte_carlo")]
-    # The configs are independent: two at a time (this machine has 2 cores), sweeps on one worker each.
-    with ProcessPoolExecutor(2) as pool:
-        runs = list(pool.map(functools.partial(_run, out=out), files))
+    # in this process, one after the other: a process that has started jax must not fork (pfnav/arrays.py)
+    runs = [_run(path, out) for path in files]
     for run in runs:  # after all runs: static_radius, hard_scene_fine compare with other runs
         spec = load_spec(run.path)
         metrics = json.loads((run.run_dir / "metrics.json").read_text())
