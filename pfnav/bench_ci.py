@@ -18,7 +18,7 @@ from pathlib import Path
 def timed(command: list[str], cwd: Path, env: dict) -> tuple[float, int, str]:
     started = time.perf_counter()
     done = subprocess.run(command, cwd=cwd, env=env, capture_output=True, text=True)
-    tail = (done.stdout + done.stderr).strip().splitlines()[-3:]
+    tail = (done.stdout.strip() or done.stderr.strip()).splitlines()[-2:]  # the summary lines (progress: stderr)
     return time.perf_counter() - started, done.returncode, " / ".join(tail)
 
 
