@@ -92,6 +92,10 @@ class EnergyModel:
     def control_power(self, state: np.ndarray, control: np.ndarray) -> np.ndarray:
         return namespace(state, control).sum(self.velocity(state) * control, axis=1)
 
+    def power(self, t: float, state: np.ndarray, control: np.ndarray) -> np.ndarray:
+        """q' . u - P_loss: the rate of the work the balance integrates (both engines, at RK4's stages)."""
+        return self.control_power(state, control) - self.loss_power(t, state)
+
 
 class PointMass1DEnergy(EnergyModel):
     def kinetic(self, state):

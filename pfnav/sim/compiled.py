@@ -273,7 +273,7 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             """(x', q' . u - P_loss) under ``control``: the power only for a plant with an energy model."""
             if energy is None:
                 return plant.derivative(t, x, control), jnp.zeros(x.shape[0])
-            return plant.derivative(t, x, control), energy.control_power(x, control) - energy.loss_power(t, x)
+            return plant.derivative(t, x, control), energy.power(t, x, control)
 
         @jax.jit  # traced once for every stage that calls it: half the tracing and lowering
         def derivative(t, x):
@@ -514,8 +514,7 @@ def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None 
              np.zeros(batch))
     with np.errstate(all="ignore"):  # RK4's first stage of step 1: the control of sample 0
         energy = stream.energy.model if stream.energy is not None else None
-        power0 = (energy.control_power(state0, total0) - energy.loss_power(0.0, state0)) if energy is not None \
-            else np.zeros(batch)
+        power0 = energy.power(0.0, state0, total0) if energy is not None else np.zeros(batch)
         first_stage = (np.asarray(plant.derivative(0.0, state0, total0), dtype=float), np.asarray(power0, dtype=float))
     carry = (integ, m, first_stage)  # numpy arrays go into the program as they are (no compiled copies)
     settings = (float(sim.dt), int(every), int(n_steps), int(n_samples), float(sim.goal_speed_tolerance),

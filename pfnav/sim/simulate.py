@@ -190,7 +190,7 @@ def _integrate_rk4(system, sim, state, t_samples, n_steps, every, sample, stream
             proposed = rk4_step(system.derivative, t, state, sim.dt, k1)
         else:  # the work integral through RK4's own stages (EnergyBalance: no quadrature of the samples)
             control = total if total is not None else system.control(t, state)
-            k1, p1 = system.plant.derivative(t, state, control), power.at(t, state, control)
+            k1, p1 = system.plant.derivative(t, state, control), power.model.power(t, state, control)
             proposed = rk4_step(power.recording, t, state, sim.dt, k1)
             p2, p3, p4 = power.take()
             increment = (p1 + 2.0 * (p2 + p3) + p4) * (sim.dt / 6)
@@ -251,12 +251,9 @@ class _StagePower:
     def __init__(self, system, model):
         self.system, self.model, self.powers = system, model, []
 
-    def at(self, t, state, control):
-        return self.model.control_power(state, control) - self.model.loss_power(t, state)
-
     def recording(self, t, state):
         control = self.system.control(t, state)
-        self.powers.append(self.at(t, state, control))
+        self.powers.append(self.model.power(t, state, control))
         return self.system.plant.derivative(t, state, control)
 
     def take(self):
