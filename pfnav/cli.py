@@ -114,7 +114,7 @@ class _errors:
 
 class _interrupts:
     """An interrupted sweep (Ctrl-C 130, SIGTERM 143) exits at once: the runner has stopped the workers and
-    kept the journal, so the interpreter's slow teardown of scipy/pydantic is skipped (os._exit)."""
+    kept the journal; :func:`main` then leaves the process without the interpreter's teardown."""
 
     def __enter__(self):
         return self
@@ -126,11 +126,7 @@ class _interrupts:
             typer.echo("interrupted", err=True)
             exc = RunInterrupted(130)
         if isinstance(exc, RunInterrupted):
-            if "PYTEST_CURRENT_TEST" in os.environ:
-                raise typer.Exit(exc.code)
-            sys.stdout.flush()
-            sys.stderr.flush()
-            os._exit(exc.code)
+            raise typer.Exit(exc.code)
         return False
 
 
@@ -514,5 +510,20 @@ def _print_claims(outcomes) -> int:
     return failed
 
 
+def main() -> None:
+    """The ``pfnav`` console script. An interrupted run (exit 130 or 143) leaves through ``os._exit``: the
+    interpreter's teardown of scipy/pydantic/jax is slow, and CPython 3.11 kills itself with SIGINT at exit
+    (status -2, not 130) when the Ctrl-C had landed inside an ``exec`` of a string (a dataclass being
+    created during an import), even though the KeyboardInterrupt was handled."""
+    try:
+        app()
+    except SystemExit as done:
+        if done.code in (130, 143):
+            sys.stdout.flush()
+            sys.stderr.flush()
+            os._exit(done.code)
+        raise
+
+
 if __name__ == "__main__":  # pragma: no cover
-    app()
+    main()

@@ -1,6 +1,7 @@
 """Exit codes (issue 9, failure 7): 0 ok, 1 a claim failed, 2 bad input, 3 a run failed (its integration,
 every point of a sweep, a write error, an internal error), with a one-line message and no traceback."""
 
+import os
 import resource
 import signal
 import subprocess
@@ -175,3 +176,19 @@ def test_ctrl_c_in_a_single_run_exits_130_and_leaves_nothing_half_written(tmp_pa
     assert process.returncode == 130, stderr
     assert stderr.startswith("error: interrupted") and stderr.count("\n") == 1 and "Traceback" not in stderr
     assert not (out / "exp").exists() and not list(out.glob(".exp*"))
+
+
+def test_a_ctrl_c_landing_inside_an_exec_still_exits_130(tmp_path, write_yaml):
+    # CI's cold start once took the signal while a dataclass was being created (an exec of a string): under
+    # `python -m`, CPython 3.11 then killed itself with SIGINT at exit (status -2) although pfnav handled it
+    config = write_yaml("exp.yaml", SPEC)
+    (tmp_path / "interrupted_run.py").write_text(
+        "import sys\nimport pfnav.runner\nfrom pfnav import cli\n"
+        "def interrupted(*args, **kwargs):\n    exec('raise KeyboardInterrupt')\n"
+        "pfnav.runner.run_config = interrupted\n"
+        f"sys.argv = ['pfnav', 'run', {str(config)!r}, '--out', {str(tmp_path / 'out')!r}]\ncli.main()\n")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), str(ROOT)])}
+    done = subprocess.run([sys.executable, "-m", "interrupted_run"], capture_output=True, text=True,
+                          timeout=120, env=env)
+    assert done.returncode == 130, done.stderr
+    assert done.stderr.startswith("error: interrupted") and "Traceback" not in done.stderr
