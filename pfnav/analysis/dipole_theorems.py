@@ -201,23 +201,34 @@ class DipoleTheoremsSpec(AnalysisSpec):
         _, radius, r, _ = case_field(starts, case, law)
         starts = starts[(r > radius) & (np.linalg.norm(starts - goal, axis=1) > self.goal_radius)]
 
-        def flow(s, p):
-            E, _, _, _ = case_field(p[None], case, law)
-            return E[0] / np.linalg.norm(E[0])
+        # every line at once, one solve_ivp: d(p_k)/ds = E/|E| slowed to min(1, (d_k - r_g)/r_g) within 2 r_g
+        # of the goal (d_k its distance). That reparametrises each line without bending it, and stops it
+        # smoothly at the goal circle; the last state component of each line is its own arc length.
+        n, radius_g = len(starts), self.goal_radius
 
-        def at_goal(s, p):
-            return np.linalg.norm(p - goal) - self.goal_radius
+        def flow(s, y):
+            p = y[:2 * n].reshape(n, 2)
+            E, _, _, _ = case_field(p, case, law)
+            to_goal = np.linalg.norm(p - goal, axis=1)
+            speed = np.clip((to_goal - radius_g) / radius_g, 0.0, 1.0)
+            direction = E / np.maximum(np.linalg.norm(E, axis=1, keepdims=True), 1e-300)
+            return np.concatenate([(speed[:, None] * direction).ravel(), speed])
 
-        at_goal.terminal = True
+        def all_at_goal(s, y):
+            return np.max(np.linalg.norm(y[:2 * n].reshape(n, 2) - goal, axis=1)) - 1.005 * radius_g  # < 1.01
+
+        all_at_goal.terminal = True
         rows, sampled = [], []
-        for k, start in enumerate(starts):
-            sol = solve_ivp(flow, (0.0, self.max_length), start, events=at_goal, max_step=0.25, rtol=1e-6,
-                            atol=1e-8)
-            end = sol.y[:, -1]
-            reached = bool(np.linalg.norm(end - goal) <= self.goal_radius * 1.01)
-            rows.append([*start, *end, sol.t[-1], reached])
+        if n:
+            sol = solve_ivp(flow, (0.0, self.max_length), np.concatenate([starts.ravel(), np.zeros(n)]),
+                            events=all_at_goal, max_step=0.25, rtol=1e-6, atol=1e-8)
+            paths, lengths = sol.y[:2 * n].reshape(n, 2, -1), sol.y[2 * n:, -1]
             keep = np.unique(np.linspace(0, sol.y.shape[1] - 1, min(sol.y.shape[1], 60)).astype(int))
-            sampled += [[k, *sol.y[:, i]] for i in keep]
+            for k, start in enumerate(starts):
+                end = paths[k, :, -1]
+                reached = bool(np.linalg.norm(end - goal) <= radius_g * 1.01)
+                rows.append([*start, *end, float(lengths[k]), reached])
+                sampled += [[k, *paths[k, :, i]] for i in keep]
         reached = np.array([row[-1] for row in rows], dtype=bool)
         return {"starts": len(rows), "fraction_reached": float(reached.mean()) if len(rows) else None,
                 "max_length": float(max(row[-2] for row in rows)) if rows else None}, rows, sampled
