@@ -122,6 +122,7 @@ def chunk_throughput_rows(n: int, fused_rk4, widths, ex1_text: str) -> list[tupl
     compiled_cpu, metrics = timed(run_batch_compiled)
     numpy_cpu, numpy_metrics = timed(run_numpy)
     _, fused_min, fused_cpu = fused_rk4(w)
+    jax_cpu, jax_min = jax_fused_rk4(w, steps)
     rate = n * steps
     agreement = float(np.max(np.abs(metrics["state_min.x"] - fused_min)))
     parity = float(np.max(np.abs(metrics["state_min.x"] - numpy_metrics["state_min.x"])))
@@ -134,8 +135,45 @@ def chunk_throughput_rows(n: int, fused_rk4, widths, ex1_text: str) -> list[tupl
          f"{rate / compiled_cpu:.3g} / {rate / numpy_cpu:.3g} / {rate / fused_cpu:.3g}"),
         ("compiled throughput / fused kernel's (target >= 3)", f"**{fused_cpu / compiled_cpu:.2f}**"),
         ("compiled throughput / numpy engine's", f"**{numpy_cpu / compiled_cpu:.2f}**"),
+        ("the ceiling: the fused kernel written for jax (1-D arrays, min x only) / numpy fused; CPU s",
+         f"**{fused_cpu / jax_cpu:.2f}** ({jax_cpu:.2f} s; min x differs by "
+         f"{float(np.max(np.abs(jax_min - fused_min))):.1e})"),
         ("max abs difference of min x: compiled vs fused; compiled vs numpy engine", f"{agreement:.1e}; {parity:.1e}"),
     ]
+
+
+def jax_fused_rk4(width: np.ndarray, steps: int) -> tuple[float, np.ndarray]:
+    """pfnav.bench's fused kernel as one jax program (RK4 in ``fori_loop``, min x in the carry): what jax
+    gives on this machine with no engine around it. CPU seconds of the second call, and min x."""
+    from pfnav.bench import DT, GAIN, KD, KP, X0
+    from pfnav.sim.compiled import jax_modules
+
+    jax, jnp = jax_modules()
+
+    @jax.jit
+    def kernel(width):
+        gain = GAIN / width
+
+        def rate(x, v):
+            in_band = (x >= 0.0) & (x <= width)
+            return v, -KP * x - KD * v + jnp.where(in_band, gain * jnp.abs(v) * (1.0 - x / width), 0.0)
+
+        def step(_, carry):
+            x, v, low = carry
+            a1, b1 = rate(x, v)
+            a2, b2 = rate(x + DT / 2 * a1, v + DT / 2 * b1)
+            a3, b3 = rate(x + DT / 2 * a2, v + DT / 2 * b2)
+            a4, b4 = rate(x + DT * a3, v + DT * b3)
+            x, v = x + DT / 6 * (a1 + 2 * a2 + 2 * a3 + a4), v + DT / 6 * (b1 + 2 * b2 + 2 * b3 + b4)
+            return x, v, jnp.minimum(low, x)
+
+        x = jnp.full(width.shape, X0)
+        return jax.lax.fori_loop(0, steps, step, (x, jnp.zeros_like(x), x))[2]
+
+    kernel(width).block_until_ready()
+    started = time.process_time()
+    low = np.asarray(kernel(width).block_until_ready())
+    return time.process_time() - started, low
 
 
 def monte_carlo_rows(run_cli) -> list[tuple[str, str]]:
