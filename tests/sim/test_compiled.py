@@ -6,7 +6,7 @@ import pytest
 
 from pfnav.control.base import World
 from pfnav.registry import registered
-from pfnav.sim import compiled
+from pfnav.sim import compiled, simulate
 from pfnav.sim.simulate import run_batch, run_numpy
 from pfnav.sim.system import build_system
 from tests.components.test_every_component import BATCH, _world_for
@@ -221,6 +221,7 @@ def test_auto_falls_back_to_numpy_for_a_component_not_written_for_jax(capsys, mo
     system.terms[0] = NumpyOnly()
     system.padded = None  # padding rebuilds from the specs, which would drop the substitute
     monkeypatch.delenv("PFNAV_ENGINE", raising=False)
+    monkeypatch.setattr(simulate, "_FELL_BACK", set())  # the note is printed once per reason and process
     run = run_batch(system, specs[0].sim, [])
     assert "numpy engine" in capsys.readouterr().err
     want = run_numpy(build_system(specs), specs[0].sim, [])
