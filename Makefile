@@ -17,11 +17,14 @@ install: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check pfnav tests
 
+# one pytest worker per core (pytest-xdist), each test module on one worker (its fixtures run once)
+PARALLEL := -n auto --dist loadfile
+
 test: $(STAMP) lint
-	$(BIN)/pytest
+	$(BIN)/pytest $(PARALLEL)
 
 test-all: $(STAMP) lint
-	$(BIN)/pytest -m 'not power_matrix'
+	$(BIN)/pytest $(PARALLEL) -m 'not power_matrix'
 
 reproduce: $(STAMP)
 	$(BIN)/pfnav reproduce all
