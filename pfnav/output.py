@@ -20,7 +20,7 @@ from pfnav import __version__
 from pfnav.spec.errors import SpecError
 from pfnav.spec.names import run_name_problem
 
-PACKAGES = ("numpy", "scipy", "pydantic", "PyYAML", "typer", "matplotlib")
+PACKAGES = ("numpy", "scipy", "pydantic", "PyYAML", "typer", "matplotlib", "jax", "jaxlib", "ml_dtypes")
 
 
 def prepare_out(out: Path) -> Path:
@@ -207,6 +207,8 @@ def manifest(spec_data: dict, seed: int, wall_time: float, files: list[str], wor
         "pfnav": pfnav_state(),
         "plugins": [plugin_state(p) for p in imported_plugins()],
         "packages": versions,
+        # the engine asked for (--engine / PFNAV_ENGINE over sim.engine): numpy and compiled differ in the last bits
+        "engine": os.environ.get("PFNAV_ENGINE") or (spec_data.get("sim") or {}).get("engine", "auto"),
         "wall_time_s": round(wall_time, 3),
         "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "spec_files": files,

@@ -52,6 +52,8 @@ def test_run_writes_a_complete_run_dir(tmp_path, write_yaml):
     manifest = json.loads((run_dir / "manifest.json").read_text())
     assert {"pfnav_version", "spec_hash", "seed", "git_commit", "packages", "wall_time_s"} <= set(manifest)
     assert manifest["overrides"] == []
+    assert {"numpy", "jax", "jaxlib", "ml_dtypes"} <= set(manifest["packages"])  # what decides the bits
+    assert manifest["engine"] in ("auto", "compiled", "numpy")
     assert (tmp_path / "out" / "demo" / "figures" / "figA.png").exists()
 
 
