@@ -112,15 +112,15 @@ def chunk_throughput_rows(n: int, fused_rk4, widths, ex1_text: str) -> list[tupl
     w = widths(n)
     steps = round(spec.sim.t_final / spec.sim.dt)
 
-    def timed(run) -> tuple[float, dict]:
+    def timed(run) -> tuple[float, dict, float]:
         system = build_system(SpecBatch(spec, n, {"constraints[0].ppc.width": w}), np.arange(n))
-        started = time.process_time()
+        started, wall = time.process_time(), time.perf_counter()
         result = run(system, spec.sim, np.array([], dtype=int))
-        return time.process_time() - started, result.metrics
+        return time.process_time() - started, result.metrics, time.perf_counter() - wall
 
     timed(run_batch_compiled)
-    compiled_cpu, metrics = timed(run_batch_compiled)
-    numpy_cpu, numpy_metrics = timed(run_numpy)
+    compiled_cpu, metrics, compiled_wall = timed(run_batch_compiled)
+    numpy_cpu, numpy_metrics, _ = timed(run_numpy)
     _, fused_min, fused_cpu = fused_rk4(w)
     jax_cpu, jax_min = jax_fused_rk4(w, steps)
     rate = n * steps
@@ -135,6 +135,9 @@ def chunk_throughput_rows(n: int, fused_rk4, widths, ex1_text: str) -> list[tupl
          f"{rate / compiled_cpu:.3g} / {rate / numpy_cpu:.3g} / {rate / fused_cpu:.3g}"),
         ("compiled throughput / fused kernel's (target >= 3)", f"**{fused_cpu / compiled_cpu:.2f}**"),
         ("compiled throughput / numpy engine's", f"**{numpy_cpu / compiled_cpu:.2f}**"),
+        ("compiled engine: wall s; CPU / wall (one process: XLA runs a chunk on a thread per core, so one "
+         "worker already uses every core and a second one adds start-up only)",
+         f"{compiled_wall:.2f} s; {compiled_cpu / compiled_wall:.2f}"),
         ("the ceiling: the fused kernel written for jax (1-D arrays, min x only) / numpy fused; CPU s",
          f"**{fused_cpu / jax_cpu:.2f}** ({jax_cpu:.2f} s; min x differs by "
          f"{float(np.max(np.abs(jax_min - fused_min))):.1e})"),
