@@ -19,6 +19,7 @@ parity tests run every registered component on both.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import os
 import sys
@@ -34,6 +35,7 @@ from pfnav.sim.simulate import DOUBLING_EVERY, DOUBLING_LIMIT, BatchRun, record_
 from pfnav.sim.system import System
 
 PAD = 16  # batches are padded to a multiple of this many rows (see run_batch_compiled)
+CACHE_MAX_BYTES = 1 << 30  # the persistent compile cache's size limit (~1.3 MB a program)
 BLOCK = 512  # samples per compiled call (fixed: the program's shape does not depend on the horizon)
 OK, NON_FINITE, UNRESOLVED = 0, 1, 2
 
@@ -120,6 +122,8 @@ def _enable_cache(jax) -> None:
         jax.config.update("jax_compilation_cache_dir", str(path))
         jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
         jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
+        with contextlib.suppress(AttributeError):  # an older jax without the option: no limit
+            jax.config.update("jax_compilation_cache_max_size", CACHE_MAX_BYTES)  # least recently used go
     except Exception as exc:  # noqa: BLE001 - any failure only turns the cache off
         print(f"warning: compile cache {path} not used ({type(exc).__name__}: {exc}); compiling in memory",
               file=sys.stderr)
