@@ -5,7 +5,6 @@ from __future__ import annotations
 import errno
 import os
 import sys
-import time
 from pathlib import Path
 from typing import Annotated
 
@@ -27,6 +26,8 @@ app = typer.Typer(
 OUT = typer.Option("--out", "-o", help="Output root; a run goes to OUT/<name>/.")
 CONFIGS = typer.Option("--configs", help="Folder of per-paper config folders.")
 WORKERS = typer.Option(help="Sweep worker processes (0: one per core).")
+JOBS = typer.Option("--jobs", "-j", help="Configs run at once, each in its own process (0: one per core; 1: one "
+                    "after the other in this process).")
 MAX_WORKERS = 256
 
 
@@ -62,6 +63,12 @@ def _check_workers(workers: int) -> None:
     if not 0 <= workers <= MAX_WORKERS:
         _fail(f"--workers: expected 0 (one per core) or a number of worker processes up to {MAX_WORKERS}, "
               f"got {workers}")
+
+
+def _check_jobs(jobs: int) -> None:
+    if not 0 <= jobs <= MAX_WORKERS:
+        _fail(f"--jobs: expected 0 (one per core) or a number of configs to run at once up to {MAX_WORKERS}, "
+              f"got {jobs}")
 
 
 class _errors:
@@ -207,6 +214,7 @@ def check(
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
+    jobs: Annotated[int, JOBS] = 0,
     junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write the claims as JUnit XML "
                                                    "(a test case per claim, a failed run as an error case).")] = None,
 ):
@@ -215,7 +223,8 @@ def check(
     Exit 0 ok, 1 a claim failed, 2 bad input, 3 a run failed.
     """
     _check_workers(workers)
-    outcomes = _run_all(target, out, configs, workers, draw=False)
+    _check_jobs(jobs)
+    outcomes = _run_all(target, out, configs, workers, draw=False, jobs=jobs)
     failed = _print_claims(outcomes)
     _write_ci_results(outcomes, "check", target, out, junit_xml, failed)
     _exit_for(outcomes, failed)
@@ -266,6 +275,7 @@ def reproduce(
     out: Annotated[Path, OUT] = Path("results"),
     configs: Annotated[Path, CONFIGS] = Path("configs"),
     workers: Annotated[int, WORKERS] = 0,
+    jobs: Annotated[int, JOBS] = 0,
     junit_xml: Annotated[Path | None, typer.Option("--junit-xml", help="Also write the claims as JUnit XML.")] = None,
 ):
     """Run every config of the paper(s), draw the figures and write OUT/REPORT.md and OUT/summary.json.
@@ -275,7 +285,8 @@ def reproduce(
     from pfnav.report import write_report
 
     _check_workers(workers)
-    outcomes = _run_all(target, out, configs, workers, draw=True)
+    _check_jobs(jobs)
+    outcomes = _run_all(target, out, configs, workers, draw=True, jobs=jobs)
     failed = _print_claims(outcomes)
     with _errors(out):
         report = write_report(outcomes, out)
@@ -293,19 +304,16 @@ def _exit_for(outcomes, failed_claims: int):
     raise typer.Exit(3 if broken else 1 if failed_claims else 0)
 
 
-def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool) -> list:
-    """Re-run every config of ``target`` into ``out`` (replacing old runs); figures after all runs, so
-    that a figure can compare runs."""
+def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool, jobs: int = 1) -> list:
+    """Re-run every config of ``target`` into ``out`` (replacing old runs), ``jobs`` at once (0: one per
+    core); figures after all runs, so that a figure can compare runs."""
+    from pfnav.config_pool import default_jobs, run_configs
     from pfnav.figures.base import draw_figures
-    from pfnav.runner import reevaluate_claims, run_config
+    from pfnav.runner import reevaluate_claims
 
     with _interrupts(), _errors(out):
         files = _configs_for(target, configs)
-        outcomes = []
-        for number, config in enumerate(files, 1):
-            started = time.perf_counter()
-            outcomes.append(run_config(config, out=out, force=True, workers=workers or None, draw=False))
-            _config_done(number, len(files), outcomes[-1], time.perf_counter() - started)
+        outcomes = run_configs(files, out, workers or None, jobs or default_jobs(len(files)), _config_done)
         for outcome in outcomes:
             reevaluate_claims(outcome, out)
         if draw:

@@ -282,3 +282,19 @@ def test_an_unusable_compile_cache_costs_one_warning_line(tmp_path):
     assert done.returncode == 0, done.stderr
     warnings = [line for line in done.stderr.splitlines() if "compile cache" in line]
     assert len(warnings) == 1 and warnings[0].startswith("warning:")
+
+
+def test_a_second_process_reads_the_compile_cache_without_a_word(tmp_path):
+    """The first run writes the persistent cache, the second reads it: nothing on stderr either time (jax
+    warns on every read when the cache's size limit lacks its `filelock` dependency)."""
+    import subprocess
+    import sys
+
+    config = tmp_path / "scene.yaml"
+    config.write_text(SCENE.replace("t_final: 30.0", "t_final: 1.0"))
+    env = {**__import__("os").environ, "PFNAV_COMPILE_CACHE": str(tmp_path / "cache"), "PFNAV_ENGINE": "compiled"}
+    for attempt in range(2):
+        done = subprocess.run([sys.executable, "-m", "pfnav.cli", "run", str(config), "--out", str(tmp_path / "out"),
+                               "--force"], capture_output=True, text=True, env=env)
+        assert done.returncode == 0 and done.stderr == "", (attempt, done.stderr)
+        assert any((tmp_path / "cache").iterdir())
