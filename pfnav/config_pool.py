@@ -11,11 +11,26 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
+GRACE = 30.0  # seconds an interrupted job has to end its run on its own
+
 
 def default_jobs(n_configs: int) -> int:
-    """One job per usable core, no more than there are configs."""
+    """One job per usable core, no more than there are configs; 1 (this process) when a component was
+    registered by code that a spawned job would not import (a script's or a test's own)."""
+    if components_a_job_cannot_import():
+        return 1
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
     return max(1, min(cores, n_configs))
+
+
+def components_a_job_cannot_import() -> list[str]:
+    """Registered components from neither pfnav nor an enabled plugin (which a job enables again)."""
+    from pfnav.plugins import enabled
+    from pfnav.registry import KINDS, registered
+
+    plugins = {p.module for p in enabled()}
+    return [f"{kind} {name!r} ({cls.__module__})" for kind in KINDS for name, cls in registered(kind).items()
+            if not any(cls.__module__ == m or cls.__module__.startswith(m + ".") for m in {"pfnav", *plugins})]
 
 
 @dataclass
@@ -26,6 +41,11 @@ class _JobFailed:
     source: str
     message: str
     traceback: str
+
+
+@dataclass
+class _JobInterrupted:
+    code: int
 
 
 class ConfigJobError(Exception):
@@ -60,11 +80,30 @@ def _job(config: Path, out: Path, workers: int | None, plugin_names: tuple = ())
 
 def _remote_job(config: Path, out: Path, workers: int | None, plugin_names: tuple):
     """:func:`_job` in a spawned process: the outcome goes back without its spec (a model class built at run
-    time, from the registry, which pickle cannot name); the parent validates the config again."""
-    result = _job(config, out, workers, plugin_names)
+    time, from the registry, which pickle cannot name); the parent validates the config again. Ctrl-C or
+    SIGTERM (the runner's exit 130/143, a sweep's journal kept) is reported back, as the run's own exit:
+    the pool's worker loop, which would catch it, stays usable until the pool shuts down."""
+    try:
+        result = _job(config, out, workers, plugin_names)
+    except KeyboardInterrupt:
+        return _JobInterrupted(130)
+    except SystemExit as done:  # the runner's RunInterrupted (130, 143)
+        return _JobInterrupted(done.code if isinstance(done.code, int) else 1)
     if not isinstance(result, _JobFailed):
         result[0].spec = None
     return result
+
+
+def _watch_parent(parent: int) -> None:
+    """A job outlives no parent: killed, it leaves the pool's queue open in the jobs, which would wait on it."""
+    import threading
+
+    def watch():
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(143)
+
+    threading.Thread(target=watch, daemon=True, name="pfnav-parent-watch").start()
 
 
 def _raise(failed: _JobFailed):
@@ -78,6 +117,12 @@ def _raise(failed: _JobFailed):
 def run_configs(files: list[Path], out: Path, workers: int | None, jobs: int, done) -> list:
     """Run every config into ``out``; ``done(number, total, outcome, seconds)`` as each one finishes.
     ``jobs`` 1: in this process, one after the other (compiled programs shared between configs)."""
+    from pfnav.spec.errors import SpecError
+
+    outside = components_a_job_cannot_import() if jobs > 1 and len(files) > 1 else []
+    if outside:
+        raise SpecError("--jobs", f"{jobs} jobs cannot run {outside[0]}: a job process imports only pfnav and "
+                        "the enabled plugins (--plugins, PFNAV_PLUGINS, entry points); use --jobs 1")
     if jobs <= 1 or len(files) <= 1:
         outcomes = []
         for number, config in enumerate(files, 1):
@@ -91,13 +136,15 @@ def run_configs(files: list[Path], out: Path, workers: int | None, jobs: int, do
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     from pfnav.plugins import command_line_plugins
+    from pfnav.runner import RunInterrupted
     from pfnav.spec.load import load_spec
 
     plugin_names = tuple(command_line_plugins())
     outcomes: list = [None] * len(files)
-    pool = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"))
+    pool = ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context("spawn"), initializer=_watch_parent,
+                               initargs=(os.getpid(),))
+    pending = {pool.submit(_remote_job, config, out, workers, plugin_names): k for k, config in enumerate(files)}
     try:
-        pending = {pool.submit(_remote_job, config, out, workers, plugin_names): k for k, config in enumerate(files)}
         number = 0
         while pending:
             finished, _ = wait(pending, return_when=FIRST_COMPLETED)
@@ -106,14 +153,23 @@ def run_configs(files: list[Path], out: Path, workers: int | None, jobs: int, do
                 result = future.result()
                 if isinstance(result, _JobFailed):
                     _raise(result)
+                if isinstance(result, _JobInterrupted):  # a job alone was signalled: the check stops too
+                    raise RunInterrupted(result.code)
                 number += 1
                 outcomes[k] = result[0]
                 outcomes[k].spec = load_spec(files[k])  # as the job read it (no overrides)
                 done(number, len(files), *result)
     except BaseException:
-        for process in list(getattr(pool, "_processes", {}).values()):  # stop the running configs now
-            process.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
+        # Ctrl-C reached the jobs too (the terminal's process group): each ends its run as `pfnav run` would
+        # (a single run's temp dir removed, a sweep's journal kept) and reports it; a job still running after
+        # GRACE seconds (only this process was signalled) is terminated
+        for future in pending:
+            future.cancel()
+        wait(pending, timeout=GRACE)
+        for process in list((getattr(pool, "_processes", None) or {}).values()):
+            if process.is_alive() and any(f.running() for f in pending):
+                process.terminate()
+        pool.shutdown(wait=True, cancel_futures=True)
         raise
     pool.shutdown()
     return outcomes
