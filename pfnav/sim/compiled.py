@@ -19,7 +19,6 @@ parity tests run every registered component on both.
 
 from __future__ import annotations
 
-import contextlib
 import functools
 import os
 import sys
@@ -35,7 +34,6 @@ from pfnav.sim.simulate import DOUBLING_EVERY, DOUBLING_LIMIT, BatchRun, record_
 from pfnav.sim.system import System
 
 PAD = 16  # batches are padded to a multiple of this many rows (see run_batch_compiled)
-CACHE_MAX_BYTES = 1 << 30  # the persistent compile cache's size limit (~1.3 MB a program)
 BLOCK = 512  # samples per compiled call (fixed: the program's shape does not depend on the horizon)
 OK, NON_FINITE, UNRESOLVED = 0, 1, 2
 
@@ -122,8 +120,6 @@ def _enable_cache(jax) -> None:
         jax.config.update("jax_compilation_cache_dir", str(path))
         jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
         jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
-        with contextlib.suppress(AttributeError):  # an older jax without the option: no limit
-            jax.config.update("jax_compilation_cache_max_size", CACHE_MAX_BYTES)  # least recently used go
     except Exception as exc:  # noqa: BLE001 - any failure only turns the cache off
         print(f"warning: compile cache {path} not used ({type(exc).__name__}: {exc}); compiling in memory",
               file=sys.stderr)
@@ -351,9 +347,15 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
             integ, m, first_stage = c
             i, t_i, t_1, t_2, t_3 = time_row
             first = (i - 1) * every + 1
-            # the interval's first step starts from the last sample, whose control is known (as numpy's)
-            integ = one_step(first, integ, first_stage)
-            integ = lax.fori_loop(first + 1, first + every, one_step, integ)
+
+            def interval_step(s, integ):
+                """The interval's first step starts from the last sample, whose control is known (as numpy's);
+                a cond rather than a first step of its own: the step's code once in the program, a third
+                less to compile and to load from the cache."""
+                stage = lax.cond(s == first, lambda: first_stage, lambda: derivative((s - 1) * dt, integ[0]))
+                return one_step(s, integ, stage)
+
+            integ = lax.fori_loop(first, first + every, interval_step, integ)
             state, final_time = integ[0], integ[2]
             terms, total, outputs, task, margins, distances = observe(t_i, state)
             first_stage = rate((first + every - 1) * dt, state, total)

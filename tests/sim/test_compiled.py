@@ -286,7 +286,7 @@ def test_an_unusable_compile_cache_costs_one_warning_line(tmp_path):
 
 def test_a_second_process_reads_the_compile_cache_without_a_word(tmp_path):
     """The first run writes the persistent cache, the second reads it: nothing on stderr either time (jax
-    warns on every read when the cache's size limit lacks its `filelock` dependency)."""
+    warned on every read while a size limit was set without its `filelock` dependency)."""
     import subprocess
     import sys
 
