@@ -59,16 +59,17 @@ def _fail(message: str, code: int = 2):
     raise typer.Exit(code)
 
 
+def _check_processes(option: str, value: int, what: str) -> None:
+    if not 0 <= value <= MAX_WORKERS:
+        _fail(f"{option}: expected 0 (one per core) or a number of {what} up to {MAX_WORKERS}, got {value}")
+
+
 def _check_workers(workers: int) -> None:
-    if not 0 <= workers <= MAX_WORKERS:
-        _fail(f"--workers: expected 0 (one per core) or a number of worker processes up to {MAX_WORKERS}, "
-              f"got {workers}")
+    _check_processes("--workers", workers, "worker processes")
 
 
 def _check_jobs(jobs: int) -> None:
-    if not 0 <= jobs <= MAX_WORKERS:
-        _fail(f"--jobs: expected 0 (one per core) or a number of configs to run at once up to {MAX_WORKERS}, "
-              f"got {jobs}")
+    _check_processes("--jobs", jobs, "configs to run at once")
 
 
 class _errors:
@@ -307,13 +308,13 @@ def _exit_for(outcomes, failed_claims: int):
 def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool, jobs: int = 1) -> list:
     """Re-run every config of ``target`` into ``out`` (replacing old runs), ``jobs`` at once (0: one per
     core); figures after all runs, so that a figure can compare runs."""
-    from pfnav.config_pool import default_jobs, run_configs
+    from pfnav.config_pool import run_configs
     from pfnav.figures.base import draw_figures
     from pfnav.runner import reevaluate_claims
 
     with _interrupts(), _errors(out):
         files = _configs_for(target, configs)
-        outcomes = run_configs(files, out, workers or None, jobs or default_jobs(len(files)), _config_done)
+        outcomes = run_configs(files, out, workers or None, jobs, _config_done)
         for outcome in outcomes:
             reevaluate_claims(outcome, out)
         if draw:

@@ -14,13 +14,8 @@ from pathlib import Path
 GRACE = 30.0  # seconds an interrupted job has to end its run on its own
 
 
-def default_jobs(n_configs: int) -> int:
-    """One job per usable core, no more than there are configs; 1 (this process) when a component was
-    registered by code that a spawned job would not import (a script's or a test's own)."""
-    if components_a_job_cannot_import():
-        return 1
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-    return max(1, min(cores, n_configs))
+def _cores() -> int:
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
 
 
 def components_a_job_cannot_import() -> list[str]:
@@ -116,11 +111,15 @@ def _raise(failed: _JobFailed):
 
 def run_configs(files: list[Path], out: Path, workers: int | None, jobs: int, done) -> list:
     """Run every config into ``out``; ``done(number, total, outcome, seconds)`` as each one finishes.
-    ``jobs`` 1: in this process, one after the other (compiled programs shared between configs)."""
+    ``jobs`` 1: in this process, one after the other (compiled programs shared between configs); 0: one
+    job per usable core, no more than there are configs, or 1 when a component was registered by code that
+    a spawned job would not import (a script's or a test's own)."""
     from pfnav.spec.errors import SpecError
 
-    outside = components_a_job_cannot_import() if jobs > 1 and len(files) > 1 else []
-    if outside:
+    outside = components_a_job_cannot_import() if jobs != 1 and len(files) > 1 else []
+    if jobs == 0:
+        jobs = 1 if outside else max(1, min(_cores(), len(files)))
+    elif outside:
         raise SpecError("--jobs", f"{jobs} jobs cannot run {outside[0]}: a job process imports only pfnav and "
                         "the enabled plugins (--plugins, PFNAV_PLUGINS, entry points); use --jobs 1")
     if jobs <= 1 or len(files) <= 1:

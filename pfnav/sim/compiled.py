@@ -475,13 +475,6 @@ def _run_batch_compiled(system: System, sim, keep: np.ndarray | None, signals: D
     return _run(system, sim, keep, signals)
 
 
-def _without_padding(system: System) -> System:
-    """The system without its ``padded`` builder (a closure over the specs: not part of the program)."""
-    import dataclasses
-
-    return dataclasses.replace(system, padded=None) if system.padded is not None else system
-
-
 def _cut(run: BatchRun, batch: int) -> BatchRun:
     return BatchRun(run.t, run.final_time[:batch], run.status[:batch], run.errors[:batch],
                     {name: values[:batch] for name, values in run.metrics.items()}, run.kept, run.result)
@@ -490,7 +483,7 @@ def _cut(run: BatchRun, batch: int) -> BatchRun:
 def _run(system: System, sim, keep: np.ndarray, signals: DeferredSignals | None = None) -> BatchRun:
     jax, jnp = jax_modules()
     leaves: list = []
-    template = split(_without_padding(system), {}, leaves)
+    template = split(system.unpadded(), {}, leaves)
     t_samples, n_steps, every = record_times(sim)
     n_samples = len(t_samples)
     plant = system.plant

@@ -14,7 +14,6 @@ At a sampled RK4 step the control terms are evaluated once, for the first stage 
 
 from __future__ import annotations
 
-import dataclasses
 import os
 import sys
 from dataclasses import dataclass
@@ -272,6 +271,6 @@ def simulate(system: System, sim) -> Result:
     One point is integrated alone, not padded to the compiled engine's batch multiple: its bits cannot
     depend on a batch it is never part of (only a sweep's chunks are padded), and one row runs twice as
     fast as sixteen."""
-    if system.initial.shape[0] == 1 and system.padded is not None:
-        system = dataclasses.replace(system, padded=None)
+    if system.initial.shape[0] == 1:
+        system = system.unpadded()
     return run_batch(system, sim).result

@@ -6,6 +6,7 @@ fields become per-point parameter arrays of shape (B,) or (B, k).
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -30,6 +31,11 @@ class System:
     # the same system over ``n >= B`` rows, the last point repeated (the compiled engine pads batches to a
     # multiple of its vector width, so that a point's bits do not depend on the batch it is in)
     padded: Callable[[int], System] | None = None
+
+    def unpadded(self) -> System:
+        """This system without its ``padded`` builder: integrated as it is (a single run), and the form the
+        compiled engine traces (the builder is a closure over the specs, not part of the program)."""
+        return dataclasses.replace(self, padded=None) if self.padded is not None else self
 
     def control_terms(self, t: float, state: np.ndarray) -> list[np.ndarray]:
         return [term(t, state) for term in self.terms]
