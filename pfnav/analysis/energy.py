@@ -183,8 +183,9 @@ class TentacleEnergy(EnergyModel):
 
     def potential(self, state):
         u, _ = self._directions(state)
-        centres = namespace(state).einsum("kj,bjd->bkd", self.lever, u)
-        return -self.m * self.g * namespace(state).sum(centres @ self.down, axis=1)
+        xp = namespace(state)
+        centres = xp.einsum("kj,bjd->bkd", self.lever, u)
+        return -self.m * self.g * xp.sum(centres @ self.down, axis=1)
 
     def velocity(self, state):
         return state[:, 2 * self.n:]

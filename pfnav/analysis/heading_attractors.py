@@ -182,12 +182,12 @@ class HeadingAttractorsSpec(AnalysisSpec):
         velocity = system.terms[system.term_names.index(self.velocity_term)]
         rows = result.rows(b)
         t, states = result.t[rows], result.states[rows, b]
-        desired = [_row_of(velocity.desired(tk, _in_every_row(states[k], system)), b) for k, tk in enumerate(t)]
         readings = np.array([np.min(_row_of(velocity.readings(tk, _in_every_row(states[k], system)), b))
                              for k, tk in enumerate(t)])
         k = int(np.argmin(readings))
         v = float(system.plant.speed(states[k:k + 1])[0])
-        v_tar, v_obs, w = (float(x[0]) for x in desired[k])
+        desired = _row_of(velocity.desired(t[k], _in_every_row(states[k], system)), b)  # at that sample only
+        v_tar, v_obs, w = (float(x[0]) for x in desired)
         return {"time": float(t[k]), "min_reading": float(readings[k]), "speed": v, "v_tar": v_tar, "v_obs": v_obs,
                 "obstacle_weight": w, "obstacle_dominance": abs(v - v_tar) - abs(v - v_obs)}
 
