@@ -72,7 +72,8 @@ class KhatibAttractive(Term):
         position = self.plant.task_position(state)
         force = self.sign * attractive_force(position, self.goal, self.xi)
         if self.conic:
-            force = force / np.maximum(np.linalg.norm(position - self.goal, axis=1, keepdims=True), 1e-12)
+            xp = namespace(position)
+            force = force / xp.maximum(xp.linalg.norm(position - self.goal, axis=1, keepdims=True), 1e-12)
         return self.plant.to_generalized(state, force)
 
 

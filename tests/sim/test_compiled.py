@@ -298,3 +298,29 @@ def test_a_second_process_reads_the_compile_cache_without_a_word(tmp_path):
                                "--force"], capture_output=True, text=True, env=env)
         assert done.returncode == 0 and done.stderr == "", (attempt, done.stderr)
         assert any((tmp_path / "cache").iterdir())
+
+
+def _ablation_params(kind):
+    return [pytest.param(cls, ablation, id=f"{kind}:{name}.{ablation}") for name, cls in registered(kind).items()
+            for ablation in cls.ablations]
+
+
+@pytest.mark.parametrize(("cls", "ablation"), _ablation_params("plant"))
+def test_every_plant_ablation_compiled(cls, ablation):
+    """An ablated plant traces and agrees with numpy (`pfnav power` runs every ablation on the compiled path;
+    one not written for jax would drop its whole run to the numpy engine)."""
+    spec = cls.model_validate({**cls.example().model_dump(), "ablate": [ablation]})
+    plant = spec.build([spec] * BATCH)
+    state = RNG.uniform(0.5, 1.5, (BATCH, plant.n_states))
+    control = RNG.normal(size=(BATCH, plant.n_controls))
+    assert_close(under_jit(plant, lambda p, x, u: p.derivative(0.3, x, u), state, control),
+                 plant.derivative(0.3, state, control), rtol=1e-10)
+
+
+@pytest.mark.parametrize(("cls", "ablation"), _ablation_params("term"))
+def test_every_term_ablation_compiled(cls, ablation):
+    spec = cls.model_validate({**cls.example().model_dump(), "ablate": [ablation]})
+    world = _world_for(spec)
+    term = spec.build([spec] * BATCH, world)
+    state = RNG.uniform(0.5, 1.5, (BATCH, world.plant.n_states))
+    assert_close(under_jit(term, lambda f, x: f(0.2, x), state), term(0.2, state), rtol=1e-10)
