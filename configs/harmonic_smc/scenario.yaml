@@ -100,7 +100,9 @@ expect:
   # Section VI's blend exists to stop "a chattering-like behavior" of the trajectory when the nearest
   # obstacle switches often. Measured as the path's total turning (heading_variation, the sum of |heading
   # change| between samples): a path that skirts both obstacles and returns to its course turns less than
-  # one full turn in all; hard switching (Delta_d-bar = 0) makes it zig-zag (10.7 rad in the scene).
+  # one full turn in all. This scene never brings d1 and d2 close for long, so it cannot tell the blend
+  # from hard switching: at 10 ms 4.51 rad with the blend, 4.45 rad with Delta_d-bar = 0 (no_blend; the
+  # 10.7 rad once quoted here was a 20 ms run). blend_gap.yaml is the scene that exercises the blend.
   - {kind: paper, metric: heading_variation, op: le, value: 6.283185307179586, figure: fig4,
      quote: "if in a time interval the values of d for different obstacles are very close to each other, the switchings could be too frequent, and this could make the trajectory of the robot present a chattering-like behavior.",
      note: "The blend of section VI is the paper's remedy; the claim is that the blended field's path has no chattering: its total turning is below one full turn (2 pi rad).",
