@@ -39,8 +39,9 @@ bench: $(STAMP)
 bench-ci: $(STAMP)
 	$(BIN)/python -m pfnav.bench_ci
 
+# every paper's quick kill matrix (issue 18), one paper per pytest worker; .ci/run runs it after check all
 power-matrix: $(STAMP)
-	$(BIN)/pytest -m power_matrix tests/papers/test_power_matrix.py
+	$(BIN)/pytest -n auto --dist load -m power_matrix tests/papers/test_power_matrix.py
 
 soak: $(STAMP)
 	$(BIN)/python -m pfnav.bench_soak

@@ -326,9 +326,9 @@ def _run_all(target: str, out: Path, configs: Path, workers: int, draw: bool, jo
 @app.command()
 def power(
     target: Annotated[str, typer.Argument(help="A paper's short name, `all`, or a config file.")] = "all",
-    quick: Annotated[bool, typer.Option("--quick", help="Per ablation only the cheapest config that uses "
-                                        "its component and the cheapest with a `paper` claim (fits CI); "
-                                        "default: every config.")] = False,
+    quick: Annotated[bool, typer.Option("--quick", help="Per ablation the cheapest config that uses its "
+                                        "component, then one config per figure stated, stopping at the "
+                                        "first `paper` kill (fits CI); default: every config.")] = False,
     strict: Annotated[bool, typer.Option("--strict", help="Exit 1 when an ablation is caught by no claim "
                                          "(neither a `paper` claim nor a `check`).")] = False,
     out: Annotated[Path, OUT] = Path("results"),

@@ -14,9 +14,12 @@ to REPORT.md (:mod:`pfnav.report`).
 - Cross-run claims (``value_from``, ``distance_from``) read the other run under the same ablation when it
   uses the ablated component, else its baseline: each ablation runs in its own output root
   ``OUT/power/<paper>/<type>.<ablation>/``, the baselines in ``OUT/power/baseline/``.
-- ``quick``: per ablation only the cheapest config using the component and the cheapest one with a
-  ``paper`` claim (cost = sweep points x steps ``t_final / dt``, its cross-run references included), so
-  that the matrix fits CI; a blind spot there may be killed in the full matrix, which runs every config.
+- ``quick``: per ablation the cheapest config using the component, then (until a `paper` claim kills it)
+  per figure its users' `paper` claims state, the cheapest config stating it (cost = sweep points x steps
+  ``t_final / dt``, its cross-run references included), then, while no claim has caught it, the other
+  users. Every statement of the paper is tried on each ablation it could see, at one config per figure; a
+  killed ablation stops at its first kill, and quick finds the same ablations uncaught as the full matrix,
+  which runs every config and lists every kill.
 """
 
 from __future__ import annotations
@@ -162,20 +165,44 @@ def _closure(chosen: list[Config], by_name: dict[str, Config]) -> list[Config]:
     return ordered
 
 
-def plan(configs: list[Config], quick: bool) -> dict[Ablation, list[Config]]:
-    """The configs each ablation runs (with their references): all that use it, or (quick) the cheapest and
-    the cheapest with a `paper` claim (a physics check is often the cheapest config, and kills plant terms)."""
+@dataclass
+class Stage:
+    """Configs an ablation runs together (references first); ``last_resort``: quick mode's other users, run
+    only while no claim has caught the ablation."""
+
+    configs: list[Config]
+    last_resort: bool = False
+
+
+def plan(configs: list[Config], quick: bool) -> dict[Ablation, list[Stage]]:
+    """Per ablation, the stages of configs it runs (each with its references). Full: one stage, every config
+    that uses the component. Quick: the cheapest config that uses it (a physics check is often the cheapest,
+    and kills plant terms), then per figure that the users' `paper` claims are about, the cheapest config
+    stating it, in order of cost, then (a last stage) the other users; ``paper_power`` stops at the first
+    stage whose `paper` claims kill it, and runs the last only for an ablation no claim has caught yet, so
+    that quick and full find the same ablations uncaught."""
     by_name = {c.name: c for c in configs}
     ablations = sorted({a for c in configs for a in c.ablations()}, key=lambda a: (a.kind, a.key))
     runs = {}
     for ablation in ablations:
         users = [c for c in configs if c.uses(ablation)]
-        if quick:
-            ranked = sorted(users, key=lambda c: (sum(x.cost() for x in _closure([c], by_name)), c.name))
-            stated = [c for c in ranked if any(claim.kind == "paper" for claim in c.spec.expect)]
-            users = [ranked[0], *(c for c in stated[:1] if c is not ranked[0])]  # + the cheapest with a paper claim
-        runs[ablation] = _closure(users, by_name)
+        if not quick:
+            runs[ablation] = [Stage(_closure(users, by_name))]
+            continue
+        ranked = sorted(users, key=lambda c: (sum(x.cost() for x in _closure([c], by_name)), c.name))
+        stages = [ranked[0]]
+        for config in ranked:
+            if config not in stages and _stated_figures(config) - {f for c in stages for f in _stated_figures(c)}:
+                stages.append(config)  # the cheapest config stating a figure no earlier stage states
+        rest = [c for c in ranked if c not in stages]
+        runs[ablation] = [Stage(_closure([c], by_name)) for c in stages] + ([Stage(_closure(rest, by_name), True)]
+                                                                            if rest else [])
     return runs
+
+
+def _stated_figures(config: Config) -> set[str]:
+    """The figures (for a claim without one: the config) that ``config``'s `paper` claims are about."""
+    return {claim.figure or config.name for claim in config.spec.expect if claim.kind == "paper"}
 
 
 def _claim_key(outcome, index: int, claim) -> tuple:
@@ -195,7 +222,8 @@ def _run_set(configs: list[Config], root: Path, overrides_of, baseline_root: Pat
         if copied.is_dir() and not (copied / "manifest.json").exists():  # a reference copied by an earlier plan
             shutil.rmtree(copied)
         for ref in config.references() - names:
-            _copy_reference(baseline_root, root, ref)
+            if not (root / ref / "manifest.json").exists():  # an earlier stage's run under this ablation stays
+                _copy_reference(baseline_root, root, ref)
     for config in configs:
         try:
             outcomes[config.name] = run_config(config.path, overrides_of(config), out=root, force=True,
@@ -249,39 +277,51 @@ def status_of(kills: dict) -> str:
 
 
 def paper_power(paper: str, configs: list[Config], out: Path, quick: bool, workers: int) -> PaperPower:
-    """Run the baseline and every ablation of one paper's configs; the kill matrix."""
-    runs = plan(configs, quick)
-    needed = list({id(c): c for group in runs.values() for c in group}.values())
+    """Run the baseline and every ablation of one paper's configs; the kill matrix. A baseline is run when a
+    stage first needs it (quick mode stops most ablations at their first stage)."""
+    by_name = {c.name: c for c in configs}
     base_root = out / "power" / "baseline"
-    baseline = _run_set(_closure(needed, {c.name: c for c in configs}), base_root, lambda c: [], None, workers)
-    passed = {}
-    for outcome in baseline.values():
-        if isinstance(outcome, Exception):
-            raise outcome  # a paper config that does not load: bad input, whatever the ablation
-        passed.update({_claim_key(outcome, i, c): c for i, c in enumerate(outcome.claims) if c.passed})
-    result = PaperPower(paper, "quick" if quick else "full")
-    for ablation, group in runs.items():
-        root = out / "power" / paper / ablation.key
-        users = [c for c in group if c.uses(ablation)]  # references that do not use it: their baselines
-        outcomes = _run_set(users, root, lambda c, a=ablation: c.overrides(a), base_root, workers)
-        killed, errors, failed = [], [], []
-        for config in users:
-            outcome = outcomes[config.name]
+    passed: dict = {}
+    done: set[str] = set()
+
+    def baseline(stage: list[Config]) -> None:
+        todo = [c for c in _closure(stage, by_name) if c.name not in done]
+        for outcome in _run_set(todo, base_root, lambda c: [], None, workers).values():
             if isinstance(outcome, Exception):
-                errors.append({"run": config.name, "error": " ".join(str(outcome).split())})
-                continue
-            if outcome.failure:  # e.g. diverged: its claims fail, so it kills (not an error of power's)
-                failed.append({"run": config.name, "failure": outcome.failure})
-            for i, claim in enumerate(outcome.claims):
-                before = passed.get(_claim_key(outcome, i, claim))
-                if before is not None and not claim.passed:
-                    killed.append({"run": config.name, "kind": claim.kind, "claim": claim.claim,
-                                   "metric": claim.metric, "figure": claim.figure, "measured": claim.measured,
-                                   "baseline": before.measured, "expected": claim.expected})
+                raise outcome  # a paper config that does not load: bad input, whatever the ablation
+            passed.update({_claim_key(outcome, i, c): c for i, c in enumerate(outcome.claims) if c.passed})
+        done.update(c.name for c in todo)
+
+    result = PaperPower(paper, "quick" if quick else "full")
+    for ablation, stages in plan(configs, quick).items():
+        root = out / "power" / paper / ablation.key
+        killed, errors, failed, tried = [], [], [], []
+        for stage in stages:
+            if stage.last_resort and any(k["kind"] == "check" for k in killed):
+                break  # caught by a physics check, and no config left states a figure: nothing more to learn
+            baseline(stage.configs)
+            users = [c for c in stage.configs if c.uses(ablation) and c.name not in tried]  # references that do not use
+            tried += [c.name for c in users]                                        # it: their baselines
+            outcomes = _run_set(users, root, lambda c, a=ablation: c.overrides(a), base_root, workers)
+            for config in users:
+                outcome = outcomes[config.name]
+                if isinstance(outcome, Exception):
+                    errors.append({"run": config.name, "error": " ".join(str(outcome).split())})
+                    continue
+                if outcome.failure:  # e.g. diverged: its claims fail, so it kills (not an error of power's)
+                    failed.append({"run": config.name, "failure": outcome.failure})
+                for i, claim in enumerate(outcome.claims):
+                    before = passed.get(_claim_key(outcome, i, claim))
+                    if before is not None and not claim.passed:
+                        killed.append({"run": config.name, "kind": claim.kind, "claim": claim.claim,
+                                       "metric": claim.metric, "figure": claim.figure, "measured": claim.measured,
+                                       "baseline": before.measured, "expected": claim.expected})
+            if any(k["kind"] == "paper" for k in killed):
+                break
         kills = {kind: sum(k["kind"] == kind for k in killed) for kind in ("paper", "check", "finding")}
         result.entries.append({
             "ablation": ablation.key, "kind": ablation.kind, "component": ablation.type, "name": ablation.name,
-            "description": ablation.description, "runs": [c.name for c in users],
+            "description": ablation.description, "runs": tried,
             "kills": kills, "status": status_of(kills), "killed": killed, "errors": errors, "failed_runs": failed})
     result.figures = figure_ingredients(configs, result.blind_spots)
     return result

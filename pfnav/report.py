@@ -132,7 +132,8 @@ def blind_verdict(verdict: str, figure_power: dict) -> str:
 
 def _power_section(power: dict) -> list[str]:
     """The kill matrix: each declared ablation, the claims it kills by kind, and the blind spots."""
-    mode = "the `--quick` subset (one config per ablation)" if power["mode"] == "quick" else "every config"
+    mode = ("the `--quick` plan (the cheapest config, then one per figure until a `paper` claim kills it)"
+            if power["mode"] == "quick" else "every config")
     lines = ["### Ablations (kill matrix, `pfnav power`)", "",
              f"Each declared ablation switched on in {mode} that uses its component (power.json, "
              f"{power['written']}). Killed = passes unablated, fails ablated.", "",

@@ -130,7 +130,8 @@ def _run_config(path, overrides, out, force, workers, backend, progress, draw, r
 
             if warm_up is not None:
                 warm_up.wait()
-            outcome.figures = draw_figures(spec, final, Path(out), share=not overrides)
+            outcome.figures = draw_figures(spec, final, Path(out), share=not overrides,
+                                           failed=outcome.failure is not None)
     return outcome
 
 

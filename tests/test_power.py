@@ -105,14 +105,27 @@ def test_kill_matrix_finds_the_killed_ablation_and_the_blind_spot(papers, tmp_pa
     assert "- damping" in resolved
 
 
-def test_quick_runs_each_ablation_on_the_cheapest_config_only(papers, tmp_path):
-    from pfnav.power import run_power
+def test_quick_stops_at_the_first_kill_and_tries_every_figure_on_a_blind_spot(papers, tmp_path):
+    from pfnav.power import plan, run_power
 
     [power] = run_power(sorted((papers / "toy").glob("*.yaml")), tmp_path / "out", quick=True)
     entries = _entries(power)
-    assert entries[f"{TYPE}.damping"]["runs"] == ["toy/short"] == entries[f"{TYPE}.offset"]["runs"]
-    assert entries[f"{TYPE}.damping"]["kills"]["paper"] == 1
-    assert not (tmp_path / "out" / "power" / "baseline" / "toy" / "long").exists()  # never ran
+    damping, offset = entries[f"{TYPE}.damping"], entries[f"{TYPE}.offset"]
+    assert damping["runs"] == ["toy/short"]  # the cheapest config kills it: the more expensive one never runs
+    assert damping["kills"]["paper"] == 1 and damping["status"] == "killed"
+    assert offset["runs"] == ["toy/short", "toy/long"]  # nothing kills it: Fig 2's config, then Fig 1's
+    assert offset["status"] == "blind spot (nothing fails)"
+    assert not (tmp_path / "out" / "power" / "toy" / f"{TYPE}.damping" / "toy" / "long").exists()
+    # a config that states only figures a cheaper one states runs last, only while nothing has caught it
+    from pfnav.power import load_configs
+
+    (papers / "toy" / "middle.yaml").write_text(CONFIG.format(t_final=20.0, figure="fig2"))
+    configs = load_configs(sorted((papers / "toy").glob("*.yaml")))
+    stages = {a.key: [([c.name for c in s.configs], s.last_resort) for s in group]
+              for a, group in plan(configs, quick=True).items()}
+    assert stages[f"{TYPE}.offset"] == [(["toy/short"], False), (["toy/long"], False), (["toy/middle"], True)]
+    full = {a.key: [[c.name for c in s.configs] for s in group] for a, group in plan(configs, quick=False).items()}
+    assert full[f"{TYPE}.offset"] == [["toy/long", "toy/middle", "toy/short"]]  # one stage: every config
 
 
 def test_cli_writes_power_json_and_the_report_says_blind_to(papers, tmp_path, monkeypatch):

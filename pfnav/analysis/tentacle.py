@@ -38,7 +38,7 @@ trajectory and e(t) change as N doubles (``convergence.csv``).
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import ClassVar, Literal
 
 import numpy as np
 from pydantic import Field, NonNegativeFloat
@@ -328,6 +328,8 @@ class TentacleConvergenceSpec(AnalysisSpec):
     """Run the spec with N = 4, 8, 16, .. segments: the tip path and e(t) converge as N doubles."""
 
     type: Literal["tentacle_convergence"] = "tentacle_convergence"
+    METRICS: ClassVar[tuple[str, ...]] = ("max_tip_change", "max_e_change", "tip_change_ratio_max",
+                                          "e_change_ratio_max", "observed_order_tip_min", "finest_tip_change")
     segments: list[int] = Field([4, 8, 16, 32], min_length=3, description="increasing N (each twice the last)")
     shape_term: str = "shape"
 
@@ -342,8 +344,9 @@ class TentacleConvergenceSpec(AnalysisSpec):
             point = spec.model_copy(update={"plant": spec.plant.model_copy(update={"segments": n})})
             system = _build(build_system, [point])
             result = simulate(system, spec.sim)
-            if result.status[0] != "ok":
-                raise ValueError(f"tentacle_convergence: N = {n} failed: {result.errors[0]}")
+            if result.status[0] != "ok":  # a diverged arm (an ablation, say): a failed run, its claims unmeasured
+                return {"status": "failed", "error": f"tentacle_convergence: N = {n}: {result.errors[0]}",
+                        "segments": list(self.segments), **dict.fromkeys(self.METRICS)}
             target = _term(point, self.shape_term, "tentacle_shape_pd").target_angles(system.plant)
             e, _ = _whole_arm(system.plant, result.states[:, 0], target)
             runs.append((result.t, result.task_position[:, 0], e))

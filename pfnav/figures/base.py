@@ -117,11 +117,11 @@ def paper_figures_dir(out: Path, spec) -> Path:
     return Path(out) / paper_of(spec) / "figures"
 
 
-def draw_figures(spec, run_dir: Path, out: Path, share: bool = True) -> list[Path]:
+def draw_figures(spec, run_dir: Path, out: Path, share: bool = True, failed: bool = False) -> list[Path]:
     """Draw every figure of ``spec`` into ``run_dir/figures`` and (``share``) copy it to the paper's figures
-    (``OUT/<paper>/figures``); a figure whose inputs are missing is skipped with a warning. A run made with
-    ``--set`` overrides does not share: it is not the paper's configuration, so it never replaces a paper
-    figure."""
+    (``OUT/<paper>/figures``); a figure whose inputs are missing is skipped with a warning, as is one whose
+    files a ``failed`` run did not get to write. A run made with ``--set`` overrides does not share: it is
+    not the paper's configuration, so it never replaces a paper figure."""
     written = []
     for figure in spec.figures:
         ctx = FigureContext(run_dir, out)
@@ -131,6 +131,10 @@ def draw_figures(spec, run_dir: Path, out: Path, share: bool = True) -> list[Pat
             print(f"warning: figure {figure.id} of {spec.name} skipped: {exc}", file=sys.stderr)
             continue
         except FileNotFoundError as exc:  # the spec asks a figure of files its run does not write
+            if failed:
+                print(f"warning: figure {figure.id} of {spec.name} skipped: the run failed before writing "
+                      f"{Path(exc.filename).name}", file=sys.stderr)
+                continue
             raise SpecError(spec.name, f"figure `{figure.id}` ({figure.type}) reads {exc.filename}, which the run "
                                        "does not write (e.g. a sweep figure on a run without `sweep:`)") from None
         if figure.title:

@@ -2,11 +2,9 @@
 `paper` claim or a physics `check` (the acceptance of issue 18; the full matrix runs in `make reproduce`).
 An ablation no claim catches is named in the failure with the runs it was tried on.
 
-Not in `make test` (the quick matrix of one paper takes ~10 min of CPU here): `make power-matrix`. The quick
-subset is weaker than the full one: in vector_potential, 5 ablations (harmonic_clamp/lac band_doubled,
-harmonic_lac flat_strength and no_dominance, harmonic_ppc no_speed_gain) are killed only by configs the quick
-subset does not run (the 60-target sweeps, Fig 9 vs Fig 8 under the same ablation); the per-paper power tests
-(tests/papers/test_*_power.py, test_vector_potential_ablations.py) pin those kills in `make test`."""
+Not in `make test` (the quick matrices take ~5 min of CPU per paper here): `make power-matrix`, which
+`.ci/run` runs after `pfnav check all`. The quick plan tries every ablation on one config per figure its
+components' users state until a `paper` claim kills it, so its blind spots are the full matrix's."""
 
 import pytest
 
@@ -23,10 +21,6 @@ KNOWN_BLIND = {
         # one-sided; both only add damping (configs/vector_potential/README.md, with the numbers)
         "normal_damping.band_doubled": "u_d acting out to 2 delta: more damping, which no paper statement bounds",
         "normal_damping.flat_strength": "u_d's V(q) = b (an open choice of the paper's eq): more damping",
-        # killed only by configs the quick subset does not run (see the module docstring)
-        "harmonic_clamp.band_doubled": "quick subset only", "harmonic_lac.band_doubled": "quick subset only",
-        "harmonic_lac.flat_strength": "quick subset only", "harmonic_lac.no_dominance": "quick subset only",
-        "harmonic_ppc.no_speed_gain": "quick subset only",
     },
 }
 

@@ -82,3 +82,18 @@ def test_the_hanging_chain_sees_the_mass_distribution(tmp_path, ablation):
     continuum): rotary inertia shifts mode 3 by 1.2 %, point masses mode 1 by -5.5 %."""
     failing = _failing(TENTACLE / "hanging_chain.yaml", [f"plant.ablate=[{ablation}]"], tmp_path, "check")
     assert failing & {"lowest_vs_continuum_relative", "max_vs_linearised_relative"}
+
+
+@pytest.mark.slow  # ~25 s: LSODA grinds on the diverging arm (make power-matrix runs this path in CI too)
+def test_a_diverging_convergence_run_is_a_failed_run_not_a_crash(tmp_path):
+    """`pfnav power` ran convergence.yaml with the PD's derivative sign flipped: the N = 4 arm diverges. The
+    analysis reports a failed run (exit 3 in `pfnav run`) whose claims are unmeasured and fail, and the
+    figure it could not get data for is skipped; it used to raise and end the whole kill matrix."""
+    outcome = run_config(CONFIGS / "tentacle" / "convergence.yaml",
+                         ["controller.terms[1].ablate=[derivative_sign]", "analysis.segments=[4, 8, 16]",
+                          "sim.t_final=0.1"],
+                         out=tmp_path, force=True, workers=1, progress=False)
+    assert outcome.failure is not None and "N = 4" in outcome.failure
+    assert outcome.claims and not any(c.passed for c in outcome.claims)
+    assert all(c.measured is None for c in outcome.claims)
+    assert outcome.figures == []  # skipped with a warning: convergence.csv was never written
