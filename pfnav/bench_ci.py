@@ -1,9 +1,10 @@
-"""``make bench-ci``: CI's two steps timed from a fresh clone (issue 17: each <= 5 min on this machine).
+"""``make bench-ci``: CI's steps timed from a fresh clone (issue 17: test and check each <= 5 min here).
 
 Clones this checkout's HEAD into a temporary directory, then runs ``make test`` (which creates the venv and
-installs the package from scratch; pip's download cache is the machine's) and ``.venv/bin/pfnav check all``
-there, with a cold compile cache (``PFNAV_COMPILE_CACHE`` pointed at an empty directory). Writes
-``results/bench_ci.md``. Not part of ``make bench`` (it takes as long as CI)."""
+installs the package from scratch; pip's download cache is the machine's), ``.venv/bin/pfnav check all``
+and ``make power-matrix`` (.ci/run's three steps) there, with a cold compile cache (``PFNAV_COMPILE_CACHE``
+pointed at an empty directory). Writes ``results/bench_ci.md``. Not part of ``make bench`` (it takes as
+long as CI)."""
 
 from __future__ import annotations
 
@@ -34,19 +35,21 @@ def main() -> None:
         load = os.getloadavg()[0]
         test = timed(["make", "test"], clone, env)
         check = timed([".venv/bin/pfnav", "check", "all", "--out", str(Path(tmp) / "results")], clone, env)
-    rows = [("`make test` (venv + install from scratch, ruff, pytest)", test),
-            ("`pfnav check all` (cold compile cache)", check)]
+        power = timed(["make", "power-matrix"], clone, env)
+    rows = [("`make test` (venv + install from scratch, ruff, pytest)", test, "<= 5 min"),
+            ("`pfnav check all` (cold compile cache)", check, "<= 5 min"),
+            ("`make power-matrix` (every paper's quick kill matrix)", power, "CI's 90 min in all")]
     lines = ["# CI from a fresh clone (`make bench-ci`)", "",
              f"Commit {head}; {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}; {os.cpu_count()} cores; "
              f"load average at start {load:.2f}, at end {os.getloadavg()[0]:.2f}.", "",
              "| step | wall | target | exit | last lines |", "|---|---|---|---|---|",
-             *(f"| {what} | {seconds / 60:.1f} min | <= 5 min | {code} | {tail[:200]} |"
-               for what, (seconds, code, tail) in rows), ""]
+             *(f"| {what} | {seconds / 60:.1f} min | {target} | {code} | {tail[:200]} |"
+               for what, (seconds, code, tail), target in rows), ""]
     out = root / "results/bench_ci.md"
     out.parent.mkdir(exist_ok=True)
     out.write_text("\n".join(lines))
     print("\n".join(lines))
-    sys.exit(max(code for _, (_, code, _) in rows))
+    sys.exit(max(code for _, (_, code, _), _ in rows))
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ parity tests run every registered component on both.
 
 from __future__ import annotations
 
+import collections
 import functools
 import os
 import sys
@@ -445,12 +446,22 @@ def _program(template, n_keep: int, planar: bool, plane: bool, stop_at_goal: boo
     return jax.jit(block)
 
 
-_PROGRAMS: dict = {}  # structure key -> jitted block function (the template is read only when tracing)
+# structure key -> jitted block function (the template is read only when tracing), the most recent last.
+# Bounded: each loaded executable holds ~340 memory mappings (XLA's CPU runtime maps every kernel's
+# sections), and at Linux's default vm.max_map_count (65,530) the ~190th program of one process aborted
+# it ("LLVM ERROR: Unable to allocate section memory"; `pfnav power` runs hundreds). A program dropped
+# here is freed with its executable; needed again, it is read back from the persistent cache.
+_PROGRAMS: collections.OrderedDict = collections.OrderedDict()
+PROGRAMS_KEPT = 48
 
 
 def _compiled(key, template, n_keep, planar, plane, stop_at_goal, uniform):
-    if key not in _PROGRAMS:
-        _PROGRAMS[key] = _program(template, n_keep, planar, plane, stop_at_goal, uniform)
+    if key in _PROGRAMS:
+        _PROGRAMS.move_to_end(key)
+        return _PROGRAMS[key]
+    _PROGRAMS[key] = _program(template, n_keep, planar, plane, stop_at_goal, uniform)
+    while len(_PROGRAMS) > PROGRAMS_KEPT:
+        _PROGRAMS.popitem(last=False)
     return _PROGRAMS[key]
 
 

@@ -201,10 +201,32 @@ def test_same_point_same_bits_in_any_batch():
 def test_one_compile_serves_chunks_of_one_structure():
     """Another chunk of the same structure (other parameter values) reuses the program."""
     compiled.run_batch_compiled(build_system(_batch(SCENE, [(0.0, 0.0), (0.0, 1.0)])), spec_from_yaml(SCENE).sim)
-    programs = len(compiled._PROGRAMS)
+    programs = dict(compiled._PROGRAMS)
     other = SCENE.replace("xi: 1.0", "xi: 2.0").replace("eta: 0.5", "eta: 0.7")
     compiled.run_batch_compiled(build_system(_batch(other, [(0.5, 0.0), (0.0, -1.0)])), spec_from_yaml(other).sim)
-    assert len(compiled._PROGRAMS) == programs
+    assert dict(compiled._PROGRAMS) == programs  # the same programs, none compiled (nor dropped)
+
+
+def test_a_process_keeps_a_bounded_number_of_programs_and_frees_the_others(monkeypatch):
+    """Every loaded executable holds hundreds of memory mappings: a process that kept every program aborted
+    at Linux's map limit after ~190 (`pfnav power`). The least recently used are dropped, and freed."""
+    import gc
+    import weakref
+
+    monkeypatch.setattr(compiled, "PROGRAMS_KEPT", 2)
+    monkeypatch.setattr(compiled, "_PROGRAMS", type(compiled._PROGRAMS)())
+    system, sim = build_system(_batch(SCENE, [(0.0, 0.0), (0.0, 1.0)])), spec_from_yaml(SCENE).sim
+    sim = sim.model_copy(update={"t_final": 1.0})
+    first = compiled.run_batch_compiled(system, sim, [])
+    oldest = weakref.ref(next(iter(compiled._PROGRAMS.values())))
+    for keep in ([0], [0, 1]):  # the number of kept rows is part of a program's structure
+        compiled.run_batch_compiled(system, sim, keep)
+    assert len(compiled._PROGRAMS) == 2
+    gc.collect()
+    assert oldest() is None  # dropped and freed (its executable with it)
+    again = compiled.run_batch_compiled(system, sim, [])  # the dropped structure, compiled (or read) again
+    for name, values in first.metrics.items():
+        np.testing.assert_array_equal(again.metrics[name], values, err_msg=name)
 
 
 def test_auto_falls_back_to_numpy_for_a_component_not_written_for_jax(capsys, monkeypatch):
