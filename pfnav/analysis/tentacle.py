@@ -357,15 +357,17 @@ class TentacleConvergenceSpec(AnalysisSpec):
             e_changes.append(float(np.max(np.abs(e1 - e0))))
             rows.append([n0, n1, tip_changes[-1], e_changes[-1]])
         write_csv(run_dir / "convergence.csv", ["n_from", "n_to", "max_tip_change", "max_e_change"], np.array(rows))
-        tip_ratios = [b / a for a, b in zip(tip_changes, tip_changes[1:], strict=False)]
-        e_ratios = [b / a for a, b in zip(e_changes, e_changes[1:], strict=False)]
+        with np.errstate(divide="ignore", invalid="ignore"):  # an arm that does not move (an ablation): 0/0
+            tip_ratios = np.divide(tip_changes[1:], tip_changes[:-1])
+            e_ratios = np.divide(e_changes[1:], e_changes[:-1])
+            order = -np.log2(tip_ratios)
+        measured = {"tip_change_ratio_max": float(np.max(tip_ratios)), "e_change_ratio_max": float(np.max(e_ratios)),
+                    "observed_order_tip_min": float(np.min(order)), "finest_tip_change": tip_changes[-1]}
         return {
             "status": "ok",
             "segments": list(self.segments),
             "max_tip_change": tip_changes,
             "max_e_change": e_changes,
-            "tip_change_ratio_max": max(tip_ratios),
-            "e_change_ratio_max": max(e_ratios),
-            "observed_order_tip_min": float(min(-np.log2(r) for r in tip_ratios)),
-            "finest_tip_change": tip_changes[-1],
+            # a ratio of no change to no change is not measured (None fails its claim)
+            **{k: v if np.isfinite(v) else None for k, v in measured.items()},
         }
