@@ -74,7 +74,10 @@ def test_an_impossible_scene_is_bad_input_naming_the_field(write_yaml):
         _scene(write_yaml, SCENE.replace("radius: [0.2, 0.5]", "radius: [0.5, 0.2]"))
 
 
-def test_a_sweep_over_seeds_draws_a_scene_per_point_and_records_it(tmp_path, write_yaml):
+def test_a_sweep_over_seeds_draws_a_scene_per_point_and_records_it(tmp_path, write_yaml, monkeypatch):
+    # the numpy engine: each seed's mix of shapes is a structure of its own, and seven compiles (~50 s cold)
+    # would test the engine, which tests/sim does; this test is about the scenes and what is recorded
+    monkeypatch.setenv("PFNAV_ENGINE", "numpy")
     sweep = SCENE.replace("t_final: 20.0", "t_final: 2.0") + (
         "sweep:\n  grid:\n    obstacles[1].generate.seed: [1, 2, 3]\n    obstacles[1].generate.count: [2, 6]\n")
     result = CliRunner().invoke(app, ["run", str(write_yaml("sweep.yaml", sweep)), "--out", str(tmp_path), "--workers",
