@@ -181,7 +181,9 @@ def _write_run(spec, data, files, source, out, final, force, workers, backend, p
             metrics, points, journal = _run_sweep(spec, data, source, tmp, workers, backend, progress, final,
                                                   resume_hint, preload, session)
         elif spec.analysis is not None:
-            metrics = spec.analysis.execute(spec, tmp)
+            from pfnav.analysis.base import unmeasured_if_not_finite
+
+            metrics = unmeasured_if_not_finite(spec.analysis.execute(spec, tmp))
         else:
             metrics = _run_single(spec, tmp, source)
         claims = [evaluate(claim, metrics, points, out) for claim in spec.expect]

@@ -7,9 +7,22 @@ into place afterwards) and returns the metrics that claims are checked against.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from pfnav.registry import ComponentSpec
+
+
+def unmeasured_if_not_finite(metrics):
+    """``metrics`` with every NaN or infinite number replaced by None: not measured, so a claim on it fails
+    (as on NaN), and metrics.json stays JSON. An ablated or diverged run gives such values in any analysis."""
+    if isinstance(metrics, dict):
+        return {k: unmeasured_if_not_finite(v) for k, v in metrics.items()}
+    if isinstance(metrics, (list, tuple)):
+        return [unmeasured_if_not_finite(v) for v in metrics]
+    if isinstance(metrics, float) and not math.isfinite(metrics):
+        return None
+    return metrics
 
 
 class AnalysisSpec(ComponentSpec):

@@ -89,6 +89,11 @@ class FigureContext:
         return points
 
 
+def measured(value, spec: str = ".2g") -> str:
+    """A metric for a caption or title: ``not measured`` for None (a non-finite value, e.g. an ablated run)."""
+    return "not measured" if value is None else format(value, spec)
+
+
 def new_figure(*args, **kwargs):
     import matplotlib
 

@@ -19,7 +19,7 @@ from typing import Literal
 import numpy as np
 from pydantic import Field, PositiveFloat, PositiveInt
 
-from pfnav.figures.base import FigureContext, FigureSpec, MissingInput, new_figure
+from pfnav.figures.base import FigureContext, FigureSpec, MissingInput, measured, new_figure
 from pfnav.registry import register
 
 
@@ -313,13 +313,13 @@ class TentacleEnergyPlotSpec(FigureSpec):
             top.plot(t, 1e3 * values, label=label)
         top.set(xlabel="t [s]", ylabel="energy [mJ]",
                 title=f"passive swing, N = {metrics.get('segments')} (angles move by up to "
-                      f"{metrics['max_angle_swing_rad']:.2g} rad)")
+                      f"{measured(metrics['max_angle_swing_rad'])} rad)")
         top.legend(fontsize=8)
         top.grid(alpha=0.3)
         bottom.semilogy(t, np.maximum(np.abs(total - total[0]) / available, 1e-17), color="C2")
         bottom.axhline(1e-6, color="C3", ls="--", lw=0.8, label="claimed bound $10^{-6}$")
         bottom.set(xlabel="t [s]", ylabel="|E(t) - E(0)| / (E(0) - E$_{hanging}$)",
-                   title=f"relative energy drift: max {metrics['energy_relative_drift']:.2g}")
+                   title=f"relative energy drift: max {measured(metrics['energy_relative_drift'])}")
         bottom.legend(fontsize=8)
         bottom.grid(alpha=0.3)
         fig.tight_layout()

@@ -62,3 +62,14 @@ def test_where_selects_the_points_of_one_parameter_value():
     assert not unknown.passed and "does not vary" in unknown.measured
     with pytest.raises(ValueError, match="needs `over:`"):
         ClaimSpec(kind="check", metric="reached", op="eq", value=True, where={"k": 3.0}, claim="x")
+
+
+def test_an_analysis_metric_that_is_not_finite_is_unmeasured():
+    """An ablated or diverged analysis run gives NaN/inf metrics: they are written as null and fail their
+    claims (metrics.json is JSON; `pfnav power tentacle` ended on a NaN in passive_energy under an ablation)."""
+    from pfnav.analysis.base import unmeasured_if_not_finite
+    from pfnav.analysis.claims import compare
+
+    metrics = {"a": float("nan"), "b": {"c": [1.0, float("inf"), np.float64("-inf")], "d": 2}, "e": "ok"}
+    assert unmeasured_if_not_finite(metrics) == {"a": None, "b": {"c": [1.0, None, None], "d": 2}, "e": "ok"}
+    assert not compare(None, "le", 1.0, 0.0, 0.0) and not compare(float("nan"), "le", 1.0, 0.0, 0.0)
