@@ -300,8 +300,9 @@ def paper_power(paper: str, configs: list[Config], out: Path, quick: bool, worke
             if stage.last_resort and any(k["kind"] == "check" for k in killed):
                 break  # caught by a physics check, and no config left states a figure: nothing more to learn
             baseline(stage.configs)
-            users = [c for c in stage.configs if c.uses(ablation) and c.name not in tried]  # references that do not use
-            tried += [c.name for c in users]                                        # it: their baselines
+            # the stage's references that do not use it are read from their baselines
+            users = [c for c in stage.configs if c.uses(ablation) and c.name not in tried]
+            tried += [c.name for c in users]
             outcomes = _run_set(users, root, lambda c, a=ablation: c.overrides(a), base_root, workers)
             for config in users:
                 outcome = outcomes[config.name]

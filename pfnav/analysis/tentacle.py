@@ -357,17 +357,18 @@ class TentacleConvergenceSpec(AnalysisSpec):
             e_changes.append(float(np.max(np.abs(e1 - e0))))
             rows.append([n0, n1, tip_changes[-1], e_changes[-1]])
         write_csv(run_dir / "convergence.csv", ["n_from", "n_to", "max_tip_change", "max_e_change"], np.array(rows))
-        with np.errstate(divide="ignore", invalid="ignore"):  # an arm that does not move (an ablation): 0/0
+        # an arm that does not move (an ablation) gives 0/0: NaN, unmeasured (the runner writes it as null)
+        with np.errstate(divide="ignore", invalid="ignore"):
             tip_ratios = np.divide(tip_changes[1:], tip_changes[:-1])
             e_ratios = np.divide(e_changes[1:], e_changes[:-1])
             order = -np.log2(tip_ratios)
-        measured = {"tip_change_ratio_max": float(np.max(tip_ratios)), "e_change_ratio_max": float(np.max(e_ratios)),
-                    "observed_order_tip_min": float(np.min(order)), "finest_tip_change": tip_changes[-1]}
         return {
             "status": "ok",
             "segments": list(self.segments),
             "max_tip_change": tip_changes,
             "max_e_change": e_changes,
-            # a ratio of no change to no change is not measured (None fails its claim)
-            **{k: v if np.isfinite(v) else None for k, v in measured.items()},
+            "tip_change_ratio_max": float(np.max(tip_ratios)),
+            "e_change_ratio_max": float(np.max(e_ratios)),
+            "observed_order_tip_min": float(np.min(order)),
+            "finest_tip_change": tip_changes[-1],
         }
